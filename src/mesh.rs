@@ -1,0 +1,206 @@
+//! Indexed triangle meshes: positions, smooth normals, per-vertex areas and,
+//! for parametric surfaces, the (s, t) parameters of every vertex.
+
+use glam::{Vec2, Vec3};
+
+/// Why a set of arrays is not a usable mesh.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MeshError {
+    /// No triangles (or no vertices).
+    #[error("the mesh has no triangles")]
+    NoTriangles,
+    /// A coordinate is NaN or infinite.
+    #[error("vertex {0} has a coordinate that is not a finite number")]
+    NotFinite(usize),
+    /// A triangle refers to a vertex that does not exist.
+    #[error("triangle {triangle} refers to vertex {index}, but the mesh has only {vertices} vertices")]
+    IndexOutOfRange {
+        /// The triangle (0-based).
+        triangle: usize,
+        /// The index it holds.
+        index: u32,
+        /// How many vertices there are.
+        vertices: usize,
+    },
+    /// A replacement position array has a different vertex count.
+    #[error("expected {expected} vertex positions, got {got}")]
+    VertexCount {
+        /// Vertex count of the mesh.
+        expected: usize,
+        /// Length of the array given.
+        got: usize,
+    },
+    /// The chart has a different number of entries than there are vertices.
+    #[error("the mesh has {vertices} vertices but {chart} chart coordinates")]
+    ChartLength {
+        /// Vertex count.
+        vertices: usize,
+        /// Chart entry count.
+        chart: usize,
+    },
+}
+
+/// A triangle mesh with what the deformation needs of it.
+///
+/// Normals and vertex areas are derived from positions and kept in step with
+/// them; the chart, when present, gives every vertex 2D coordinates in which
+/// regions are drawn (a parametric surface's own (s, t)).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mesh {
+    positions: Vec<Vec3>,
+    triangles: Vec<[u32; 3]>,
+    normals: Vec<Vec3>,
+    vertex_areas: Vec<f32>,
+    chart: Option<Vec<Vec2>>,
+}
+
+impl Mesh {
+    /// Checks the arrays (finite positions, indices in range, at least one
+    /// triangle, chart of matching length) and derives normals and areas.
+    pub fn new(positions: Vec<Vec3>, triangles: Vec<[u32; 3]>, chart: Option<Vec<Vec2>>) -> Result<Self, MeshError> {
+        if triangles.is_empty() || positions.is_empty() {
+            return Err(MeshError::NoTriangles);
+        }
+        if let Some(i) = positions.iter().position(|p| !p.is_finite()) {
+            return Err(MeshError::NotFinite(i));
+        }
+        let vertices = positions.len();
+        for (triangle, tri) in triangles.iter().enumerate() {
+            if let Some(&index) = tri.iter().find(|&&i| i as usize >= vertices) {
+                return Err(MeshError::IndexOutOfRange {
+                    triangle,
+                    index,
+                    vertices,
+                });
+            }
+        }
+        if let Some(chart) = &chart {
+            if chart.len() != vertices {
+                return Err(MeshError::ChartLength {
+                    vertices,
+                    chart: chart.len(),
+                });
+            }
+        }
+        let (normals, vertex_areas) = normals_and_areas(&positions, &triangles);
+        Ok(Mesh {
+            positions,
+            triangles,
+            normals,
+            vertex_areas,
+            chart,
+        })
+    }
+
+    /// Vertex positions.
+    pub fn positions(&self) -> &[Vec3] {
+        &self.positions
+    }
+
+    /// Triangles as vertex index triples, counter-clockwise seen from the front.
+    pub fn triangles(&self) -> &[[u32; 3]] {
+        &self.triangles
+    }
+
+    /// Unit vertex normals, area-weighted averages of the face normals.
+    pub fn normals(&self) -> &[Vec3] {
+        &self.normals
+    }
+
+    /// A third of the area of every triangle around each vertex.
+    pub fn vertex_areas(&self) -> &[f32] {
+        &self.vertex_areas
+    }
+
+    /// The (s, t) chart coordinates of each vertex, if the mesh has them.
+    pub fn chart(&self) -> Option<&[Vec2]> {
+        self.chart.as_deref()
+    }
+
+    /// Number of vertices.
+    pub fn vertex_count(&self) -> usize {
+        self.positions.len()
+    }
+
+    /// Number of triangles.
+    pub fn triangle_count(&self) -> usize {
+        self.triangles.len()
+    }
+
+    /// Axis-aligned bounds: (lower corner, upper corner).
+    pub fn bounds(&self) -> (Vec3, Vec3) {
+        self.positions.iter().fold(
+            (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
+            |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+        )
+    }
+
+    /// Replaces every position (same vertex count), updating normals and areas.
+    /// Non-finite positions are refused and the mesh stays as it was.
+    pub fn set_positions(&mut self, positions: Vec<Vec3>) -> Result<(), MeshError> {
+        if positions.len() != self.positions.len() {
+            return Err(MeshError::VertexCount {
+                expected: self.positions.len(),
+                got: positions.len(),
+            });
+        }
+        if let Some(i) = positions.iter().position(|p| !p.is_finite()) {
+            return Err(MeshError::NotFinite(i));
+        }
+        let (normals, areas) = normals_and_areas(&positions, &self.triangles);
+        self.positions = positions;
+        self.normals = normals;
+        self.vertex_areas = areas;
+        Ok(())
+    }
+}
+
+fn normals_and_areas(positions: &[Vec3], triangles: &[[u32; 3]]) -> (Vec<Vec3>, Vec<f32>) {
+    let mut normals = vec![Vec3::ZERO; positions.len()];
+    let mut areas = vec![0.0f32; positions.len()];
+    for &[a, b, c] in triangles {
+        let (pa, pb, pc) = (positions[a as usize], positions[b as usize], positions[c as usize]);
+        // Twice the area times the unit normal: summing it weights by area.
+        let n = (pb - pa).cross(pc - pa);
+        let third = n.length() / 6.0;
+        for i in [a, b, c] {
+            normals[i as usize] += n;
+            areas[i as usize] += third;
+        }
+    }
+    for n in &mut normals {
+        // A vertex with only degenerate triangles keeps a usable normal.
+        *n = n.try_normalize().unwrap_or(Vec3::Z);
+    }
+    (normals, areas)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square() -> (Vec<Vec3>, Vec<[u32; 3]>) {
+        let p = vec![Vec3::ZERO, Vec3::X, Vec3::new(1.0, 1.0, 0.0), Vec3::Y];
+        (p, vec![[0, 1, 2], [0, 2, 3]])
+    }
+
+    #[test]
+    fn derives_normals_and_areas() {
+        let (p, t) = square();
+        let mesh = Mesh::new(p, t, None).unwrap();
+        assert!(mesh.normals().iter().all(|n| (*n - Vec3::Z).length() < 1e-6));
+        let total: f32 = mesh.vertex_areas().iter().sum();
+        assert!((total - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn refuses_bad_arrays() {
+        let (p, _) = square();
+        assert_eq!(Mesh::new(p.clone(), vec![], None), Err(MeshError::NoTriangles));
+        assert!(matches!(Mesh::new(p.clone(), vec![[0, 1, 7]], None), Err(MeshError::IndexOutOfRange { index: 7, .. })));
+        let mut bad = p.clone();
+        bad[2].y = f32::NAN;
+        assert_eq!(Mesh::new(bad, vec![[0, 1, 2]], None), Err(MeshError::NotFinite(2)));
+        assert!(matches!(Mesh::new(p, vec![[0, 1, 2]], Some(vec![Vec2::ZERO])), Err(MeshError::ChartLength { .. })));
+    }
+}
