@@ -18,6 +18,9 @@ pub mod disk_map;
 pub mod mesh;
 pub mod pick;
 pub mod plate;
+pub mod render;
 pub mod region;
 pub mod scene;
 pub mod surfaces;
+#[cfg(target_arch = "wasm32")]
+pub mod web;

@@ -1,0 +1,151 @@
+//! Screen-space lines and round markers drawn over the surface: the
+//! boundary, its points and the region's centre.
+
+use bytemuck::{Pod, Zeroable};
+use glam::Vec3;
+
+/// One line segment (a ≠ b) or round marker (a = b), expanded to a quad of
+/// `width` CSS pixels in the vertex shader.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
+pub struct OverlayInstance {
+    /// Start point (or the marker's centre).
+    pub a: [f32; 3],
+    /// Width (line) or diameter (marker) in CSS pixels.
+    pub width: f32,
+    /// End point.
+    pub b: [f32; 3],
+    /// How much of the displacement m to add: 1 for the centre O, which
+    /// moves by exactly m; 0 for the boundary, which does not move.
+    pub follow: f32,
+    /// Linear RGBA.
+    pub color: [f32; 4],
+}
+
+/// Collects overlay instances.
+#[derive(Debug, Default, Clone)]
+pub struct OverlayBuilder {
+    instances: Vec<OverlayInstance>,
+}
+
+impl OverlayBuilder {
+    /// A polyline of segments `width` pixels wide.
+    pub fn polyline(&mut self, points: &[Vec3], width: f32, color: [f32; 4]) -> &mut Self {
+        for pair in points.windows(2) {
+            self.instances.push(OverlayInstance {
+                a: pair[0].to_array(),
+                width,
+                b: pair[1].to_array(),
+                follow: 0.0,
+                color,
+            });
+        }
+        self
+    }
+
+    /// A round marker of `diameter` pixels; `follow` = 1 moves it with m.
+    pub fn marker(&mut self, at: Vec3, diameter: f32, color: [f32; 4], follow: f32) -> &mut Self {
+        self.instances.push(OverlayInstance {
+            a: at.to_array(),
+            width: diameter,
+            b: at.to_array(),
+            follow,
+            color,
+        });
+        self
+    }
+
+    /// The instances collected.
+    pub fn instances(&self) -> &[OverlayInstance] {
+        &self.instances
+    }
+}
+
+pub(super) fn buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("overlay"),
+        size: (capacity.max(1) * size_of::<OverlayInstance>()) as u64,
+        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+pub(super) fn pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    format: wgpu::TextureFormat,
+    sample_count: u32,
+    depth_format: wgpu::TextureFormat,
+) -> wgpu::RenderPipeline {
+    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("overlay.wgsl"),
+        source: wgpu::ShaderSource::Wgsl(include_str!("overlay.wgsl").into()),
+    });
+    let attributes = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Float32x4];
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("overlay"),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module: &shader,
+            entry_point: Some("vs_main"),
+            compilation_options: Default::default(),
+            buffers: &[Some(wgpu::VertexBufferLayout {
+                array_stride: size_of::<OverlayInstance>() as u64,
+                step_mode: wgpu::VertexStepMode::Instance,
+                attributes: &attributes,
+            })],
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: depth_format,
+            depth_write_enabled: Some(false),
+            depth_compare: Some(wgpu::CompareFunction::LessEqual),
+            stencil: Default::default(),
+            bias: Default::default(),
+        }),
+        multisample: wgpu::MultisampleState {
+            count: sample_count,
+            ..Default::default()
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: &shader,
+            entry_point: Some("fs_main"),
+            compilation_options: Default::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format,
+                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+/// Boundary line colour (linear RGBA).
+const BOUNDARY: [f32; 4] = [0.02, 0.06, 0.18, 0.95];
+/// Clicked points.
+const POINT: [f32; 4] = [1.0, 1.0, 1.0, 1.0];
+/// The first point, which closes the boundary when clicked.
+const FIRST_POINT: [f32; 4] = [0.1, 0.75, 0.35, 1.0];
+/// The region's centre O.
+const CENTRE: [f32; 4] = [0.85, 0.1, 0.1, 1.0];
+
+/// The overlay for a scene: its boundary, clicked points (the first one
+/// larger and green, as the place to click to close) and, once closed, the
+/// centre O, which rides along with the displacement.
+pub fn scene_overlay(scene: &crate::scene::Scene) -> OverlayBuilder {
+    let mut overlay = OverlayBuilder::default();
+    overlay.polyline(&scene.boundary_polyline(), 2.5, BOUNDARY);
+    for (i, p) in scene.points().iter().enumerate() {
+        if i == 0 && scene.region().is_none() {
+            overlay.marker(p.position, 13.0, FIRST_POINT, 0.0);
+        } else {
+            overlay.marker(p.position, 9.0, POINT, 0.0);
+        }
+    }
+    if let Some(region) = scene.region() {
+        overlay.marker(region.centre().as_vec3(), 9.0, CENTRE, 1.0);
+    }
+    overlay
+}

@@ -1,0 +1,177 @@
+// The page: forwards clicks, drags and slider values to the Rust core and
+// shows what it reports. All geometry and physics happen in Rust.
+import init, { PlateSculpt } from './pkg/plate_sculpt.js';
+
+const $ = (id) => document.getElementById(id);
+const canvas = $('canvas');
+const viewport = canvas.parentElement;
+const alertBox = $('alert');
+const status = $('status');
+
+/** Shows a message where the visitor is looking; null hides it. */
+function showAlert(message) {
+  alertBox.textContent = message ?? '';
+  alertBox.hidden = message == null;
+}
+
+/** Runs one action; a thrown error becomes the alert, prefixed by `what`. */
+function attempt(what, action) {
+  try {
+    const result = action();
+    showAlert(null);
+    return result;
+  } catch (error) {
+    showAlert(`${what}: ${error?.message ?? error}`);
+    return undefined;
+  }
+}
+
+/** A plain number with 6 significant digits, as the readouts show it. */
+const plain = (x) => String(Number(x.toPrecision(6)));
+
+const params = new URLSearchParams(location.search);
+let app;
+try {
+  await init();
+  app = await PlateSculpt.create(canvas, params.get('surface') ?? undefined, params.has('webgl2'));
+} catch (error) {
+  const message = `The 3D view cannot start: ${error?.message ?? error}`;
+  viewport.replaceChildren(Object.assign(document.createElement('p'), { className: 'no-gpu', textContent: message }));
+  showAlert(message);
+  throw error;
+}
+
+let frameRequested = false;
+function requestRender() {
+  if (frameRequested) return;
+  frameRequested = true;
+  requestAnimationFrame(() => {
+    frameRequested = false;
+    try {
+      app.render();
+      viewport.dataset.backend = app.backend;
+    } catch (error) {
+      showAlert(`${error?.message ?? error}`);
+    }
+  });
+}
+
+function updateReadouts() {
+  const r = app.readouts();
+  const show = (key, text) => { document.querySelector(`[data-readout="${key}"]`).textContent = text; };
+  show('D', plain(r.D));
+  show('m', plain(r.m));
+  show('max', plain(r.max));
+  show('region', String(r.region));
+  $('warnings').textContent = r.warnings.join(' ');
+  status.textContent = r.closed
+    ? `Region closed: ${r.region} vertices move by up to ${plain(r.max)}. Drag the sliders, or click to start a new boundary.`
+    : r.points === 0
+      ? 'Click on the surface to place boundary points.'
+      : `${r.points} point${r.points === 1 ? '' : 's'} placed. Press Enter or click the first point to close.`;
+}
+
+function refresh() {
+  updateReadouts();
+  requestRender();
+}
+
+// Surfaces.
+const surfaceSelect = $('surface');
+for (const { name, label } of PlateSculpt.surfaces()) {
+  surfaceSelect.append(new Option(label, name, false, name === (params.get('surface') ?? 'plane')));
+}
+surfaceSelect.addEventListener('change', () => {
+  attempt('Cannot switch surface', () => app.setSurface(surfaceSelect.value));
+  refresh();
+});
+
+// Sliders, each paired with a number box; both drive the same setter.
+const materialIds = ['E', 'nu', 'h'];
+function applyMaterial() {
+  const [e, nu, h] = materialIds.map((id) => Number($(`${id}-value`).value));
+  attempt('Cannot use these plate parameters', () => app.setMaterial(e, nu, h));
+}
+function applyForce() {
+  attempt('Cannot use this force', () => app.setForce(Number($('q-value').value), $('axis').value));
+}
+for (const id of [...materialIds, 'q']) {
+  const range = $(id);
+  const number = $(`${id}-value`);
+  const apply = id === 'q' ? applyForce : applyMaterial;
+  range.addEventListener('input', () => { number.value = range.value; apply(); refresh(); });
+  number.addEventListener('change', () => {
+    if (number.value !== '' && Number.isFinite(Number(number.value))) range.value = number.value;
+    apply();
+    refresh();
+  });
+}
+$('axis').addEventListener('change', () => { applyForce(); refresh(); });
+
+// Boundary editing.
+function closeBoundary() {
+  attempt('Cannot close the boundary', () => app.close());
+  refresh();
+}
+$('close').addEventListener('click', closeBoundary);
+$('undo-point').addEventListener('click', () => { app.removeLastPoint(); showAlert(null); refresh(); });
+$('clear').addEventListener('click', () => { app.clearBoundary(); showAlert(null); refresh(); });
+
+document.addEventListener('keydown', (event) => {
+  const target = event.target;
+  if (target instanceof HTMLInputElement || target instanceof HTMLSelectElement || target instanceof HTMLTextAreaElement) return;
+  if (event.key === 'Enter') {
+    if (target instanceof HTMLButtonElement) return; // the button's own click follows
+    closeBoundary();
+  } else if (event.key === 'Backspace') {
+    event.preventDefault();
+    app.removeLastPoint();
+    showAlert(null);
+    refresh();
+  } else if (event.key === 'Escape') {
+    app.clearBoundary();
+    showAlert(null);
+    refresh();
+  }
+});
+
+// Pointer: a press that barely moves is a click, anything else orbits.
+const DRAG_THRESHOLD = 4;
+let press = null;
+canvas.addEventListener('pointerdown', (event) => {
+  canvas.setPointerCapture(event.pointerId);
+  press = { x: event.clientX, y: event.clientY, lastX: event.clientX, lastY: event.clientY, dragging: false };
+});
+canvas.addEventListener('pointermove', (event) => {
+  if (!press) return;
+  if (!press.dragging && Math.hypot(event.clientX - press.x, event.clientY - press.y) > DRAG_THRESHOLD) {
+    press.dragging = true;
+  }
+  if (press.dragging) {
+    app.orbit(event.clientX - press.lastX, event.clientY - press.lastY);
+    requestRender();
+  }
+  press.lastX = event.clientX;
+  press.lastY = event.clientY;
+});
+canvas.addEventListener('pointerup', (event) => {
+  if (press && !press.dragging) {
+    const box = canvas.getBoundingClientRect();
+    attempt('Cannot place a point', () => app.click(event.clientX - box.left, event.clientY - box.top));
+    refresh();
+  }
+  press = null;
+});
+canvas.addEventListener('pointercancel', () => { press = null; });
+canvas.addEventListener('wheel', (event) => {
+  event.preventDefault();
+  app.zoom(Math.exp(event.deltaY * 0.0015));
+  requestRender();
+}, { passive: false });
+
+new ResizeObserver(() => {
+  app.resize(canvas.clientWidth, canvas.clientHeight, devicePixelRatio);
+  requestRender();
+}).observe(canvas);
+
+refresh();
