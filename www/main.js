@@ -50,6 +50,8 @@ function requestRender() {
     try {
       app.render();
       viewport.dataset.backend = app.backend;
+      // Counts drawn frames, so tests and embedders can wait for one.
+      canvas.dataset.frames = String(Number(canvas.dataset.frames ?? 0) + 1);
     } catch (error) {
       showAlert(`${error?.message ?? error}`);
     }
@@ -157,8 +159,9 @@ canvas.addEventListener('pointermove', (event) => {
 canvas.addEventListener('pointerup', (event) => {
   if (press && !press.dragging) {
     const box = canvas.getBoundingClientRect();
-    attempt('Cannot place a point', () => app.click(event.clientX - box.left, event.clientY - box.top));
+    const result = attempt('Cannot place a point', () => app.click(event.clientX - box.left, event.clientY - box.top));
     refresh();
+    if (result === 'missed') status.textContent = 'That click missed the surface: click on the surface itself to place a point.';
   }
   press = null;
 });

@@ -7,11 +7,15 @@
 //! writes 32 bytes whatever the mesh size.
 
 mod gpu;
+#[cfg(not(target_arch = "wasm32"))]
+mod offscreen;
 mod overlay;
 mod surface;
 mod targets;
 
 pub use gpu::{Gpu, GpuError};
+#[cfg(not(target_arch = "wasm32"))]
+pub use offscreen::{Offscreen, ReadbackError};
 pub use overlay::{OverlayBuilder, OverlayInstance, scene_overlay};
 pub use surface::{Frame, SurfaceError, SurfaceFrames};
 

@@ -1,1 +1,81 @@
-fn main() {}
+//! `cargo xtask build | serve | test`: the project's own build steps, which
+//! install what they need (wasm target, the wasm-bindgen CLI at the version
+//! in Cargo.lock, npm packages, Debian's Chromium) before using it.
+
+mod serve;
+mod tools;
+mod wasm;
+
+use clap::{Parser, Subcommand};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "cargo xtask", about = "Build, serve and test plate-sculpt")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Build the WebAssembly module into www/pkg.
+    Build,
+    /// Build, then serve www/ over HTTP.
+    Serve {
+        /// Port to listen on.
+        #[arg(long, default_value_t = 8080)]
+        port: u16,
+        /// Address to listen on (0.0.0.0 to reach it from other machines).
+        #[arg(long, default_value = "127.0.0.1")]
+        host: String,
+    },
+    /// Run every test: Rust (unit, integration, CLI, benchmarks once) and
+    /// the browser tests in headless Chromium on WebGPU and WebGL2.
+    Test,
+}
+
+/// The workspace root (the parent of this crate's directory).
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives inside the workspace")
+        .to_path_buf()
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Build => wasm::build().map(|_| ()),
+        Command::Serve { port, host } => wasm::build().and_then(|_| serve::serve(&root().join("www"), &host, port)),
+        Command::Test => test(),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("xtask: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn test() -> Result<(), String> {
+    let root = root();
+    tools::step("Rust tests");
+    tools::run(tools::cargo().args(["test", "--workspace", "--all-targets"]).current_dir(&root))?;
+    tools::run(tools::cargo().args(["test", "--workspace", "--doc"]).current_dir(&root))?;
+    wasm::build()?;
+    let browser_tests = root.join("tests/browser");
+    let chromium = tools::ensure_chromium()?;
+    tools::ensure_npm_packages(&browser_tests)?;
+    tools::step("Browser tests (headless Chromium: WebGPU and WebGL2)");
+    tools::run(
+        std::process::Command::new("node")
+            .args(["--test", "--test-concurrency=1", "--test-reporter=spec"])
+            .env("CHROMIUM", &chromium)
+            .env("PLATE_SCULPT_WWW", root.join("www"))
+            .current_dir(&browser_tests),
+    )?;
+    tools::step("All tests passed");
+    Ok(())
+}

@@ -1,0 +1,162 @@
+// Shared setup for the browser tests: a static server for www/, headless
+// Chromium with WebGPU (SwiftShader) or without it (WebGL2), and helpers
+// that read real pixels and readouts.
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+import http from 'node:http';
+import fs from 'node:fs/promises';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+export const WWW = process.env.PLATE_SCULPT_WWW ?? path.resolve(here, '../../www');
+const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+
+const TYPES = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.svg': 'image/svg+xml',
+  '.json': 'application/json',
+};
+
+/** Serves `root` on a free port; `headers` are added to every response. */
+export async function serve(root = WWW, headers = {}) {
+  const server = http.createServer(async (request, response) => {
+    const url = new URL(request.url, 'http://localhost');
+    let file = path.join(root, decodeURIComponent(url.pathname));
+    if (!file.startsWith(root)) {
+      response.writeHead(403).end();
+      return;
+    }
+    try {
+      if ((await fs.stat(file)).isDirectory()) file = path.join(file, 'index.html');
+      const body = await fs.readFile(file);
+      response.writeHead(200, { 'content-type': TYPES[path.extname(file)] ?? 'application/octet-stream', ...headers });
+      response.end(body);
+    } catch {
+      response.writeHead(404).end('not found');
+    }
+  });
+  await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+  return {
+    url: `http://127.0.0.1:${server.address().port}/`,
+    close: () => new Promise((resolve) => server.close(resolve)),
+  };
+}
+
+// Chromium on this kind of machine: no network beyond localhost, no GPU.
+const BASE_ARGS = ['--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+// WebGPU on the CPU through SwiftShader's Vulkan.
+const WEBGPU_ARGS = ['--enable-unsafe-webgpu', '--use-angle=swiftshader', '--enable-features=Vulkan', '--use-vulkan=swiftshader'];
+
+/** The two ways the page must work: WebGPU where the browser offers it, WebGL2 where not. */
+export const BACKENDS = [
+  { name: 'webgpu', args: [...BASE_ARGS, ...WEBGPU_ARGS] },
+  { name: 'webgl2', args: BASE_ARGS },
+];
+
+export async function launch(backend) {
+  return chromium.launch({ executablePath: CHROMIUM, args: backend.args });
+}
+
+/**
+ * Opens the page and waits until it has drawn a frame. Console errors and
+ * uncaught exceptions are collected in `problems` (tests assert it stays empty).
+ */
+export async function openPage(browser, url, { width = 1000, height = 720 } = {}) {
+  const page = await browser.newPage({ viewport: { width, height } });
+  const problems = [];
+  page.on('console', (message) => {
+    if (message.type() === 'error') problems.push(`console: ${message.text()}`);
+  });
+  page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
+  await page.goto(url);
+  await page.waitForSelector('canvas[data-frames]', { timeout: 30_000 });
+  return { page, problems };
+}
+
+/** The number of frames the page has drawn so far. */
+export async function frames(page) {
+  return Number(await page.getAttribute('canvas', 'data-frames'));
+}
+
+/** Runs `action`, then waits until the page has drawn a new frame and the compositor has shown it. */
+export async function afterFrame(page, action) {
+  const before = await frames(page);
+  await action();
+  await page.waitForFunction((n) => Number(document.querySelector('canvas').dataset.frames) > n, before, { timeout: 15_000 });
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+}
+
+/** The readouts as numbers: { D, m, max, region }. */
+export async function readouts(page) {
+  const entries = await page.$$eval('[data-readout]', (nodes) => nodes.map((n) => [n.dataset.readout, n.textContent]));
+  return Object.fromEntries(entries.map(([key, text]) => [key, Number(text)]));
+}
+
+/** The readout texts as shown. */
+export async function readoutTexts(page) {
+  const entries = await page.$$eval('[data-readout]', (nodes) => nodes.map((n) => [n.dataset.readout, n.textContent]));
+  return Object.fromEntries(entries);
+}
+
+/** Clicks the canvas at fractions (fx, fy) of its size. */
+export async function clickCanvas(page, fx, fy) {
+  const box = await page.locator('canvas').boundingBox();
+  await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
+}
+
+/** The canvas as decoded pixels: { width, height, at(x, y) → [r, g, b] }. */
+export async function canvasPixels(page) {
+  const png = PNG.sync.read(await page.locator('canvas').screenshot());
+  return {
+    width: png.width,
+    height: png.height,
+    at(x, y) {
+      const i = (Math.round(y) * png.width + Math.round(x)) * 4;
+      return [png.data[i], png.data[i + 1], png.data[i + 2]];
+    },
+  };
+}
+
+/** Largest per-channel difference between two images over a box of (2r+1)² pixels centred at (x, y). */
+export function difference(a, b, x, y, r = 0) {
+  let most = 0;
+  for (let dy = -r; dy <= r; dy++) {
+    for (let dx = -r; dx <= r; dx++) {
+      const [p, q] = [a.at(x + dx, y + dy), b.at(x + dx, y + dy)];
+      most = Math.max(most, ...p.map((v, i) => Math.abs(v - q[i])));
+    }
+  }
+  return most;
+}
+
+/** Fraction of pixels of two same-sized images that differ. */
+export function changedFraction(a, b) {
+  let changed = 0;
+  for (let y = 0; y < a.height; y += 2) {
+    for (let x = 0; x < a.width; x += 2) {
+      if (difference(a, b, x, y) > 0) changed++;
+    }
+  }
+  return changed / (Math.ceil(a.height / 2) * Math.ceil(a.width / 2));
+}
+
+/** Sets a range or number input the way a user would and fires its events. */
+export async function setInput(page, label, value) {
+  const input = page.getByLabel(label, { exact: true });
+  const type = await input.getAttribute('type');
+  if (type === 'range') {
+    await input.evaluate((element, v) => {
+      element.value = v;
+      element.dispatchEvent(new Event('input', { bubbles: true }));
+    }, String(value));
+  } else {
+    await input.fill(String(value));
+    await input.press('Enter');
+    await input.blur();
+  }
+}

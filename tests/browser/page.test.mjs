@@ -1,0 +1,197 @@
+// The demo page in headless Chromium, once with WebGPU and once with the
+// WebGL2 fallback: real clicks, real pixels, real readouts.
+import { describe, it, before, after, afterEach } from 'node:test';
+import assert from 'node:assert/strict';
+import {
+  BACKENDS, launch, serve, openPage, afterFrame, readouts, readoutTexts,
+  clickCanvas, canvasPixels, difference, changedFraction, setInput,
+} from './harness.mjs';
+
+// A triangle in the middle of the default view of the plane, as canvas fractions.
+const TRIANGLE = [[0.4, 0.65], [0.62, 0.65], [0.5, 0.35]];
+const INSIDE = [0.507, 0.55];
+
+async function clickTriangle(page) {
+  for (const [fx, fy] of TRIANGLE) await clickCanvas(page, fx, fy);
+}
+
+for (const backend of BACKENDS) {
+  describe(`page on ${backend.name}`, () => {
+    let browser;
+    let server;
+    let opened = [];
+
+    before(async () => {
+      server = await serve();
+      browser = await launch(backend);
+    });
+    after(async () => {
+      await browser?.close();
+      await server?.close();
+    });
+    afterEach(() => {
+      for (const { problems } of opened) assert.deepEqual(problems, [], 'no console errors or page errors');
+      opened = [];
+    });
+
+    async function open(query = '') {
+      const handle = await openPage(browser, `${server.url}index.html${query}`);
+      opened.push(handle);
+      return handle.page;
+    }
+
+    it(`renders the plane with ${backend.name}`, async () => {
+      const page = await open();
+      assert.equal(await page.getAttribute('[data-backend]', 'data-backend'), backend.name);
+      const shot = await canvasPixels(page);
+      // Linear background 0.80, 0.83, 0.87 through an sRGB target: the same bytes on both backends.
+      assert.deepEqual(shot.at(12, 12), [231, 235, 240]);
+      const centre = shot.at(shot.width / 2, shot.height / 2);
+      assert.ok(difference(shot, { at: () => [231, 235, 240] }, shot.width / 2, shot.height / 2) > 30, `plane drawn at the centre: ${centre}`);
+      assert.deepEqual(await readoutTexts(page), { D: '0.915751', m: '1.70625', max: '0', region: '0' });
+    });
+
+    it('a clicked triangle closed with Enter bulges with m = 1.70625', async () => {
+      const page = await open();
+      await clickTriangle(page);
+      const open3 = await canvasPixels(page);
+      await afterFrame(page, () => page.keyboard.press('Enter'));
+      const texts = await readoutTexts(page);
+      assert.equal(texts.m, '1.70625');
+      assert.equal(texts.D, '0.915751');
+      const r = await readouts(page);
+      assert.ok(r.region > 100, `region has ${r.region} vertices`);
+      assert.ok(r.max > 0.9 * r.m && r.max <= r.m, `largest displacement ${r.max}`);
+      assert.match(await page.locator('#status').textContent(), /Region closed/);
+      const closed = await canvasPixels(page);
+      const [x, y] = [INSIDE[0] * closed.width, INSIDE[1] * closed.height];
+      assert.ok(difference(open3, closed, x, y, 3) > 20, 'the region changed when it closed');
+      assert.equal(await page.locator('[role=alert]').isVisible(), false);
+    });
+
+    it('the force slider moves the pixels inside the region and not the corners', async () => {
+      const page = await open();
+      await clickTriangle(page);
+      await afterFrame(page, () => page.keyboard.press('Enter'));
+      const pushed = await canvasPixels(page);
+      await afterFrame(page, () => setInput(page, 'Force q', 0));
+      assert.equal((await readouts(page)).m, 0);
+      assert.equal((await readouts(page)).max, 0);
+      const flat = await canvasPixels(page);
+      await afterFrame(page, () => setInput(page, 'Force q', 100));
+      assert.equal((await readoutTexts(page)).m, '1.70625');
+      const again = await canvasPixels(page);
+
+      const [x, y] = [INSIDE[0] * flat.width, INSIDE[1] * flat.height];
+      assert.ok(difference(pushed, flat, x, y, 4) > 20, 'the bulge went away at q = 0');
+      for (const [cx, cy] of [[1, 1], [flat.width - 2, 1], [1, flat.height - 2], [flat.width - 2, flat.height - 2]]) {
+        assert.equal(difference(pushed, flat, cx, cy, 1), 0, `corner (${cx}, ${cy}) unchanged`);
+      }
+      // With q = 0 the region is still tinted: the visitor sees where the plate is.
+      const [red, , blue] = flat.at(x, y);
+      assert.ok(red - blue > 40, `region tint ${flat.at(x, y)}`);
+      assert.ok(changedFraction(pushed, again) < 0.001, 'back at q = 100 the picture is the same');
+    });
+
+    it('two points and Enter show an alert, and the page keeps working', async () => {
+      const page = await open();
+      await clickCanvas(page, ...TRIANGLE[0]);
+      await clickCanvas(page, ...TRIANGLE[1]);
+      await page.keyboard.press('Enter');
+      const alert = page.locator('[role=alert]');
+      assert.equal(await alert.isVisible(), true);
+      assert.match(await alert.textContent(), /at least 3 distinct points; this one has 2/);
+      assert.equal((await readouts(page)).region, 0);
+      await clickCanvas(page, ...TRIANGLE[2]);
+      await afterFrame(page, () => page.keyboard.press('Enter'));
+      assert.equal(await alert.isVisible(), false);
+      assert.ok((await readouts(page)).region > 100);
+    });
+
+    it('points are drawn; Backspace, Escape, the first point and the Close button edit the boundary', async () => {
+      const page = await open();
+      const before = await canvasPixels(page);
+      await afterFrame(page, () => clickCanvas(page, ...TRIANGLE[0]));
+      const marked = await canvasPixels(page);
+      const [x0, y0] = [TRIANGLE[0][0] * marked.width, TRIANGLE[0][1] * marked.height];
+      assert.ok(difference(before, marked, x0, y0, 1) > 40, 'the clicked point is drawn');
+      await clickCanvas(page, ...TRIANGLE[1]);
+      await clickCanvas(page, ...TRIANGLE[2]);
+      const status = page.locator('#status');
+      assert.match(await status.textContent(), /^3 points placed/);
+      // A click beside the surface says so and places nothing.
+      await clickCanvas(page, 0.02, 0.02);
+      assert.match(await status.textContent(), /missed the surface/);
+      await page.keyboard.press('Backspace');
+      await clickCanvas(page, ...TRIANGLE[2]);
+      await page.keyboard.press('Backspace');
+      assert.match(await status.textContent(), /^2 points placed/);
+      await clickCanvas(page, ...TRIANGLE[2]);
+      // A click on the first point closes the boundary.
+      await afterFrame(page, () => clickCanvas(page, ...TRIANGLE[0]));
+      assert.ok((await readouts(page)).region > 100);
+      await page.keyboard.press('Escape');
+      assert.deepEqual(await readouts(page), { D: 0.915751, m: 1.70625, max: 0, region: 0 });
+      assert.match(await status.textContent(), /^Click on the surface/);
+      await clickTriangle(page);
+      await afterFrame(page, () => page.getByRole('button', { name: 'Close' }).click());
+      assert.ok((await readouts(page)).region > 100);
+    });
+
+    it('typed parameters update the readouts; bad ones are refused with a message', async () => {
+      const page = await open();
+      await clickTriangle(page);
+      await page.keyboard.press('Enter');
+      await setInput(page, "Young's modulus E value", 20000);
+      assert.equal((await readoutTexts(page)).m, '0.853125');
+      assert.equal((await readoutTexts(page)).D, '1.8315');
+      await setInput(page, "Poisson's ratio μ value", 0.6);
+      assert.equal((await readoutTexts(page)).m, '0.6');
+      assert.match(await page.locator('#warnings').textContent(), /non-physical/);
+      await setInput(page, "Poisson's ratio μ value", 1);
+      const alert = page.locator('[role=alert]');
+      assert.match(await alert.textContent(), /Poisson's ratio μ = 1 is out of range/);
+      assert.equal((await readoutTexts(page)).m, '0.6', 'the last good parameters stay');
+      await setInput(page, 'Thickness h value', 0.15);
+      assert.equal(await alert.isVisible(), true, 'μ = 1 is still in its box, so the material is still refused');
+      await setInput(page, "Poisson's ratio μ value", 0.3);
+      assert.equal(await alert.isVisible(), false);
+      // E 20000, μ 0.3, h 0.15: D = 6.18132, m = 0.252778.
+      assert.equal((await readoutTexts(page)).m, '0.252778');
+    });
+
+    it('dragging orbits and the wheel zooms without placing points', async () => {
+      const page = await open();
+      const start = await canvasPixels(page);
+      const box = await page.locator('canvas').boundingBox();
+      await afterFrame(page, async () => {
+        await page.mouse.move(box.x + box.width * 0.3, box.y + box.height * 0.5);
+        await page.mouse.down();
+        await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.55, { steps: 8 });
+        await page.mouse.up();
+      });
+      const orbited = await canvasPixels(page);
+      assert.ok(changedFraction(start, orbited) > 0.05, 'the view turned');
+      assert.match(await page.locator('#status').textContent(), /^Click on the surface/, 'a drag is not a click');
+      await afterFrame(page, async () => {
+        await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+        await page.mouse.wheel(0, 400);
+      });
+      assert.ok(changedFraction(orbited, await canvasPixels(page)) > 0.05, 'the view zoomed');
+    });
+
+    it('switching to the dome draws it, and a region on it still bulges by m', async () => {
+      const page = await open();
+      const plane = await canvasPixels(page);
+      await afterFrame(page, () => page.getByLabel('Surface', { exact: true }).selectOption('dome'));
+      const dome = await canvasPixels(page);
+      assert.ok(changedFraction(plane, dome) > 0.02, 'the dome looks different');
+      // The dome is framed from further away: a smaller triangle on its top.
+      for (const [fx, fy] of [[0.42, 0.62], [0.6, 0.62], [0.5, 0.45]]) await clickCanvas(page, fx, fy);
+      await afterFrame(page, () => page.keyboard.press('Enter'));
+      const r = await readouts(page);
+      assert.equal(r.m, 1.70625);
+      assert.ok(r.region > 100 && r.max > 0.9 * r.m, JSON.stringify(r));
+    });
+  });
+}
