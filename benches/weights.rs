@@ -1,1 +1,72 @@
-fn main() {}
+//! The boundary → weights step (region, disk map, ρ, w and ∇w for every
+//! vertex) on planes of 65k and 1M vertices, and a slider change, which must
+//! not depend on the mesh size. `cargo xtask bench` prints ns/vertex.
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use glam::{DVec3, Vec3};
+use plate_sculpt::plate::Material;
+use plate_sculpt::scene::Scene;
+use plate_sculpt::surfaces::BuiltinSurface;
+use std::hint::black_box;
+
+/// The paper's Figure 3 setting: a triangle covering a fifth of the plane.
+const TRIANGLE: [Vec3; 3] = [
+    Vec3::new(-2.0, -1.5, 0.0),
+    Vec3::new(2.0, -1.5, 0.0),
+    Vec3::new(0.0, 2.0, 0.0),
+];
+
+/// An ellipse of 64 points: more sectors to search.
+fn ellipse() -> Vec<Vec3> {
+    (0..64)
+        .map(|k| {
+            let t = std::f32::consts::TAU * k as f32 / 64.0;
+            Vec3::new(2.5 * t.cos(), 1.5 * t.sin(), 0.0)
+        })
+        .collect()
+}
+
+fn scene(quads: u32, boundary: &[Vec3]) -> Scene {
+    let mut scene = Scene::new(BuiltinSurface::Plane, quads);
+    for &p in boundary {
+        scene.add_point_near(p);
+    }
+    scene
+}
+
+fn weights(c: &mut Criterion) {
+    let mut group = c.benchmark_group("weights");
+    group.sample_size(20);
+    for (quads, label) in [(255u32, "65k"), (999, "1M")] {
+        let vertices = ((quads + 1) * (quads + 1)) as u64;
+        group.throughput(Throughput::Elements(vertices));
+        for (shape, boundary) in [("triangle", TRIANGLE.to_vec()), ("ellipse64", ellipse())] {
+            let mut scene = scene(quads, &boundary);
+            group.bench_function(BenchmarkId::new(shape, label), |b| {
+                b.iter(|| black_box(&mut scene).close().unwrap())
+            });
+        }
+    }
+    group.finish();
+}
+
+fn slider(c: &mut Criterion) {
+    let mut group = c.benchmark_group("slider");
+    for (quads, label) in [(31u32, "1k"), (999, "1M")] {
+        let mut scene = scene(quads, &TRIANGLE);
+        scene.close().unwrap();
+        let material = Material::PAPER_BASE;
+        let mut q = 0.0;
+        group.bench_function(label, |b| {
+            b.iter(|| {
+                q += 1.0;
+                scene.set_plate(material, DVec3::new(0.0, 0.0, q)).unwrap();
+                black_box(scene.readouts());
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, weights, slider);
+criterion_main!(benches);

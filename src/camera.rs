@@ -52,7 +52,8 @@ impl OrbitCamera {
         let camera = OrbitCamera::default();
         OrbitCamera {
             target: centre,
-            distance: (radius / (camera.fov_y * 0.5).sin() * 0.95).clamp(MIN_DISTANCE, MAX_DISTANCE),
+            distance: (radius / (camera.fov_y * 0.5).sin() * 0.95)
+                .clamp(MIN_DISTANCE, MAX_DISTANCE),
             ..camera
         }
     }
@@ -117,7 +118,10 @@ impl OrbitCamera {
             return None;
         }
         let ndc = clip.xy() / clip.w;
-        Some(Vec2::new((ndc.x + 1.0) * 0.5 * size.x, (1.0 - ndc.y) * 0.5 * size.y))
+        Some(Vec2::new(
+            (ndc.x + 1.0) * 0.5 * size.x,
+            (1.0 - ndc.y) * 0.5 * size.y,
+        ))
     }
 }
 
@@ -129,7 +133,11 @@ mod tests {
     fn ray_through_a_projected_point_passes_through_it() {
         let camera = OrbitCamera::default();
         let size = Vec2::new(800.0, 600.0);
-        for p in [Vec3::ZERO, Vec3::new(1.5, -2.0, 0.3), Vec3::new(-3.0, 3.0, 0.0)] {
+        for p in [
+            Vec3::ZERO,
+            Vec3::new(1.5, -2.0, 0.3),
+            Vec3::new(-3.0, 3.0, 0.0),
+        ] {
             let pixel = camera.project(p, size).unwrap();
             let ray = camera.ray_through(pixel, size);
             let t = (p - ray.origin).dot(ray.direction);

@@ -8,7 +8,6 @@
 
 use crate::disk_map::RadialMap;
 use crate::mesh::Mesh;
-use crate::plate;
 use glam::{DVec2, DVec3, Vec2, Vec3};
 
 /// ρ stored for vertices outside the region (anything ≥ 1 means outside).
@@ -32,10 +31,15 @@ impl WeightSample {
         gradient: [0.0; 3],
     };
 
-    /// w = (ρ² − 1)² inside, 0 outside.
+    /// w = (ρ² − 1)² inside, 0 outside (as [`crate::plate::weight`], in f32).
     #[inline]
     pub fn weight(&self) -> f32 {
-        plate::weight(self.rho as f64) as f32
+        if self.rho < 1.0 {
+            let a = self.rho * self.rho - 1.0;
+            a * a
+        } else {
+            0.0
+        }
     }
 
     /// True when the vertex lies strictly inside the region.
@@ -51,6 +55,8 @@ pub struct Weights {
     samples: Vec<WeightSample>,
     region_vertices: usize,
     max_weight: f32,
+    /// Scratch: the vertices strictly inside, kept for reuse.
+    inside: Vec<u32>,
 }
 
 impl Weights {
@@ -60,36 +66,101 @@ impl Weights {
             samples: vec![WeightSample::OUTSIDE; vertex_count],
             region_vertices: 0,
             max_weight: 0.0,
+            inside: Vec::new(),
         }
     }
 
     /// Weights and gradients of every vertex of `mesh`, whose chart
     /// coordinates are `chart` (one per vertex), for the region of `map`.
+    ///
+    /// Work beyond one cheap pass over the vertices is proportional to the
+    /// region: only vertices inside the boundary's bounding box are mapped,
+    /// and only triangles around vertices inside the region get gradients.
     pub fn compute(mesh: &Mesh, chart: &[Vec2], map: &RadialMap) -> Self {
+        let mut weights = Weights::none(0);
+        weights.recompute(mesh, chart, map);
+        weights
+    }
+
+    /// [`Weights::compute`] into this value's storage: a second region on
+    /// the same mesh reuses the buffers instead of allocating (and, for a
+    /// large mesh, page-faulting in) fresh ones.
+    pub fn recompute(&mut self, mesh: &Mesh, chart: &[Vec2], map: &RadialMap) {
         debug_assert_eq!(chart.len(), mesh.vertex_count());
-        let mut samples = Vec::with_capacity(chart.len());
-        let mut region_vertices = 0;
+        let mut inside = std::mem::take(&mut self.inside);
+        inside.clear();
         let mut max_weight = 0.0f32;
-        for &x in chart {
+        self.samples.clear();
+        self.samples.extend(chart.iter().enumerate().map(|(i, &x)| {
             let x = DVec2::new(x.x as f64, x.y as f64);
-            let rho = if map.may_contain(x) { map.rho(x) } else { f64::INFINITY };
+            if !map.may_contain(x) {
+                return WeightSample::OUTSIDE;
+            }
             let sample = WeightSample {
-                rho: rho.min(RHO_OUTSIDE as f64) as f32,
+                rho: map.rho(x).min(RHO_OUTSIDE as f64) as f32,
                 gradient: [0.0; 3],
             };
             if sample.is_inside() {
-                region_vertices += 1;
+                inside.push(i as u32);
                 max_weight = max_weight.max(sample.weight());
             }
-            samples.push(sample);
+            sample
+        }));
+        self.region_vertices = inside.len();
+        self.max_weight = max_weight;
+        self.accumulate_gradients(mesh, &inside);
+        self.inside = inside;
+    }
+
+    /// Area-weighted average of the per-triangle gradients of the piecewise
+    /// linear w, for every vertex of a triangle with a corner inside.
+    ///
+    /// On a triangle with unit normal n̂ and the edge e_i opposite corner i,
+    /// A ∇w = ½ Σ w_i (n̂ × e_i). Each such triangle is visited once, from its
+    /// first corner that is inside, and adds A ∇w to its three corners;
+    /// dividing by the area around each vertex then gives the average.
+    fn accumulate_gradients(&mut self, mesh: &Mesh, inside: &[u32]) {
+        let positions = mesh.positions();
+        let triangles = mesh.triangles();
+        let samples = &mut self.samples;
+        // The touched vertices lie in this index range; on a grid it spans
+        // only the rows the region covers.
+        let (mut lo, mut hi) = (usize::MAX, 0);
+        for &v in inside {
+            for &t in mesh.triangles_around(v) {
+                let corners = triangles[t as usize].map(|c| c as usize);
+                let owner = corners.into_iter().find(|&c| samples[c].is_inside());
+                if owner != Some(v as usize) {
+                    continue;
+                }
+                let [ia, ib, ic] = corners;
+                let (pa, pb, pc) = (positions[ia], positions[ib], positions[ic]);
+                let Some(n) = (pb - pa).cross(pc - pa).try_normalize() else {
+                    continue;
+                };
+                let (wa, wb, wc) = (
+                    samples[ia].weight(),
+                    samples[ib].weight(),
+                    samples[ic].weight(),
+                );
+                let area_gradient = 0.5 * n.cross(wa * (pc - pb) + wb * (pa - pc) + wc * (pb - pa));
+                for i in corners {
+                    let g = &mut samples[i].gradient;
+                    *g = (Vec3::from_array(*g) + area_gradient).to_array();
+                    lo = lo.min(i);
+                    hi = hi.max(i);
+                }
+            }
         }
-        if region_vertices > 0 {
-            accumulate_gradients(mesh, &mut samples);
+        if lo > hi {
+            return;
         }
-        Weights {
-            samples,
-            region_vertices,
-            max_weight,
+        let areas = &mesh.vertex_areas()[lo..=hi];
+        for (sample, &area) in samples[lo..=hi].iter_mut().zip(areas) {
+            // vertex_areas holds a third of the surrounding area.
+            if sample.gradient != [0.0; 3] && area > 0.0 {
+                sample.gradient = (Vec3::from_array(sample.gradient) / (3.0 * area)).to_array();
+            }
         }
     }
 
@@ -125,44 +196,10 @@ impl Weights {
     }
 }
 
-/// Area-weighted average of the per-triangle gradients of the piecewise
-/// linear w, for every vertex touching a triangle with a vertex inside.
-///
-/// On a triangle with unit normal n̂ and the edge e_i opposite vertex i,
-/// A ∇w = ½ Σ w_i (n̂ × e_i); dividing the sum of A ∇w over the triangles
-/// around a vertex by the sum of their areas gives the average.
-fn accumulate_gradients(mesh: &Mesh, samples: &mut [WeightSample]) {
-    let positions = mesh.positions();
-    let mut touched = vec![false; samples.len()];
-    let mut sums = vec![Vec3::ZERO; samples.len()];
-    for &[a, b, c] in mesh.triangles() {
-        let (ia, ib, ic) = (a as usize, b as usize, c as usize);
-        if !(samples[ia].is_inside() || samples[ib].is_inside() || samples[ic].is_inside()) {
-            continue;
-        }
-        let (pa, pb, pc) = (positions[ia], positions[ib], positions[ic]);
-        let Some(n) = (pb - pa).cross(pc - pa).try_normalize() else {
-            continue;
-        };
-        let (wa, wb, wc) = (samples[ia].weight(), samples[ib].weight(), samples[ic].weight());
-        let area_gradient = 0.5 * n.cross(wa * (pc - pb) + wb * (pa - pc) + wc * (pb - pa));
-        for i in [ia, ib, ic] {
-            sums[i] += area_gradient;
-            touched[i] = true;
-        }
-    }
-    let areas = mesh.vertex_areas();
-    for (i, sample) in samples.iter_mut().enumerate() {
-        if touched[i] && areas[i] > 0.0 {
-            // vertex_areas holds a third of the surrounding area.
-            sample.gradient = (sums[i] / (3.0 * areas[i])).to_array();
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::plate;
     use crate::region::{Boundary, Region};
     use crate::surfaces::BuiltinSurface;
 
@@ -202,7 +239,11 @@ mod tests {
             if x.abs() > 0.5 && x.abs() < 1.8 && y.abs() < x.abs() - 0.2 {
                 let rho = x.abs() / 2.0;
                 let expected = plate::weight_slope(rho) * x.signum() / 2.0;
-                assert!((s.gradient[0] as f64 - expected).abs() < 0.02, "{p}: {:?} vs {expected}", s.gradient);
+                assert!(
+                    (s.gradient[0] as f64 - expected).abs() < 0.02,
+                    "{p}: {:?} vs {expected}",
+                    s.gradient
+                );
                 assert!(s.gradient[1].abs() < 0.02 && s.gradient[2].abs() < 1e-6);
                 checked += 1;
             }

@@ -64,7 +64,8 @@ impl RadialMap {
         };
         let first = (0..n)
             .min_by(|&a, &b| {
-                pseudo_angle(points[ccw[a].0] - centre).total_cmp(&pseudo_angle(points[ccw[b].0] - centre))
+                pseudo_angle(points[ccw[a].0] - centre)
+                    .total_cmp(&pseudo_angle(points[ccw[b].0] - centre))
             })
             .unwrap_or(0);
         let mut starts = Vec::with_capacity(n);
@@ -79,7 +80,11 @@ impl RadialMap {
             // through d it is hit at d c / (n·d), so ρ = (n·d) / c.
             let normal = DVec2::new(b.y - a.y, a.x - b.x);
             gauges.push(normal / a.perp_dot(b));
-            edges.push(if boundary.is_counter_clockwise() { from } else { to });
+            edges.push(if boundary.is_counter_clockwise() {
+                from
+            } else {
+                to
+            });
         }
         let (lower, upper) = boundary.bounding_box();
         RadialMap {
@@ -144,7 +149,10 @@ impl RadialMap {
     pub fn map(&self, x: DVec2) -> DiskPoint {
         let d = x - self.centre;
         if d == DVec2::ZERO {
-            return DiskPoint { rho: 0.0, theta: 0.0 };
+            return DiskPoint {
+                rho: 0.0,
+                theta: 0.0,
+            };
         }
         let k = self.sector(d);
         let rho = self.gauges[k].dot(d);
@@ -165,7 +173,11 @@ impl RadialMap {
     /// inverse of the boundary's arc-length angle).
     pub fn boundary_point_at_angle(&self, theta: f64) -> DVec2 {
         let boundary = self.region.boundary();
-        let turns = if boundary.is_counter_clockwise() { theta } else { -theta };
+        let turns = if boundary.is_counter_clockwise() {
+            theta
+        } else {
+            -theta
+        };
         let s = turns.rem_euclid(TAU) / TAU * boundary.length();
         let i = (0..boundary.len())
             .rev()
@@ -218,9 +230,18 @@ mod tests {
                 c.reverse();
             }
             let map = RadialMap::new(&region(&c));
-            for &(x, y) in &[(0.5, 0.2), (-0.3, 0.9), (0.99, -0.99), (2.0, 0.1), (-0.1, -0.4)] {
+            for &(x, y) in &[
+                (0.5, 0.2),
+                (-0.3, 0.9),
+                (0.99, -0.99),
+                (2.0, 0.1),
+                (-0.1, -0.4),
+            ] {
                 let expected = f64::max(f64::abs(x), f64::abs(y));
-                assert!((map.rho(DVec2::new(x, y)) - expected).abs() < 1e-12, "({x}, {y}) ccw={ccw}");
+                assert!(
+                    (map.rho(DVec2::new(x, y)) - expected).abs() < 1e-12,
+                    "({x}, {y}) ccw={ccw}"
+                );
             }
         }
     }

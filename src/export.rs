@@ -6,7 +6,12 @@ use std::io::{self, Write};
 /// Writes `mesh` as Wavefront OBJ: positions, normals and triangles
 /// (1-based, each corner with its own normal).
 pub fn write_obj(mesh: &Mesh, out: &mut impl Write) -> io::Result<()> {
-    writeln!(out, "# plate-sculpt: {} vertices, {} triangles", mesh.vertex_count(), mesh.triangle_count())?;
+    writeln!(
+        out,
+        "# plate-sculpt: {} vertices, {} triangles",
+        mesh.vertex_count(),
+        mesh.triangle_count()
+    )?;
     for p in mesh.positions() {
         writeln!(out, "v {} {} {}", p.x, p.y, p.z)?;
     }

@@ -19,8 +19,8 @@ pub mod export;
 pub mod mesh;
 pub mod pick;
 pub mod plate;
-pub mod render;
 pub mod region;
+pub mod render;
 pub mod scene;
 pub mod surfaces;
 #[cfg(target_arch = "wasm32")]

@@ -13,7 +13,9 @@ pub enum MeshError {
     #[error("vertex {0} has a coordinate that is not a finite number")]
     NotFinite(usize),
     /// A triangle refers to a vertex that does not exist.
-    #[error("triangle {triangle} refers to vertex {index}, but the mesh has only {vertices} vertices")]
+    #[error(
+        "triangle {triangle} refers to vertex {index}, but the mesh has only {vertices} vertices"
+    )]
     IndexOutOfRange {
         /// The triangle (0-based).
         triangle: usize,
@@ -52,12 +54,51 @@ pub struct Mesh {
     normals: Vec<Vec3>,
     vertex_areas: Vec<f32>,
     chart: Option<Vec<Vec2>>,
+    adjacency: VertexTriangles,
+}
+
+/// For every vertex, the triangles around it (compressed rows: the
+/// triangles of vertex v are `triangles[offsets[v]..offsets[v + 1]]`).
+#[derive(Debug, Clone, PartialEq, Default)]
+struct VertexTriangles {
+    offsets: Vec<u32>,
+    triangles: Vec<u32>,
+}
+
+impl VertexTriangles {
+    fn new(vertex_count: usize, triangles: &[[u32; 3]]) -> Self {
+        let mut offsets = vec![0u32; vertex_count + 1];
+        for tri in triangles {
+            for &v in tri {
+                offsets[v as usize + 1] += 1;
+            }
+        }
+        for v in 0..vertex_count {
+            offsets[v + 1] += offsets[v];
+        }
+        let mut next = offsets.clone();
+        let mut list = vec![0u32; 3 * triangles.len()];
+        for (t, tri) in triangles.iter().enumerate() {
+            for &v in tri {
+                list[next[v as usize] as usize] = t as u32;
+                next[v as usize] += 1;
+            }
+        }
+        VertexTriangles {
+            offsets,
+            triangles: list,
+        }
+    }
 }
 
 impl Mesh {
     /// Checks the arrays (finite positions, indices in range, at least one
     /// triangle, chart of matching length) and derives normals and areas.
-    pub fn new(positions: Vec<Vec3>, triangles: Vec<[u32; 3]>, chart: Option<Vec<Vec2>>) -> Result<Self, MeshError> {
+    pub fn new(
+        positions: Vec<Vec3>,
+        triangles: Vec<[u32; 3]>,
+        chart: Option<Vec<Vec2>>,
+    ) -> Result<Self, MeshError> {
         if triangles.is_empty() || positions.is_empty() {
             return Err(MeshError::NoTriangles);
         }
@@ -83,12 +124,14 @@ impl Mesh {
             }
         }
         let (normals, vertex_areas) = normals_and_areas(&positions, &triangles);
+        let adjacency = VertexTriangles::new(positions.len(), &triangles);
         Ok(Mesh {
             positions,
             triangles,
             normals,
             vertex_areas,
             chart,
+            adjacency,
         })
     }
 
@@ -115,6 +158,12 @@ impl Mesh {
     /// The (s, t) chart coordinates of each vertex, if the mesh has them.
     pub fn chart(&self) -> Option<&[Vec2]> {
         self.chart.as_deref()
+    }
+
+    /// The indices of the triangles that have vertex `v` as a corner.
+    pub fn triangles_around(&self, v: u32) -> &[u32] {
+        let a = &self.adjacency;
+        &a.triangles[a.offsets[v as usize] as usize..a.offsets[v as usize + 1] as usize]
     }
 
     /// Number of vertices.
@@ -159,7 +208,11 @@ fn normals_and_areas(positions: &[Vec3], triangles: &[[u32; 3]]) -> (Vec<Vec3>, 
     let mut normals = vec![Vec3::ZERO; positions.len()];
     let mut areas = vec![0.0f32; positions.len()];
     for &[a, b, c] in triangles {
-        let (pa, pb, pc) = (positions[a as usize], positions[b as usize], positions[c as usize]);
+        let (pa, pb, pc) = (
+            positions[a as usize],
+            positions[b as usize],
+            positions[c as usize],
+        );
         // Twice the area times the unit normal: summing it weights by area.
         let n = (pb - pa).cross(pc - pa);
         let third = n.length() / 6.0;
@@ -188,19 +241,45 @@ mod tests {
     fn derives_normals_and_areas() {
         let (p, t) = square();
         let mesh = Mesh::new(p, t, None).unwrap();
-        assert!(mesh.normals().iter().all(|n| (*n - Vec3::Z).length() < 1e-6));
+        assert!(
+            mesh.normals()
+                .iter()
+                .all(|n| (*n - Vec3::Z).length() < 1e-6)
+        );
         let total: f32 = mesh.vertex_areas().iter().sum();
         assert!((total - 1.0).abs() < 1e-6);
     }
 
     #[test]
+    fn lists_the_triangles_around_each_vertex() {
+        let (p, t) = square();
+        let mesh = Mesh::new(p, t, None).unwrap();
+        assert_eq!(mesh.triangles_around(0), &[0, 1]);
+        assert_eq!(mesh.triangles_around(1), &[0]);
+        assert_eq!(mesh.triangles_around(2), &[0, 1]);
+        assert_eq!(mesh.triangles_around(3), &[1]);
+    }
+
+    #[test]
     fn refuses_bad_arrays() {
         let (p, _) = square();
-        assert_eq!(Mesh::new(p.clone(), vec![], None), Err(MeshError::NoTriangles));
-        assert!(matches!(Mesh::new(p.clone(), vec![[0, 1, 7]], None), Err(MeshError::IndexOutOfRange { index: 7, .. })));
+        assert_eq!(
+            Mesh::new(p.clone(), vec![], None),
+            Err(MeshError::NoTriangles)
+        );
+        assert!(matches!(
+            Mesh::new(p.clone(), vec![[0, 1, 7]], None),
+            Err(MeshError::IndexOutOfRange { index: 7, .. })
+        ));
         let mut bad = p.clone();
         bad[2].y = f32::NAN;
-        assert_eq!(Mesh::new(bad, vec![[0, 1, 2]], None), Err(MeshError::NotFinite(2)));
-        assert!(matches!(Mesh::new(p, vec![[0, 1, 2]], Some(vec![Vec2::ZERO])), Err(MeshError::ChartLength { .. })));
+        assert_eq!(
+            Mesh::new(bad, vec![[0, 1, 2]], None),
+            Err(MeshError::NotFinite(2))
+        );
+        assert!(matches!(
+            Mesh::new(p, vec![[0, 1, 2]], Some(vec![Vec2::ZERO])),
+            Err(MeshError::ChartLength { .. })
+        ));
     }
 }

@@ -40,7 +40,11 @@ pub fn raycast(mesh: &Mesh, ray: &Ray) -> Option<SurfacePoint> {
     let positions = mesh.positions();
     let mut best: Option<(f32, u32, Vec2)> = None;
     for (index, &[a, b, c]) in mesh.triangles().iter().enumerate() {
-        let (pa, pb, pc) = (positions[a as usize], positions[b as usize], positions[c as usize]);
+        let (pa, pb, pc) = (
+            positions[a as usize],
+            positions[b as usize],
+            positions[c as usize],
+        );
         // Möller–Trumbore.
         let (e1, e2) = (pb - pa, pc - pa);
         let p = ray.direction.cross(e2);
@@ -76,7 +80,11 @@ pub fn closest_point(mesh: &Mesh, point: Vec3) -> SurfacePoint {
     let positions = mesh.positions();
     let mut best = (f32::INFINITY, 0u32, Vec3::X);
     for (index, &[a, b, c]) in mesh.triangles().iter().enumerate() {
-        let tri = [positions[a as usize], positions[b as usize], positions[c as usize]];
+        let tri = [
+            positions[a as usize],
+            positions[b as usize],
+            positions[c as usize],
+        ];
         let bary = closest_on_triangle(point, tri);
         let q = tri[0] * bary.x + tri[1] * bary.y + tri[2] * bary.z;
         let d = q.distance_squared(point);
@@ -89,7 +97,9 @@ pub fn closest_point(mesh: &Mesh, point: Vec3) -> SurfacePoint {
     SurfacePoint {
         triangle: best.1,
         barycentric: w,
-        position: positions[a as usize] * w.x + positions[b as usize] * w.y + positions[c as usize] * w.z,
+        position: positions[a as usize] * w.x
+            + positions[b as usize] * w.y
+            + positions[c as usize] * w.z,
     }
 }
 

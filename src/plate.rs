@@ -80,7 +80,11 @@ impl Material {
 
     /// Validates E > 0, −1 < μ < 1, h > 0 (all finite) and that D is a usable
     /// number. 0.5 ≤ μ < 1 is accepted; see [`Material::warnings`].
-    pub fn new(youngs_modulus: f64, poisson_ratio: f64, thickness: f64) -> Result<Self, PlateError> {
+    pub fn new(
+        youngs_modulus: f64,
+        poisson_ratio: f64,
+        thickness: f64,
+    ) -> Result<Self, PlateError> {
         for (name, value) in [
             ("Young's modulus E", youngs_modulus),
             ("Poisson's ratio μ", poisson_ratio),
@@ -144,7 +148,11 @@ impl Material {
     /// The centre deflection m = q / (64 D) for a uniform load q (one
     /// component per axis). Fails for a non-finite load or if m overflows.
     pub fn amplitude(&self, load: DVec3) -> Result<DVec3, PlateError> {
-        for (name, value) in [("force q_x", load.x), ("force q_y", load.y), ("force q_z", load.z)] {
+        for (name, value) in [
+            ("force q_x", load.x),
+            ("force q_y", load.y),
+            ("force q_z", load.z),
+        ] {
             if !value.is_finite() {
                 return Err(PlateError::NotFinite { name, value });
             }
@@ -193,12 +201,30 @@ mod tests {
 
     #[test]
     fn rejects_each_bad_parameter_with_its_own_error() {
-        assert_eq!(Material::new(0.0, 0.3, 0.1), Err(PlateError::ModulusNotPositive(0.0)));
-        assert_eq!(Material::new(1.0, 0.3, -1.0), Err(PlateError::ThicknessNotPositive(-1.0)));
-        assert_eq!(Material::new(1.0, 1.0, 0.1), Err(PlateError::PoissonOutOfRange(1.0)));
-        assert_eq!(Material::new(1.0, -1.0, 0.1), Err(PlateError::PoissonOutOfRange(-1.0)));
-        assert!(matches!(Material::new(f64::NAN, 0.3, 0.1), Err(PlateError::NotFinite { .. })));
-        assert!(matches!(Material::new(1e300, 0.3, 1e10), Err(PlateError::RigidityUnusable(_))));
+        assert_eq!(
+            Material::new(0.0, 0.3, 0.1),
+            Err(PlateError::ModulusNotPositive(0.0))
+        );
+        assert_eq!(
+            Material::new(1.0, 0.3, -1.0),
+            Err(PlateError::ThicknessNotPositive(-1.0))
+        );
+        assert_eq!(
+            Material::new(1.0, 1.0, 0.1),
+            Err(PlateError::PoissonOutOfRange(1.0))
+        );
+        assert_eq!(
+            Material::new(1.0, -1.0, 0.1),
+            Err(PlateError::PoissonOutOfRange(-1.0))
+        );
+        assert!(matches!(
+            Material::new(f64::NAN, 0.3, 0.1),
+            Err(PlateError::NotFinite { .. })
+        ));
+        assert!(matches!(
+            Material::new(1e300, 0.3, 1e10),
+            Err(PlateError::RigidityUnusable(_))
+        ));
     }
 
     #[test]
@@ -212,9 +238,15 @@ mod tests {
     #[test]
     fn amplitude_rejects_nan_and_overflow() {
         let m = Material::PAPER_BASE;
-        assert!(matches!(m.amplitude(DVec3::new(0.0, f64::NAN, 0.0)), Err(PlateError::NotFinite { .. })));
+        assert!(matches!(
+            m.amplitude(DVec3::new(0.0, f64::NAN, 0.0)),
+            Err(PlateError::NotFinite { .. })
+        ));
         let tiny = Material::new(1e-10, 0.0, 1e-10).unwrap();
-        assert!(matches!(tiny.amplitude(DVec3::new(0.0, 0.0, 1e300)), Err(PlateError::AmplitudeOverflow(_))));
+        assert!(matches!(
+            tiny.amplitude(DVec3::new(0.0, 0.0, 1e300)),
+            Err(PlateError::AmplitudeOverflow(_))
+        ));
     }
 
     #[test]

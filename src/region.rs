@@ -78,7 +78,10 @@ impl Boundary {
     /// measured along the surface in 3D. `lengths[i]` belongs to the segment
     /// from point i to point i + 1 (the last one closes the loop); the points
     /// must already be distinct.
-    pub fn with_segment_lengths(points: Vec<DVec2>, lengths: Vec<f64>) -> Result<Self, RegionError> {
+    pub fn with_segment_lengths(
+        points: Vec<DVec2>,
+        lengths: Vec<f64>,
+    ) -> Result<Self, RegionError> {
         let count = points.len();
         let cleaned = clean_points(points)?;
         if cleaned.len() != count || lengths.len() != count {
@@ -163,7 +166,11 @@ impl Boundary {
     /// clockwise angles), in [0, 2π).
     pub fn angle_at_arc_length(&self, s: f64) -> f64 {
         let theta = TAU * s / self.length();
-        let oriented = if self.is_counter_clockwise() { theta } else { -theta };
+        let oriented = if self.is_counter_clockwise() {
+            theta
+        } else {
+            -theta
+        };
         oriented.rem_euclid(TAU)
     }
 
@@ -258,9 +265,14 @@ fn all_on_one_line(points: &[DVec2], scale: f64) -> bool {
     let origin = points[0];
     let far = points
         .iter()
-        .max_by(|a, b| a.distance_squared(origin).total_cmp(&b.distance_squared(origin)))
+        .max_by(|a, b| {
+            a.distance_squared(origin)
+                .total_cmp(&b.distance_squared(origin))
+        })
         .map_or(DVec2::X, |p| (*p - origin).normalize_or(DVec2::X));
-    points.iter().all(|p| far.perp_dot(*p - origin).abs() <= 1e-12 * scale)
+    points
+        .iter()
+        .all(|p| far.perp_dot(*p - origin).abs() <= 1e-12 * scale)
 }
 
 fn signed_area(points: &[DVec2]) -> f64 {
@@ -306,7 +318,11 @@ fn segments_meet(a: DVec2, b: DVec2, c: DVec2, d: DVec2, eps: f64) -> bool {
     }
     let side = |p: DVec2, q: DVec2, r: DVec2| {
         let v = (q - p).perp_dot(r - p);
-        if v.abs() <= eps * (q - p).length() { 0.0 } else { v.signum() }
+        if v.abs() <= eps * (q - p).length() {
+            0.0
+        } else {
+            v.signum()
+        }
     };
     let (d1, d2) = (side(a, b, c), side(a, b, d));
     let (d3, d4) = (side(c, d, a), side(c, d, b));
@@ -362,13 +378,22 @@ mod tests {
 
     #[test]
     fn two_points_are_too_few() {
-        assert_eq!(Boundary::new(pts(&[(0., 0.), (1., 0.)])), Err(RegionError::TooFewPoints(2)));
-        assert_eq!(Boundary::new(pts(&[(0., 0.), (1., 0.), (1., 0.)])), Err(RegionError::TooFewPoints(2)));
+        assert_eq!(
+            Boundary::new(pts(&[(0., 0.), (1., 0.)])),
+            Err(RegionError::TooFewPoints(2))
+        );
+        assert_eq!(
+            Boundary::new(pts(&[(0., 0.), (1., 0.), (1., 0.)])),
+            Err(RegionError::TooFewPoints(2))
+        );
     }
 
     #[test]
     fn collinear_points_have_no_area() {
-        assert_eq!(Boundary::new(pts(&[(0., 0.), (1., 1.), (2., 2.)])), Err(RegionError::ZeroArea));
+        assert_eq!(
+            Boundary::new(pts(&[(0., 0.), (1., 1.), (2., 2.)])),
+            Err(RegionError::ZeroArea)
+        );
     }
 
     #[test]
@@ -404,16 +429,36 @@ mod tests {
 
     #[test]
     fn area_centroid_of_unit_l() {
-        let b = Boundary::new(pts(&[(0., 0.), (2., 0.), (2., 1.), (1., 1.), (1., 2.), (0., 2.)])).unwrap();
+        let b = Boundary::new(pts(&[
+            (0., 0.),
+            (2., 0.),
+            (2., 1.),
+            (1., 1.),
+            (1., 2.),
+            (0., 2.),
+        ]))
+        .unwrap();
         assert!((b.signed_area() - 3.0).abs() < 1e-12);
         let c = b.area_centroid();
         assert!((c - DVec2::splat(5.0 / 6.0)).length() < 1e-12, "{c}");
-        assert!(Region::new(b).is_ok(), "the L is star-shaped about its centroid");
+        assert!(
+            Region::new(b).is_ok(),
+            "the L is star-shaped about its centroid"
+        );
     }
 
     #[test]
     fn u_shape_is_not_star_shaped() {
-        let u = pts(&[(0., 0.), (3., 0.), (3., 3.), (2., 3.), (2., 1.), (1., 1.), (1., 3.), (0., 3.)]);
+        let u = pts(&[
+            (0., 0.),
+            (3., 0.),
+            (3., 3.),
+            (2., 3.),
+            (2., 1.),
+            (1., 1.),
+            (1., 3.),
+            (0., 3.),
+        ]);
         let err = Region::new(Boundary::new(u).unwrap()).unwrap_err();
         assert!(matches!(err, RegionError::CentreOutside(_)), "{err}");
         assert!(err.to_string().contains("not star-shaped"));
@@ -423,8 +468,19 @@ mod tests {
     fn comb_with_centre_inside_is_not_star_shaped() {
         // A wide base with a deep notch: the centroid stays inside but the
         // ray towards the notch crosses the boundary three times.
-        let comb = pts(&[(0., 0.), (6., 0.), (6., 4.), (3.5, 4.), (3.5, 1.5), (2.5, 3.), (0., 4.)]);
+        let comb = pts(&[
+            (0., 0.),
+            (6., 0.),
+            (6., 4.),
+            (3.5, 4.),
+            (3.5, 1.5),
+            (2.5, 3.),
+            (0., 4.),
+        ]);
         let region = Region::new(Boundary::new(comb).unwrap());
-        assert!(matches!(region, Err(RegionError::NotStarShaped { .. })), "{region:?}");
+        assert!(
+            matches!(region, Err(RegionError::NotStarShaped { .. })),
+            "{region:?}"
+        );
     }
 }

@@ -24,7 +24,9 @@ pub enum SceneError {
     #[error("{0}")]
     Plate(#[from] PlateError),
     /// The region holds no vertex of the mesh, so nothing would move.
-    #[error("the region is too small to contain any vertex of the mesh; draw a larger one or raise the resolution")]
+    #[error(
+        "the region is too small to contain any vertex of the mesh; draw a larger one or raise the resolution"
+    )]
     EmptyRegion,
     /// A point could not be placed on the surface.
     #[error("point {0} is not on the surface")]
@@ -106,6 +108,8 @@ pub struct Scene {
     material: Material,
     load: DVec3,
     amplitude: DVec3,
+    /// Weights of a region no longer shown, recycled by the next close.
+    spare: Option<Weights>,
 }
 
 impl Scene {
@@ -123,6 +127,7 @@ impl Scene {
             material,
             load,
             amplitude,
+            spare: None,
         }
     }
 
@@ -164,7 +169,7 @@ impl Scene {
     /// Adds a boundary point where a ray or snap met the mesh. A click after
     /// the boundary was closed starts a new boundary.
     pub fn add_point(&mut self, hit: SurfacePoint) {
-        if self.closed.take().is_some() {
+        if self.open() {
             self.points.clear();
         }
         let chart = hit.chart(&self.mesh).unwrap_or_default();
@@ -184,14 +189,26 @@ impl Scene {
     /// Removes the last point; a closed boundary reopens first. Returns
     /// false when there was nothing to remove.
     pub fn remove_last_point(&mut self) -> bool {
-        self.closed = None;
+        self.open();
         self.points.pop().is_some()
     }
 
     /// Removes the boundary and its region.
     pub fn clear(&mut self) {
-        self.closed = None;
+        self.open();
         self.points.clear();
+    }
+
+    /// Drops the closed region (keeping its buffers for the next one);
+    /// true if there was one.
+    fn open(&mut self) -> bool {
+        match self.closed.take() {
+            Some(region) => {
+                self.spare = Some(region.weights);
+                true
+            }
+            None => false,
+        }
     }
 
     /// Closes the boundary from the last point to the first and computes
@@ -200,9 +217,13 @@ impl Scene {
         let boundary = Boundary::new(self.points.iter().map(|p| p.chart))?;
         let region = Region::new(boundary)?;
         let map = RadialMap::new(&region);
+        // Closing again (a repeated Enter) recomputes into the same buffers.
+        self.open();
         let chart = self.mesh.chart().unwrap_or_default();
-        let weights = Weights::compute(&self.mesh, chart, &map);
+        let mut weights = self.spare.take().unwrap_or_else(|| Weights::none(0));
+        weights.recompute(&self.mesh, chart, &map);
         if weights.region_vertices() == 0 {
+            self.spare = Some(weights);
             return Err(SceneError::EmptyRegion);
         }
         self.closed = Some(ClosedRegion {
@@ -230,14 +251,21 @@ impl Scene {
             max_displacement: region.map_or(0.0, |r| r.weights.max_displacement(self.amplitude)),
             region_vertices: region.map_or(0, |r| r.weights.region_vertices()),
             centre: region.map(|r| r.centre),
-            warnings: self.material.warnings().iter().map(ToString::to_string).collect(),
+            warnings: self
+                .material
+                .warnings()
+                .iter()
+                .map(ToString::to_string)
+                .collect(),
         }
     }
 
     /// The mesh positions with the current deformation applied.
     pub fn deformed_positions(&self) -> Vec<Vec3> {
         match &self.closed {
-            Some(region) => region.weights.displaced_positions(&self.mesh, self.amplitude),
+            Some(region) => region
+                .weights
+                .displaced_positions(&self.mesh, self.amplitude),
             None => self.mesh.positions().to_vec(),
         }
     }
@@ -265,7 +293,11 @@ impl Scene {
     /// region is closed.
     pub fn boundary_polyline(&self) -> Vec<Vec3> {
         let n = self.points.len();
-        let edges = if self.closed.is_some() { n } else { n.saturating_sub(1) };
+        let edges = if self.closed.is_some() {
+            n
+        } else {
+            n.saturating_sub(1)
+        };
         let mut line = Vec::with_capacity(edges * SAMPLES_PER_EDGE + 1);
         for i in 0..edges {
             let (a, b) = (self.points[i].chart, self.points[(i + 1) % n].chart);
@@ -274,7 +306,11 @@ impl Scene {
                 line.push(self.surface.point(st).as_vec3());
             }
         }
-        if let Some(last) = self.points.get(if self.closed.is_some() { 0 } else { n.wrapping_sub(1) }) {
+        if let Some(last) = self.points.get(if self.closed.is_some() {
+            0
+        } else {
+            n.wrapping_sub(1)
+        }) {
             line.push(last.position);
         }
         line
@@ -287,7 +323,11 @@ mod tests {
 
     fn triangle_scene() -> Scene {
         let mut scene = Scene::new(BuiltinSurface::Plane, 64);
-        for p in [Vec3::new(-2.0, -1.5, 0.0), Vec3::new(2.0, -1.5, 0.0), Vec3::new(0.0, 2.0, 0.0)] {
+        for p in [
+            Vec3::new(-2.0, -1.5, 0.0),
+            Vec3::new(2.0, -1.5, 0.0),
+            Vec3::new(0.0, 2.0, 0.0),
+        ] {
             scene.add_point_near(p);
         }
         scene
@@ -303,7 +343,10 @@ mod tests {
         assert!(r.region_vertices > 100);
         assert!(r.max_displacement <= r.amplitude.z && r.max_displacement > 0.95 * r.amplitude.z);
         let centre = r.centre.unwrap();
-        assert!((centre - DVec3::new(0.0, -1.0 / 3.0, 0.0)).length() < 1e-6, "{centre}");
+        assert!(
+            (centre - DVec3::new(0.0, -1.0 / 3.0, 0.0)).length() < 1e-6,
+            "{centre}"
+        );
     }
 
     #[test]
@@ -312,7 +355,10 @@ mod tests {
         scene.add_point_near(Vec3::ZERO);
         scene.add_point_near(Vec3::X);
         let before = scene.points().to_vec();
-        assert_eq!(scene.close(), Err(SceneError::Region(RegionError::TooFewPoints(2))));
+        assert_eq!(
+            scene.close(),
+            Err(SceneError::Region(RegionError::TooFewPoints(2)))
+        );
         assert_eq!(scene.points(), &before[..]);
         let m = scene.amplitude();
         let bad = Material::new(1e-10, 0.0, 1e-10).unwrap();

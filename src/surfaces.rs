@@ -97,7 +97,12 @@ impl BuiltinSurface {
         let index = |i: usize, j: usize| (j * side + i) as u32;
         for j in 0..n as usize {
             for i in 0..n as usize {
-                let (a, b, c, d) = (index(i, j), index(i + 1, j), index(i + 1, j + 1), index(i, j + 1));
+                let (a, b, c, d) = (
+                    index(i, j),
+                    index(i + 1, j),
+                    index(i + 1, j + 1),
+                    index(i, j + 1),
+                );
                 triangles.push([a, b, c]);
                 triangles.push([a, c, d]);
             }
@@ -130,7 +135,13 @@ mod tests {
         assert_eq!(mesh.vertex_count(), 25);
         assert_eq!(mesh.triangle_count(), 32);
         let (lo, hi) = mesh.bounds();
-        assert_eq!((lo, hi), (glam::Vec3::new(-3.0, -3.0, 0.0), glam::Vec3::new(3.0, 3.0, 0.0)));
+        assert_eq!(
+            (lo, hi),
+            (
+                glam::Vec3::new(-3.0, -3.0, 0.0),
+                glam::Vec3::new(3.0, 3.0, 0.0)
+            )
+        );
         assert!(mesh.normals().iter().all(|n| n.z > 0.999));
     }
 
@@ -139,6 +150,8 @@ mod tests {
         let s = BuiltinSurface::Dome;
         assert!((s.point(DVec2::splat(0.5)).z - 0.9).abs() < 1e-12);
         assert_eq!(s.point(DVec2::new(0.0, 0.3)).z, 0.0);
-        assert!((s.point(DVec2::new(0.25, 0.75)).truncate() - DVec2::new(-1.5, 1.5)).length() < 1e-12);
+        assert!(
+            (s.point(DVec2::new(0.25, 0.75)).truncate() - DVec2::new(-1.5, 1.5)).length() < 1e-12
+        );
     }
 }

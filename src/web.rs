@@ -66,11 +66,16 @@ impl PlateSculpt {
     /// Starts a session on `canvas`: picks WebGPU where the browser offers
     /// an adapter, else WebGL2 (always WebGL2 with `force_webgl2`), and shows
     /// the surface named `surface` ("plane", "dome", "wave").
-    pub async fn create(canvas: HtmlCanvasElement, surface: Option<String>, force_webgl2: Option<bool>) -> Result<PlateSculpt, JsError> {
+    pub async fn create(
+        canvas: HtmlCanvasElement,
+        surface: Option<String>,
+        force_webgl2: Option<bool>,
+    ) -> Result<PlateSculpt, JsError> {
         install_panic_hook();
         let surface = match surface.as_deref() {
             None | Some("") => BuiltinSurface::Plane,
-            Some(name) => BuiltinSurface::from_name(name).ok_or_else(|| error(format!("unknown surface \"{name}\"")))?,
+            Some(name) => BuiltinSurface::from_name(name)
+                .ok_or_else(|| error(format!("unknown surface \"{name}\"")))?,
         };
         let backends = if force_webgl2.unwrap_or(false) {
             wgpu::Backends::GL
@@ -83,15 +88,24 @@ impl PlateSculpt {
         })
         .await;
         let viewport = Viewport {
-            css: Vec2::new(canvas.client_width().max(1) as f32, canvas.client_height().max(1) as f32),
-            pixel_ratio: web_sys::window().map_or(1.0, |w| w.device_pixel_ratio() as f32).clamp(0.5, 4.0),
+            css: Vec2::new(
+                canvas.client_width().max(1) as f32,
+                canvas.client_height().max(1) as f32,
+            ),
+            pixel_ratio: web_sys::window()
+                .map_or(1.0, |w| w.device_pixel_ratio() as f32)
+                .clamp(0.5, 4.0),
         };
         let (width, height) = viewport.device_pixels();
         canvas.set_width(width);
         canvas.set_height(height);
         let target = instance
             .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
-            .map_err(|e| error(format!("this browser offers neither WebGPU nor WebGL2 for the canvas ({e})")))?;
+            .map_err(|e| {
+                error(format!(
+                    "this browser offers neither WebGPU nor WebGL2 for the canvas ({e})"
+                ))
+            })?;
         let gpu = Gpu::new(&instance, Some(&target)).await.map_err(error)?;
         let frames = SurfaceFrames::new(target, &gpu, (width, height)).map_err(error)?;
         let renderer = Renderer::new(&gpu, frames.view_format());
@@ -100,7 +114,11 @@ impl PlateSculpt {
             camera: OrbitCamera::default(),
             viewport,
             canvas,
-            graphics: Graphics { gpu, frames, renderer },
+            graphics: Graphics {
+                gpu,
+                frames,
+                renderer,
+            },
             axis: DVec3::Z,
         };
         app.upload_mesh();
@@ -130,10 +148,13 @@ impl PlateSculpt {
     /// (default 160); the boundary is cleared, the parameters kept.
     #[wasm_bindgen(js_name = setSurface)]
     pub fn set_surface(&mut self, name: &str, resolution: Option<u32>) -> Result<(), JsError> {
-        let surface = BuiltinSurface::from_name(name).ok_or_else(|| error(format!("unknown surface \"{name}\"")))?;
+        let surface = BuiltinSurface::from_name(name)
+            .ok_or_else(|| error(format!("unknown surface \"{name}\"")))?;
         let resolution = resolution.unwrap_or(DEFAULT_RESOLUTION);
         if !(1..=1024).contains(&resolution) {
-            return Err(error(format!("resolution {resolution} is outside 1 to 1024 quads per side")));
+            return Err(error(format!(
+                "resolution {resolution} is outside 1 to 1024 quads per side"
+            )));
         }
         let mut scene = Scene::new(surface, resolution);
         scene
@@ -180,7 +201,9 @@ impl PlateSculpt {
     pub fn close(&mut self) -> Result<(), JsError> {
         self.scene.close().map_err(error)?;
         if let Some(region) = self.scene.region() {
-            self.graphics.renderer.set_weights(region.weights().samples());
+            self.graphics
+                .renderer
+                .set_weights(region.weights().samples());
         }
         self.upload_overlay();
         Ok(())
@@ -213,7 +236,9 @@ impl PlateSculpt {
     #[wasm_bindgen(js_name = setMaterial)]
     pub fn set_material(&mut self, e: f64, nu: f64, h: f64) -> Result<(), JsError> {
         let material = Material::new(e, nu, h).map_err(error)?;
-        self.scene.set_plate(material, self.scene.load()).map_err(error)?;
+        self.scene
+            .set_plate(material, self.scene.load())
+            .map_err(error)?;
         self.upload_amplitude();
         Ok(())
     }
@@ -226,9 +251,15 @@ impl PlateSculpt {
             "x" => DVec3::X,
             "y" => DVec3::Y,
             "z" => DVec3::Z,
-            other => return Err(error(format!("unknown force direction \"{other}\"; use x, y or z"))),
+            other => {
+                return Err(error(format!(
+                    "unknown force direction \"{other}\"; use x, y or z"
+                )));
+            }
         };
-        self.scene.set_plate(self.scene.material(), q * direction).map_err(error)?;
+        self.scene
+            .set_plate(self.scene.material(), q * direction)
+            .map_err(error)?;
         self.axis = direction;
         self.upload_amplitude();
         Ok(())
@@ -247,7 +278,11 @@ impl PlateSculpt {
         set(&out, "region", r.region_vertices as u32);
         set(&out, "points", self.scene.points().len() as u32);
         set(&out, "closed", r.centre.is_some());
-        set(&out, "centre", r.centre.map_or(JsValue::NULL, |c| vector(c).into()));
+        set(
+            &out,
+            "centre",
+            r.centre.map_or(JsValue::NULL, |c| vector(c).into()),
+        );
         let warnings: Array = r.warnings.iter().map(|w| JsValue::from_str(w)).collect();
         set(&out, "warnings", warnings);
         out
@@ -290,7 +325,9 @@ impl PlateSculpt {
     /// Draws one frame.
     pub fn render(&mut self) -> Result<(), JsError> {
         if self.graphics.gpu.is_lost() {
-            return Err(error("the graphics device was lost; reload the page to continue"));
+            return Err(error(
+                "the graphics device was lost; reload the page to continue",
+            ));
         }
         let frame = match self.graphics.frames.acquire() {
             Ok(frame) => frame,
@@ -299,7 +336,9 @@ impl PlateSculpt {
         };
         let view = View::from_camera(&self.camera, self.viewport.css, self.viewport.pixel_ratio);
         self.graphics.renderer.render(frame.texture(), &view);
-        self.graphics.frames.present(frame, &self.graphics.gpu.queue);
+        self.graphics
+            .frames
+            .present(frame, &self.graphics.gpu.queue);
         Ok(())
     }
 }
@@ -317,7 +356,9 @@ impl PlateSculpt {
     }
 
     fn upload_amplitude(&mut self) {
-        self.graphics.renderer.set_amplitude(self.scene.amplitude().as_vec3());
+        self.graphics
+            .renderer
+            .set_amplitude(self.scene.amplitude().as_vec3());
     }
 
     fn upload_overlay(&mut self) {
@@ -327,7 +368,10 @@ impl PlateSculpt {
 }
 
 fn vector(v: DVec3) -> Array {
-    [v.x, v.y, v.z].iter().map(|&c| JsValue::from_f64(c)).collect()
+    [v.x, v.y, v.z]
+        .iter()
+        .map(|&c| JsValue::from_f64(c))
+        .collect()
 }
 
 #[wasm_bindgen]
@@ -353,4 +397,85 @@ fn install_panic_hook() {
             }
         }));
     });
+}
+
+/// The deformation core without a canvas: a surface, a boundary given in
+/// world coordinates, and the readouts. For measuring the core in the
+/// browser and for pages that want the numbers without the picture.
+#[wasm_bindgen]
+pub struct SculptCore {
+    scene: Scene,
+}
+
+#[wasm_bindgen]
+impl SculptCore {
+    /// A built-in surface at `resolution` quads per side (1 to 1024).
+    #[wasm_bindgen(constructor)]
+    pub fn new(surface: &str, resolution: u32) -> Result<SculptCore, JsError> {
+        let surface = BuiltinSurface::from_name(surface)
+            .ok_or_else(|| error(format!("unknown surface \"{surface}\"")))?;
+        if !(1..=1024).contains(&resolution) {
+            return Err(error(format!(
+                "resolution {resolution} is outside 1 to 1024 quads per side"
+            )));
+        }
+        Ok(SculptCore {
+            scene: Scene::new(surface, resolution),
+        })
+    }
+
+    /// Number of mesh vertices.
+    #[wasm_bindgen(getter, js_name = vertexCount)]
+    pub fn vertex_count(&self) -> u32 {
+        self.scene.mesh().vertex_count() as u32
+    }
+
+    /// Adds the surface point closest to (x, y, z) to the boundary.
+    #[wasm_bindgen(js_name = addPoint)]
+    pub fn add_point(&mut self, x: f32, y: f32, z: f32) -> Result<(), JsError> {
+        let p = glam::Vec3::new(x, y, z);
+        if !p.is_finite() {
+            return Err(error(
+                "the point has a coordinate that is not a finite number",
+            ));
+        }
+        self.scene.add_point_near(p);
+        Ok(())
+    }
+
+    /// Closes the boundary and computes the weights; returns the number of
+    /// vertices in the region.
+    pub fn close(&mut self) -> Result<u32, JsError> {
+        self.scene.close().map_err(error)?;
+        Ok(self.scene.readouts().region_vertices as u32)
+    }
+
+    /// Sets the material and the force vector (qx, qy, qz).
+    #[wasm_bindgen(js_name = setPlate)]
+    pub fn set_plate(
+        &mut self,
+        e: f64,
+        nu: f64,
+        h: f64,
+        qx: f64,
+        qy: f64,
+        qz: f64,
+    ) -> Result<(), JsError> {
+        let material = Material::new(e, nu, h).map_err(error)?;
+        self.scene
+            .set_plate(material, DVec3::new(qx, qy, qz))
+            .map_err(error)
+    }
+
+    /// The readouts, as [`PlateSculpt::readouts`] with m along z.
+    pub fn readouts(&self) -> Object {
+        let r = self.scene.readouts();
+        let out = Object::new();
+        set(&out, "D", r.rigidity);
+        set(&out, "m", r.amplitude.z);
+        set(&out, "amplitude", vector(r.amplitude));
+        set(&out, "max", r.max_displacement);
+        set(&out, "region", r.region_vertices as u32);
+        out
+    }
 }

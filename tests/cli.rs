@@ -1,26 +1,60 @@
 //! The command line as a user runs it: real processes, real JSON.
+#![cfg(not(target_arch = "wasm32"))]
 
 use std::process::{Command, Output};
 
 fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_plate-sculpt")).args(args).output().unwrap()
+    Command::new(env!("CARGO_BIN_EXE_plate-sculpt"))
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 const TRIANGLE: &str = "-2,-1.5,0;2,-1.5,0;0,2,0";
 
 #[test]
 fn stats_for_the_paper_base_case() {
-    let out = run(&["deform", "--surface", "plane", "--boundary", TRIANGLE, "--E", "10000", "--nu", "0.3", "--h", "0.1", "--force", "0,0,100", "--stats", "-"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = run(&[
+        "deform",
+        "--surface",
+        "plane",
+        "--boundary",
+        TRIANGLE,
+        "--E",
+        "10000",
+        "--nu",
+        "0.3",
+        "--h",
+        "0.1",
+        "--force",
+        "0,0,100",
+        "--stats",
+        "-",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let stats: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!((stats["D"].as_f64().unwrap() - 0.915751).abs() < 5e-7);
-    let m: Vec<f64> = stats["m"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    let m: Vec<f64> = stats["m"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
     assert_eq!(m[..2], [0.0, 0.0]);
     assert!((m[2] - 1.70625).abs() < 1e-12);
     let max = stats["max_displacement"].as_f64().unwrap();
     assert!(max <= 1.70625 && max > 0.99 * 1.70625, "{max}");
     assert!(stats["region_vertices"].as_u64().unwrap() > 1000);
-    let centre: Vec<f64> = stats["centre"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    let centre: Vec<f64> = stats["centre"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
     assert!((centre[1] + 1.0 / 3.0).abs() < 1e-6 && centre[0].abs() < 1e-6);
     assert_eq!(stats["warnings"].as_array().unwrap().len(), 0);
 }
@@ -30,23 +64,58 @@ fn defaults_are_the_paper_base_case_and_values_may_be_negative() {
     let out = run(&["deform", "--boundary", TRIANGLE, "--stats", "-"]);
     let stats: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!((stats["m"][2].as_f64().unwrap() - 1.70625).abs() < 1e-12);
-    let out = run(&["deform", "--boundary", TRIANGLE, "--nu=-0.2", "--force=-50,0,0", "--stats", "-"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = run(&[
+        "deform",
+        "--boundary",
+        TRIANGLE,
+        "--nu=-0.2",
+        "--force=-50,0,0",
+        "--stats",
+        "-",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let stats: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     // D = 10000 · 0.001 / (12 · 0.96); m = −50 / (64 D) = −0.9.
     assert!((stats["m"][0].as_f64().unwrap() + 0.9).abs() < 1e-12);
-    let out = run(&["deform", "--boundary", TRIANGLE, "--force", "0,0,-120", "--E", "30000", "--stats", "-"]);
+    let out = run(&[
+        "deform",
+        "--boundary",
+        TRIANGLE,
+        "--force",
+        "0,0,-120",
+        "--E",
+        "30000",
+        "--stats",
+        "-",
+    ]);
     let stats: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!((stats["m"][2].as_f64().unwrap() + 0.6825).abs() < 1e-12);
 }
 
 #[test]
 fn non_physical_poisson_ratio_is_a_warning() {
-    let out = run(&["deform", "--boundary", TRIANGLE, "--nu", "0.6", "--stats", "-"]);
+    let out = run(&[
+        "deform",
+        "--boundary",
+        TRIANGLE,
+        "--nu",
+        "0.6",
+        "--stats",
+        "-",
+    ]);
     assert!(out.status.success());
     let stats: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!((stats["m"][2].as_f64().unwrap() - 1.2).abs() < 1e-12);
-    assert!(stats["warnings"][0].as_str().unwrap().contains("non-physical"));
+    assert!(
+        stats["warnings"][0]
+            .as_str()
+            .unwrap()
+            .contains("non-physical")
+    );
 }
 
 #[test]
@@ -57,13 +126,32 @@ fn queries_read_the_map_on_an_ellipse() {
             format!("{},{},0", 2.0 * t.cos(), t.sin())
         })
         .collect();
-    let out = run(&["deform", "--boundary", &ellipse.join(";"), "--E", "30000", "--force", "0,0,50", "--query", "0,0,0;1,0.5,0;-1.2,-0.3,0;2.5,0,0", "--stats", "-"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = run(&[
+        "deform",
+        "--boundary",
+        &ellipse.join(";"),
+        "--E",
+        "30000",
+        "--force",
+        "0,0,50",
+        "--query",
+        "0,0,0;1,0.5,0;-1.2,-0.3,0;2.5,0,0",
+        "--stats",
+        "-",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let stats: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let query = stats["query"].as_array().unwrap();
     assert_eq!(query.len(), 4);
     for q in &query[..3] {
-        let (x, y) = (q["point"][0].as_f64().unwrap(), q["point"][1].as_f64().unwrap());
+        let (x, y) = (
+            q["point"][0].as_f64().unwrap(),
+            q["point"][1].as_f64().unwrap(),
+        );
         let s: f64 = 1.0 - x * x / 4.0 - y * y;
         let expected = 0.284375 * s * s;
         assert!((q["displacement"][2].as_f64().unwrap() - expected).abs() < 1e-3 * 0.284375);
@@ -78,8 +166,20 @@ fn writes_the_deformed_mesh_as_obj() {
     let dir = std::env::temp_dir().join(format!("plate-sculpt-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("deformed.obj");
-    let out = run(&["deform", "--boundary", TRIANGLE, "--resolution", "32", "--out", path.to_str().unwrap()]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = run(&[
+        "deform",
+        "--boundary",
+        TRIANGLE,
+        "--resolution",
+        "32",
+        "--out",
+        path.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = std::fs::read_to_string(&path).unwrap();
     let zs: Vec<f64> = text
         .lines()
@@ -87,7 +187,10 @@ fn writes_the_deformed_mesh_as_obj() {
         .map(|l| l.split_whitespace().nth(2).unwrap().parse().unwrap())
         .collect();
     assert_eq!(zs.len(), 33 * 33);
-    assert_eq!(text.lines().filter(|l| l.starts_with("f ")).count(), 2 * 32 * 32);
+    assert_eq!(
+        text.lines().filter(|l| l.starts_with("f ")).count(),
+        2 * 32 * 32
+    );
     let top = zs.iter().cloned().fold(0.0, f64::max);
     assert!(top > 1.5 && top <= 1.70625 + 1e-6, "{top}");
     std::fs::remove_dir_all(dir).ok();
@@ -99,24 +202,64 @@ fn assert_refused(args: &[&str], names: &str) {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success(), "{args:?} was accepted");
     assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
-    assert!(stderr.contains(names), "{args:?}: expected {names:?} in {stderr}");
+    assert!(
+        stderr.contains(names),
+        "{args:?}: expected {names:?} in {stderr}"
+    );
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert!(out.stdout.is_empty());
 }
 
 #[test]
 fn bad_input_is_refused_with_one_line() {
-    assert_refused(&["deform", "--boundary", TRIANGLE, "--nu", "1"], "Poisson's ratio μ = 1");
-    assert_refused(&["deform", "--boundary", TRIANGLE, "--E", "0"], "Young's modulus E = 0");
-    assert_refused(&["deform", "--boundary", TRIANGLE, "--h", "-0.1"], "thickness h");
-    assert_refused(&["deform", "--boundary", "0,0,0;1,0,0"], "at least 3 distinct points");
-    assert_refused(&["deform", "--boundary", TRIANGLE, "--E", "NaN"], "not a finite number");
-    assert_refused(&["deform", "--boundary", "0,0,0;1,nan,0;0,1,0"], "not a finite number");
-    assert_refused(&["deform", "--boundary", TRIANGLE, "--force", "0,0,inf"], "not a finite number");
-    assert_refused(&["deform", "--boundary", "0,0,0;2,2,0;2,0,0;0,2,0"], "crosses itself");
-    assert_refused(&["deform", "--boundary", "0,0,0;3,0,0;3,3,0;2,3,0;2,1,0;1,1,0;1,3,0;0,3,0"], "not star-shaped");
-    assert_refused(&["deform", "--boundary", TRIANGLE, "--surface", "teapot"], "unknown surface");
-    assert_refused(&["deform", "--boundary", TRIANGLE, "--resolution", "100000"], "--resolution");
+    assert_refused(
+        &["deform", "--boundary", TRIANGLE, "--nu", "1"],
+        "Poisson's ratio μ = 1",
+    );
+    assert_refused(
+        &["deform", "--boundary", TRIANGLE, "--E", "0"],
+        "Young's modulus E = 0",
+    );
+    assert_refused(
+        &["deform", "--boundary", TRIANGLE, "--h", "-0.1"],
+        "thickness h",
+    );
+    assert_refused(
+        &["deform", "--boundary", "0,0,0;1,0,0"],
+        "at least 3 distinct points",
+    );
+    assert_refused(
+        &["deform", "--boundary", TRIANGLE, "--E", "NaN"],
+        "not a finite number",
+    );
+    assert_refused(
+        &["deform", "--boundary", "0,0,0;1,nan,0;0,1,0"],
+        "not a finite number",
+    );
+    assert_refused(
+        &["deform", "--boundary", TRIANGLE, "--force", "0,0,inf"],
+        "not a finite number",
+    );
+    assert_refused(
+        &["deform", "--boundary", "0,0,0;2,2,0;2,0,0;0,2,0"],
+        "crosses itself",
+    );
+    assert_refused(
+        &[
+            "deform",
+            "--boundary",
+            "0,0,0;3,0,0;3,3,0;2,3,0;2,1,0;1,1,0;1,3,0;0,3,0",
+        ],
+        "not star-shaped",
+    );
+    assert_refused(
+        &["deform", "--boundary", TRIANGLE, "--surface", "teapot"],
+        "unknown surface",
+    );
+    assert_refused(
+        &["deform", "--boundary", TRIANGLE, "--resolution", "100000"],
+        "--resolution",
+    );
     assert_refused(&["deform", "--boundary", TRIANGLE, "--nu", "abc"], "abc");
     assert_refused(&["deform"], "--boundary");
 }

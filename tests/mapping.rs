@@ -17,10 +17,19 @@ fn square_corners_map_to_quarter_turns() {
     for (k, &(x, y)) in [(2.0, 0.0), (2.0, 2.0), (0.0, 2.0)].iter().enumerate() {
         let p = map.map(DVec2::new(x, y));
         assert!((p.rho - 1.0).abs() < 1e-12);
-        assert!((p.theta - (k + 1) as f64 * TAU / 4.0).abs() < 1e-12, "corner {k}: {}", p.theta);
+        assert!(
+            (p.theta - (k + 1) as f64 * TAU / 4.0).abs() < 1e-12,
+            "corner {k}: {}",
+            p.theta
+        );
     }
     // The first boundary point maps to angle 0; mid-edge points to odd eighths.
-    assert!(map.map(DVec2::new(0.0, 0.0)).theta.min(TAU - map.map(DVec2::new(0.0, 0.0)).theta) < 1e-12);
+    assert!(
+        map.map(DVec2::new(0.0, 0.0))
+            .theta
+            .min(TAU - map.map(DVec2::new(0.0, 0.0)).theta)
+            < 1e-12
+    );
     assert!((map.map(DVec2::new(1.0, 0.0)).theta - TAU / 8.0).abs() < 1e-12);
 }
 
@@ -38,7 +47,14 @@ fn triangle_angles_follow_arc_length_not_polar_angle() {
 
 #[test]
 fn l_shape_centre_is_its_area_centroid() {
-    let l = boundary(&[(0.0, 0.0), (2.0, 0.0), (2.0, 1.0), (1.0, 1.0), (1.0, 2.0), (0.0, 2.0)]);
+    let l = boundary(&[
+        (0.0, 0.0),
+        (2.0, 0.0),
+        (2.0, 1.0),
+        (1.0, 1.0),
+        (1.0, 2.0),
+        (0.0, 2.0),
+    ]);
     assert!((l.signed_area() - 3.0).abs() < 1e-12);
     let region = Region::new(l).unwrap();
     assert!((region.centre() - DVec2::splat(5.0 / 6.0)).length() < 1e-12);
@@ -47,7 +63,16 @@ fn l_shape_centre_is_its_area_centroid() {
 
 #[test]
 fn u_shape_is_refused_as_not_star_shaped() {
-    let u = boundary(&[(0.0, 0.0), (3.0, 0.0), (3.0, 3.0), (2.0, 3.0), (2.0, 1.0), (1.0, 1.0), (1.0, 3.0), (0.0, 3.0)]);
+    let u = boundary(&[
+        (0.0, 0.0),
+        (3.0, 0.0),
+        (3.0, 3.0),
+        (2.0, 3.0),
+        (2.0, 1.0),
+        (1.0, 1.0),
+        (1.0, 3.0),
+        (0.0, 3.0),
+    ]);
     let err = Region::new(u).unwrap_err();
     assert!(matches!(err, RegionError::CentreOutside(_)));
     assert!(err.to_string().contains("not star-shaped"), "{err}");
@@ -55,7 +80,16 @@ fn u_shape_is_refused_as_not_star_shaped() {
 
 #[test]
 fn inside_maps_into_the_disk_one_to_one() {
-    let star = boundary(&[(0.0, -2.0), (0.6, -0.6), (2.0, 0.0), (0.6, 0.6), (0.0, 2.0), (-0.6, 0.6), (-2.0, 0.0), (-0.6, -0.6)]);
+    let star = boundary(&[
+        (0.0, -2.0),
+        (0.6, -0.6),
+        (2.0, 0.0),
+        (0.6, 0.6),
+        (0.0, 2.0),
+        (-0.6, 0.6),
+        (-2.0, 0.0),
+        (-0.6, -0.6),
+    ]);
     let map = RadialMap::new(&Region::new(star).unwrap());
     let o = map.centre();
     let mut images = Vec::new();

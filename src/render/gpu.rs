@@ -33,7 +33,10 @@ pub struct Gpu {
 impl Gpu {
     /// Opens a device on `instance`, able to draw to `surface` if given
     /// (WebGL2 needs the surface to pick its adapter).
-    pub async fn new(instance: &wgpu::Instance, surface: Option<&wgpu::Surface<'_>>) -> Result<Self, GpuError> {
+    pub async fn new(
+        instance: &wgpu::Instance,
+        surface: Option<&wgpu::Surface<'_>>,
+    ) -> Result<Self, GpuError> {
         let adapter = instance
             .request_adapter(&wgpu::RequestAdapterOptions {
                 power_preference: wgpu::PowerPreference::HighPerformance,
@@ -51,9 +54,12 @@ impl Gpu {
         let supported = adapter.limits();
         // WebGL2's limits everywhere, but buffers as large as the adapter
         // allows: a million-vertex mesh needs more than the default.
-        let mut limits = wgpu::Limits::downlevel_webgl2_defaults().using_resolution(supported.clone());
+        let mut limits =
+            wgpu::Limits::downlevel_webgl2_defaults().using_resolution(supported.clone());
         limits.max_buffer_size = supported.max_buffer_size;
-        limits.max_storage_buffer_binding_size = limits.max_storage_buffer_binding_size.min(supported.max_storage_buffer_binding_size);
+        limits.max_storage_buffer_binding_size = limits
+            .max_storage_buffer_binding_size
+            .min(supported.max_storage_buffer_binding_size);
         let (device, queue) = adapter
             .request_device(&wgpu::DeviceDescriptor {
                 label: Some("plate-sculpt"),
@@ -65,7 +71,8 @@ impl Gpu {
             .map_err(|e| GpuError::NoDevice(e.to_string()))?;
         let lost = Arc::new(AtomicBool::new(false));
         let flag = lost.clone();
-        device.set_device_lost_callback(move |_reason, _message| flag.store(true, Ordering::SeqCst));
+        device
+            .set_device_lost_callback(move |_reason, _message| flag.store(true, Ordering::SeqCst));
         Ok(Gpu {
             adapter,
             device,
@@ -78,7 +85,8 @@ impl Gpu {
     #[cfg(not(target_arch = "wasm32"))]
     pub async fn headless() -> Result<Self, GpuError> {
         let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
-            backends: wgpu::Backends::from_env().unwrap_or(wgpu::Backends::VULKAN | wgpu::Backends::GL),
+            backends: wgpu::Backends::from_env()
+                .unwrap_or(wgpu::Backends::VULKAN | wgpu::Backends::GL),
             ..wgpu::InstanceDescriptor::new_without_display_handle()
         });
         Self::new(&instance, None).await

@@ -166,7 +166,13 @@ impl Renderer {
             immediate_size: 0,
         });
         let mesh_pipeline = mesh_pipeline(&device, &pipeline_layout, format, sample_count);
-        let overlay_pipeline = overlay::pipeline(&device, &pipeline_layout, format, sample_count, DEPTH_FORMAT);
+        let overlay_pipeline = overlay::pipeline(
+            &device,
+            &pipeline_layout,
+            format,
+            sample_count,
+            DEPTH_FORMAT,
+        );
         let overlay_capacity = 64;
         let overlay = overlay::buffer(&device, overlay_capacity);
         Renderer {
@@ -209,21 +215,27 @@ impl Renderer {
                 chart: chart.map_or([0.0; 2], |c| c[i].to_array()),
             })
             .collect();
-        let vertices = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("mesh vertices"),
-            contents: bytemuck::cast_slice(&vertices),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let weights = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("weights"),
-            contents: bytemuck::cast_slice(&vec![WeightSample::OUTSIDE; mesh.vertex_count()]),
-            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-        });
-        let indices = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("mesh indices"),
-            contents: bytemuck::cast_slice(mesh.triangles()),
-            usage: wgpu::BufferUsages::INDEX,
-        });
+        let vertices = self
+            .device
+            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("mesh vertices"),
+                contents: bytemuck::cast_slice(&vertices),
+                usage: wgpu::BufferUsages::VERTEX,
+            });
+        let weights = self
+            .device
+            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("weights"),
+                contents: bytemuck::cast_slice(&vec![WeightSample::OUTSIDE; mesh.vertex_count()]),
+                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            });
+        let indices = self
+            .device
+            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("mesh indices"),
+                contents: bytemuck::cast_slice(mesh.triangles()),
+                usage: wgpu::BufferUsages::INDEX,
+            });
         self.mesh = Some(GpuMesh {
             vertices,
             weights,
@@ -240,7 +252,8 @@ impl Renderer {
     pub fn set_weights(&mut self, samples: &[WeightSample]) {
         if let Some(mesh) = &self.mesh {
             if samples.len() == mesh.vertex_count {
-                self.queue.write_buffer(&mesh.weights, 0, bytemuck::cast_slice(samples));
+                self.queue
+                    .write_buffer(&mesh.weights, 0, bytemuck::cast_slice(samples));
             }
         }
     }
@@ -249,7 +262,8 @@ impl Renderer {
     pub fn clear_weights(&mut self) {
         if let Some(mesh) = &self.mesh {
             let outside = vec![WeightSample::OUTSIDE; mesh.vertex_count];
-            self.queue.write_buffer(&mesh.weights, 0, bytemuck::cast_slice(&outside));
+            self.queue
+                .write_buffer(&mesh.weights, 0, bytemuck::cast_slice(&outside));
         }
     }
 
@@ -269,7 +283,8 @@ impl Renderer {
     }
 
     fn write_deform(&self) {
-        self.queue.write_buffer(&self.deform_uniform, 0, bytemuck::bytes_of(&self.deform));
+        self.queue
+            .write_buffer(&self.deform_uniform, 0, bytemuck::bytes_of(&self.deform));
     }
 
     /// Replaces the overlay (boundary lines and markers).
@@ -278,7 +293,8 @@ impl Renderer {
             self.overlay_capacity = instances.len().next_power_of_two();
             self.overlay = overlay::buffer(&self.device, self.overlay_capacity);
         }
-        self.queue.write_buffer(&self.overlay, 0, bytemuck::cast_slice(instances));
+        self.queue
+            .write_buffer(&self.overlay, 0, bytemuck::cast_slice(instances));
         self.overlay_count = instances.len() as u32;
     }
 
@@ -296,17 +312,29 @@ impl Renderer {
             eye: view.eye.extend(1.0).to_array(),
             viewport: [size.0 as f32, size.1 as f32, view.pixel_ratio, 0.0],
         };
-        self.queue.write_buffer(&self.frame_uniform, 0, bytemuck::bytes_of(&frame));
+        self.queue
+            .write_buffer(&self.frame_uniform, 0, bytemuck::bytes_of(&frame));
         let copy_out = self.sample_count > 1 && texture.format() != self.format;
         let targets = match self.targets.take() {
             Some(t) if t.size == size && t.resolve.is_some() == copy_out => t,
-            _ => Targets::new(&self.device, size, self.format, DEPTH_FORMAT, self.sample_count, copy_out),
+            _ => Targets::new(
+                &self.device,
+                size,
+                self.format,
+                DEPTH_FORMAT,
+                self.sample_count,
+                copy_out,
+            ),
         };
         let output = texture.create_view(&wgpu::TextureViewDescriptor {
             format: Some(self.format),
             ..Default::default()
         });
-        let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        let mut encoder = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("frame"),
+            });
         {
             let (view_target, resolve) = match (&targets.msaa, &targets.resolve) {
                 (Some(msaa), Some((_, resolve))) => (msaa, Some(resolve)),
@@ -428,7 +456,11 @@ fn mesh_pipeline(
 
 impl View {
     /// The view of an orbit camera on a canvas of `size` CSS pixels.
-    pub fn from_camera(camera: &crate::camera::OrbitCamera, size: glam::Vec2, pixel_ratio: f32) -> Self {
+    pub fn from_camera(
+        camera: &crate::camera::OrbitCamera,
+        size: glam::Vec2,
+        pixel_ratio: f32,
+    ) -> Self {
         View {
             view_projection: camera.view_projection(size.x / size.y.max(1.0)),
             eye: camera.eye(),

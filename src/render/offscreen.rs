@@ -53,7 +53,8 @@ impl Offscreen {
         self.renderer.render(&self.texture, view);
         let (width, height) = (self.texture.width(), self.texture.height());
         // Rows of a texture copy are padded to 256 bytes.
-        let row = (width * PIXEL).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let row = (width * PIXEL).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
+            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let buffer = self.gpu.device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("readback"),
             size: (row * height) as u64,
@@ -87,7 +88,9 @@ impl Offscreen {
             .recv()
             .map_err(|e| ReadbackError::Map(e.to_string()))?
             .map_err(|e| ReadbackError::Map(e.to_string()))?;
-        let mapped = buffer.get_mapped_range(..).map_err(|e| ReadbackError::Map(e.to_string()))?;
+        let mapped = buffer
+            .get_mapped_range(..)
+            .map_err(|e| ReadbackError::Map(e.to_string()))?;
         let mut pixels = Vec::with_capacity((width * height * PIXEL) as usize);
         for y in 0..height {
             let start = (y * row) as usize;

@@ -34,7 +34,11 @@ impl Frame {
 
 impl SurfaceFrames {
     /// Configures `surface` for `device` at `size` (clamped to at least 1 × 1).
-    pub fn new(surface: wgpu::Surface<'static>, gpu: &super::Gpu, size: (u32, u32)) -> Result<Self, super::GpuError> {
+    pub fn new(
+        surface: wgpu::Surface<'static>,
+        gpu: &super::Gpu,
+        size: (u32, u32),
+    ) -> Result<Self, super::GpuError> {
         let (width, height) = (size.0.max(1), size.1.max(1));
         let mut config = surface
             .get_default_config(&gpu.adapter, width, height)
@@ -79,10 +83,13 @@ impl SurfaceFrames {
     pub fn acquire(&mut self) -> Result<Frame, SurfaceError> {
         for _ in 0..2 {
             match self.surface.get_current_texture() {
-                wgpu::CurrentSurfaceTexture::Success(texture) | wgpu::CurrentSurfaceTexture::Suboptimal(texture) => {
+                wgpu::CurrentSurfaceTexture::Success(texture)
+                | wgpu::CurrentSurfaceTexture::Suboptimal(texture) => {
                     return Ok(Frame { texture });
                 }
-                wgpu::CurrentSurfaceTexture::Outdated => self.surface.configure(&self.device, &self.config),
+                wgpu::CurrentSurfaceTexture::Outdated => {
+                    self.surface.configure(&self.device, &self.config)
+                }
                 wgpu::CurrentSurfaceTexture::Lost => return Err(SurfaceError::Lost),
                 wgpu::CurrentSurfaceTexture::Timeout
                 | wgpu::CurrentSurfaceTexture::Occluded

@@ -160,3 +160,10 @@ export async function setInput(page, label, value) {
     await input.blur();
   }
 }
+
+/** Saves a screenshot of the page under tests/browser/artifacts (not committed). */
+export async function saveArtifact(page, name) {
+  const dir = path.join(here, 'artifacts');
+  await fs.mkdir(dir, { recursive: true });
+  await page.screenshot({ path: path.join(dir, name) });
+}

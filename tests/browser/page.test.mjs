@@ -4,7 +4,7 @@ import { describe, it, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   BACKENDS, launch, serve, openPage, afterFrame, readouts, readoutTexts,
-  clickCanvas, canvasPixels, difference, changedFraction, setInput,
+  clickCanvas, canvasPixels, difference, changedFraction, setInput, saveArtifact,
 } from './harness.mjs';
 
 // A triangle in the middle of the default view of the plane, as canvas fractions.
@@ -64,6 +64,7 @@ for (const backend of BACKENDS) {
       assert.ok(r.max > 0.9 * r.m && r.max <= r.m, `largest displacement ${r.max}`);
       assert.match(await page.locator('#status').textContent(), /Region closed/);
       const closed = await canvasPixels(page);
+      await saveArtifact(page, `${backend.name}-triangle.png`);
       const [x, y] = [INSIDE[0] * closed.width, INSIDE[1] * closed.height];
       assert.ok(difference(open3, closed, x, y, 3) > 20, 'the region changed when it closed');
       assert.equal(await page.locator('[role=alert]').isVisible(), false);

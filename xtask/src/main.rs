@@ -2,6 +2,7 @@
 //! install what they need (wasm target, the wasm-bindgen CLI at the version
 //! in Cargo.lock, npm packages, Debian's Chromium) before using it.
 
+mod bench;
 mod serve;
 mod tools;
 mod wasm;
@@ -33,6 +34,9 @@ enum Command {
     /// Run every test: Rust (unit, integration, CLI, benchmarks once) and
     /// the browser tests in headless Chromium on WebGPU and WebGL2.
     Test,
+    /// Measure: the native benchmarks (criterion) and the same steps in
+    /// headless Chromium; prints ns/vertex for both.
+    Bench,
 }
 
 /// The workspace root (the parent of this crate's directory).
@@ -47,8 +51,11 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Build => wasm::build().map(|_| ()),
-        Command::Serve { port, host } => wasm::build().and_then(|_| serve::serve(&root().join("www"), &host, port)),
+        Command::Serve { port, host } => {
+            wasm::build().and_then(|_| serve::serve(&root().join("www"), &host, port))
+        }
         Command::Test => test(),
+        Command::Bench => bench::run(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -62,8 +69,16 @@ fn main() -> ExitCode {
 fn test() -> Result<(), String> {
     let root = root();
     tools::step("Rust tests");
-    tools::run(tools::cargo().args(["test", "--workspace", "--all-targets"]).current_dir(&root))?;
-    tools::run(tools::cargo().args(["test", "--workspace", "--doc"]).current_dir(&root))?;
+    tools::run(
+        tools::cargo()
+            .args(["test", "--workspace", "--all-targets"])
+            .current_dir(&root),
+    )?;
+    tools::run(
+        tools::cargo()
+            .args(["test", "--workspace", "--doc"])
+            .current_dir(&root),
+    )?;
     wasm::build()?;
     let browser_tests = root.join("tests/browser");
     let chromium = tools::ensure_chromium()?;

@@ -6,9 +6,13 @@ use std::path::{Component, Path, PathBuf};
 
 /// Serves `dir` on host:port until interrupted.
 pub fn serve(dir: &Path, host: &str, port: u16) -> Result<(), String> {
-    let server = tiny_http::Server::http((host, port)).map_err(|e| format!("cannot listen on {host}:{port}: {e}"))?;
+    let server = tiny_http::Server::http((host, port))
+        .map_err(|e| format!("cannot listen on {host}:{port}: {e}"))?;
     let shown = if host == "0.0.0.0" { "localhost" } else { host };
-    println!("Serving {} at http://{shown}:{port}/ (Ctrl+C to stop)", dir.display());
+    println!(
+        "Serving {} at http://{shown}:{port}/ (Ctrl+C to stop)",
+        dir.display()
+    );
     for request in server.incoming_requests() {
         let response = match resolve(dir, request.url()) {
             Some(path) => match std::fs::read(&path) {
@@ -26,7 +30,8 @@ pub fn serve(dir: &Path, host: &str, port: u16) -> Result<(), String> {
 }
 
 fn header(name: &str, value: &str) -> tiny_http::Header {
-    tiny_http::Header::from_bytes(name.as_bytes(), value.as_bytes()).expect("static header names and values are valid")
+    tiny_http::Header::from_bytes(name.as_bytes(), value.as_bytes())
+        .expect("static header names and values are valid")
 }
 
 fn not_found() -> tiny_http::Response<std::io::Cursor<Vec<u8>>> {

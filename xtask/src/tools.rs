@@ -21,20 +21,30 @@ pub fn run(command: &mut Command) -> Result<(), String> {
     if status.success() {
         Ok(())
     } else {
-        Err(format!("{:?} {:?} failed ({status})", command.get_program(), command.get_args().collect::<Vec<_>>()))
+        Err(format!(
+            "{:?} {:?} failed ({status})",
+            command.get_program(),
+            command.get_args().collect::<Vec<_>>()
+        ))
     }
 }
 
 /// Runs a command and returns its standard output, or None if it cannot run.
 fn output(command: &mut Command) -> Option<String> {
     let out = command.output().ok()?;
-    out.status.success().then(|| String::from_utf8_lossy(&out.stdout).into_owned())
+    out.status
+        .success()
+        .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
 /// Adds the wasm32 target with rustup unless it is there.
 pub fn ensure_wasm_target() -> Result<(), String> {
-    let installed = output(Command::new("rustup").args(["target", "list", "--installed"])).unwrap_or_default();
-    if installed.lines().any(|l| l.trim() == "wasm32-unknown-unknown") {
+    let installed =
+        output(Command::new("rustup").args(["target", "list", "--installed"])).unwrap_or_default();
+    if installed
+        .lines()
+        .any(|l| l.trim() == "wasm32-unknown-unknown")
+    {
         return Ok(());
     }
     step("Installing the wasm32-unknown-unknown target");
@@ -43,13 +53,16 @@ pub fn ensure_wasm_target() -> Result<(), String> {
 
 /// The version of a package recorded in Cargo.lock.
 pub fn locked_version(root: &Path, package: &str) -> Result<String, String> {
-    let lock = std::fs::read_to_string(root.join("Cargo.lock")).map_err(|e| format!("cannot read Cargo.lock: {e}"))?;
+    let lock = std::fs::read_to_string(root.join("Cargo.lock"))
+        .map_err(|e| format!("cannot read Cargo.lock: {e}"))?;
     let mut lines = lock.lines();
     while let Some(line) = lines.next() {
-        if line.trim() == format!("name = \"{package}\"") {
-            if let Some(version) = lines.next().and_then(|l| l.trim().strip_prefix("version = \"")) {
-                return Ok(version.trim_end_matches('"').to_string());
-            }
+        if line.trim() == format!("name = \"{package}\"")
+            && let Some(version) = lines
+                .next()
+                .and_then(|l| l.trim().strip_prefix("version = \""))
+        {
+            return Ok(version.trim_end_matches('"').to_string());
         }
     }
     Err(format!("{package} is not in Cargo.lock"))
@@ -70,13 +83,22 @@ pub fn ensure_wasm_bindgen(root: &Path) -> Result<PathBuf, String> {
             return Ok(candidate.clone());
         }
     }
-    step(&format!("Installing wasm-bindgen-cli {version} (the version in Cargo.lock)"));
-    run(cargo().args(["install", "wasm-bindgen-cli", "--version", &format!("={version}")]))?;
+    step(&format!(
+        "Installing wasm-bindgen-cli {version} (the version in Cargo.lock)"
+    ));
+    run(cargo().args([
+        "install",
+        "wasm-bindgen-cli",
+        "--version",
+        &format!("={version}"),
+    ]))?;
     candidates
         .into_iter()
         .flatten()
         .find(|c| output(Command::new(c).arg("--version")).is_some_and(|r| r.contains(&version)))
-        .ok_or_else(|| "wasm-bindgen was installed but cannot be found on PATH or in ~/.cargo/bin".into())
+        .ok_or_else(|| {
+            "wasm-bindgen was installed but cannot be found on PATH or in ~/.cargo/bin".into()
+        })
 }
 
 /// Debian's Chromium, installed with apt-get when running as root and it
@@ -91,12 +113,16 @@ pub fn ensure_chromium() -> Result<PathBuf, String> {
     }
     let is_root = output(Command::new("id").arg("-u")).is_some_and(|u| u.trim() == "0");
     if !is_root {
-        return Err("Chromium is missing: install Debian's chromium package (apt-get install chromium) \
+        return Err(
+            "Chromium is missing: install Debian's chromium package (apt-get install chromium) \
                     or set CHROMIUM to a Chromium binary"
-            .into());
+                .into(),
+        );
     }
     step("Installing Chromium from Debian (apt-get install chromium)");
-    run(Command::new("apt-get").arg("update").env("DEBIAN_FRONTEND", "noninteractive"))?;
+    run(Command::new("apt-get")
+        .arg("update")
+        .env("DEBIAN_FRONTEND", "noninteractive"))?;
     run(Command::new("apt-get")
         .args(["install", "-y", "--no-install-recommends", "chromium"])
         .env("DEBIAN_FRONTEND", "noninteractive"))?;
@@ -105,7 +131,8 @@ pub fn ensure_chromium() -> Result<PathBuf, String> {
 
 /// `npm ci` in `dir` unless node_modules already matches package-lock.json.
 pub fn ensure_npm_packages(dir: &Path) -> Result<(), String> {
-    let lock = std::fs::read(dir.join("package-lock.json")).map_err(|e| format!("cannot read package-lock.json: {e}"))?;
+    let lock = std::fs::read(dir.join("package-lock.json"))
+        .map_err(|e| format!("cannot read package-lock.json: {e}"))?;
     let installed = std::fs::read(dir.join("node_modules/.package-lock.json")).unwrap_or_default();
     // npm writes node_modules/.package-lock.json with the packages part of the lock.
     let same = !installed.is_empty() && packages_section(&lock) == packages_section(&installed);
@@ -113,14 +140,19 @@ pub fn ensure_npm_packages(dir: &Path) -> Result<(), String> {
         return Ok(());
     }
     step("Installing npm packages for the browser tests (npm ci)");
-    run(Command::new("npm").args(["ci", "--no-audit", "--no-fund"]).current_dir(dir))
+    run(Command::new("npm")
+        .args(["ci", "--no-audit", "--no-fund"])
+        .current_dir(dir))
 }
 
 fn packages_section(lock: &[u8]) -> Vec<u8> {
     let text = String::from_utf8_lossy(lock);
     // Everything after the root entry: the installed packages and their hashes.
     match text.find("\"node_modules/") {
-        Some(start) => text[start..].bytes().filter(|b| !b.is_ascii_whitespace()).collect(),
+        Some(start) => text[start..]
+            .bytes()
+            .filter(|b| !b.is_ascii_whitespace())
+            .collect(),
         None => Vec::new(),
     }
 }

@@ -12,7 +12,16 @@ pub fn build() -> Result<PathBuf, String> {
     tools::step("Building the WebAssembly module");
     tools::run(
         tools::cargo()
-            .args(["build", "--lib", "--package", "plate-sculpt", "--target", "wasm32-unknown-unknown", "--profile", "wasm"])
+            .args([
+                "build",
+                "--lib",
+                "--package",
+                "plate-sculpt",
+                "--target",
+                "wasm32-unknown-unknown",
+                "--profile",
+                "wasm",
+            ])
             .current_dir(&root),
     )?;
     let module = root.join("target/wasm32-unknown-unknown/wasm/plate_sculpt.wasm");

@@ -1,0 +1,27 @@
+// Runs www/bench.html in headless Chromium (WebGPU on SwiftShader) and
+// prints its measurements. Used by `cargo xtask bench`; not a test.
+import { BACKENDS, launch, serve } from './harness.mjs';
+
+const server = await serve();
+const browser = await launch(BACKENDS[0]);
+try {
+  const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
+  await page.goto(`${server.url}bench.html`);
+  await page.waitForSelector('#results[data-done]', { timeout: 300_000 });
+  const text = await page.locator('#results').textContent();
+  if ((await page.getAttribute('#results', 'data-done')) !== 'true') throw new Error(text);
+  const results = JSON.parse(text);
+  console.log(`browser: ${results.userAgent}`);
+  console.log(`backend for the slider runs: ${results.backend}`);
+  console.log('boundary -> weights (wasm, median):');
+  for (const [name, r] of Object.entries(results.weights)) {
+    console.log(`  ${name.padEnd(14)} ${String(r.vertices).padStart(8)} vertices  ${r.ms.toFixed(2).padStart(8)} ms  ${r.nsPerVertex.toFixed(2).padStart(6)} ns/vertex`);
+  }
+  console.log('slider change (setForce + readouts, wasm):');
+  for (const [name, r] of Object.entries(results.slider)) {
+    console.log(`  ${name.padEnd(14)} ${String(r.vertices).padStart(8)} vertices  ${r.usPerChange.toFixed(2).padStart(8)} µs per change (region ${r.region})`);
+  }
+} finally {
+  await browser.close();
+  await server.close();
+}

@@ -1,0 +1,63 @@
+//! `cargo xtask bench`: the criterion benchmarks natively, then the same
+//! steps in the browser (www/bench.html in headless Chromium), with the
+//! per-vertex figures the README quotes.
+
+use crate::tools;
+use std::path::Path;
+
+/// The weights benchmarks and their vertex counts.
+const WEIGHTS: [(&str, f64); 4] = [
+    ("triangle/65k", 65_536.0),
+    ("ellipse64/65k", 65_536.0),
+    ("triangle/1M", 1_000_000.0),
+    ("ellipse64/1M", 1_000_000.0),
+];
+
+pub fn run() -> Result<(), String> {
+    let root = crate::root();
+    tools::step("Native benchmarks (criterion)");
+    tools::run(
+        tools::cargo()
+            .args(["bench", "--bench", "weights"])
+            .current_dir(&root),
+    )?;
+    let criterion = root.join("target/criterion");
+    println!("\nboundary -> weights (native, median):");
+    for (name, vertices) in WEIGHTS {
+        let ns = median_ns(&criterion.join("weights").join(name))?;
+        println!(
+            "  {name:<14} {vertices:>8} vertices  {:>8.2} ms  {:>6.2} ns/vertex",
+            ns / 1e6,
+            ns / vertices
+        );
+    }
+    println!("slider change (Scene::set_plate + readouts, native, median):");
+    for name in ["1k", "1M"] {
+        let ns = median_ns(&criterion.join("slider").join(name))?;
+        println!("  {name:<14} {ns:>8.1} ns per change");
+    }
+    crate::wasm::build()?;
+    let chromium = tools::ensure_chromium()?;
+    let browser_tests = root.join("tests/browser");
+    tools::ensure_npm_packages(&browser_tests)?;
+    tools::step("Browser benchmarks (www/bench.html, headless Chromium)");
+    tools::run(
+        std::process::Command::new("node")
+            .arg("bench.mjs")
+            .env("CHROMIUM", &chromium)
+            .env("PLATE_SCULPT_WWW", root.join("www"))
+            .current_dir(&browser_tests),
+    )
+}
+
+/// The median point estimate criterion wrote for one benchmark, in ns.
+fn median_ns(dir: &Path) -> Result<f64, String> {
+    let path = dir.join("new/estimates.json");
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let json: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    json["median"]["point_estimate"]
+        .as_f64()
+        .ok_or_else(|| format!("{} has no median estimate", path.display()))
+}
