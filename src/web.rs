@@ -50,6 +50,46 @@ pub struct PlateSculpt {
     graphics: Graphics,
     /// The force's direction; its magnitude lives in the scene's load.
     axis: DVec3,
+    force_webgl2: bool,
+}
+
+impl Graphics {
+    /// Opens a device for `canvas`: WebGPU where the browser offers an
+    /// adapter (unless `force_webgl2`), else WebGL2.
+    async fn new(
+        canvas: &HtmlCanvasElement,
+        viewport: Viewport,
+        force_webgl2: bool,
+    ) -> Result<Self, JsError> {
+        let backends = if force_webgl2 {
+            wgpu::Backends::GL
+        } else {
+            wgpu::Backends::BROWSER_WEBGPU | wgpu::Backends::GL
+        };
+        let instance = wgpu::util::new_instance_with_webgpu_detection(wgpu::InstanceDescriptor {
+            backends,
+            ..wgpu::InstanceDescriptor::new_without_display_handle()
+        })
+        .await;
+        let (width, height) = viewport.device_pixels();
+        canvas.set_width(width);
+        canvas.set_height(height);
+        let target = instance
+            .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
+            .map_err(|e| {
+                error(format!(
+                    "this browser offers neither WebGPU nor WebGL2 for the canvas ({e})"
+                ))
+            })?;
+        let gpu = Gpu::new(&instance, Some(&target)).await.map_err(error)?;
+        let frames = SurfaceFrames::new(target, &gpu, (width, height)).map_err(error)?;
+        let renderer = Renderer::new(&gpu, frames.view_format());
+        Ok(Graphics {
+            gpu,
+            frames,
+            renderer,
+        })
+    }
 }
 
 fn error(message: impl std::fmt::Display) -> JsError {
@@ -77,16 +117,6 @@ impl PlateSculpt {
             Some(name) => BuiltinSurface::from_name(name)
                 .ok_or_else(|| error(format!("unknown surface \"{name}\"")))?,
         };
-        let backends = if force_webgl2.unwrap_or(false) {
-            wgpu::Backends::GL
-        } else {
-            wgpu::Backends::BROWSER_WEBGPU | wgpu::Backends::GL
-        };
-        let instance = wgpu::util::new_instance_with_webgpu_detection(wgpu::InstanceDescriptor {
-            backends,
-            ..wgpu::InstanceDescriptor::new_without_display_handle()
-        })
-        .await;
         let viewport = Viewport {
             css: Vec2::new(
                 canvas.client_width().max(1) as f32,
@@ -96,33 +126,38 @@ impl PlateSculpt {
                 .map_or(1.0, |w| w.device_pixel_ratio() as f32)
                 .clamp(0.5, 4.0),
         };
-        let (width, height) = viewport.device_pixels();
-        canvas.set_width(width);
-        canvas.set_height(height);
-        let target = instance
-            .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
-            .map_err(|e| {
-                error(format!(
-                    "this browser offers neither WebGPU nor WebGL2 for the canvas ({e})"
-                ))
-            })?;
-        let gpu = Gpu::new(&instance, Some(&target)).await.map_err(error)?;
-        let frames = SurfaceFrames::new(target, &gpu, (width, height)).map_err(error)?;
-        let renderer = Renderer::new(&gpu, frames.view_format());
+        let force_webgl2 = force_webgl2.unwrap_or(false);
+        let graphics = Graphics::new(&canvas, viewport, force_webgl2).await?;
+        let scene = Scene::new(surface, DEFAULT_RESOLUTION);
+        let (lo, hi) = scene.mesh().bounds();
         let mut app = PlateSculpt {
-            scene: Scene::new(surface, DEFAULT_RESOLUTION),
-            camera: OrbitCamera::default(),
+            scene,
+            camera: OrbitCamera::framing(lo, hi),
             viewport,
             canvas,
-            graphics: Graphics {
-                gpu,
-                frames,
-                renderer,
-            },
+            graphics,
             axis: DVec3::Z,
+            force_webgl2,
         };
-        app.upload_mesh();
+        app.upload_all();
         Ok(app)
+    }
+
+    /// Replaces a lost GPU device with a new one on the same canvas and
+    /// uploads the scene again; the scene, boundary and camera are kept.
+    #[wasm_bindgen(js_name = restoreGraphics)]
+    pub async fn restore_graphics(&mut self) -> Result<(), JsError> {
+        self.graphics = Graphics::new(&self.canvas, self.viewport, self.force_webgl2).await?;
+        self.upload_all();
+        Ok(())
+    }
+
+    /// Destroys the GPU device as a driver reset would (for testing the
+    /// recovery path); `deviceLost` turns true and rendering stops until
+    /// `restoreGraphics()`.
+    #[wasm_bindgen(js_name = simulateDeviceLoss)]
+    pub fn simulate_device_loss(&self) {
+        self.graphics.gpu.device.destroy();
     }
 
     /// The graphics backend in use: "webgpu" or "webgl2".
@@ -161,7 +196,9 @@ impl PlateSculpt {
             .set_plate(self.scene.material(), self.scene.load())
             .map_err(error)?;
         self.scene = scene;
-        self.upload_mesh();
+        let (lo, hi) = self.scene.mesh().bounds();
+        self.camera = OrbitCamera::framing(lo, hi);
+        self.upload_all();
         Ok(())
     }
 
@@ -315,19 +352,20 @@ impl PlateSculpt {
         self.graphics.frames.resize((width, height));
     }
 
-    /// True once the GPU device has been lost; the page should offer to
-    /// reload. The scene itself is kept.
+    /// True once the GPU device has been lost; call `restoreGraphics()`.
+    /// The scene itself is kept.
     #[wasm_bindgen(getter, js_name = deviceLost)]
     pub fn device_lost(&self) -> bool {
-        self.graphics.gpu.is_lost()
+        self.graphics.gpu.lost().is_some()
     }
 
-    /// Draws one frame.
+    /// Draws one frame. Throws if the device is lost (see `deviceLost`) or
+    /// reported an error.
     pub fn render(&mut self) -> Result<(), JsError> {
-        if self.graphics.gpu.is_lost() {
-            return Err(error(
-                "the graphics device was lost; reload the page to continue",
-            ));
+        // wgpu-core (WebGL2) reports a lost device when it is polled.
+        let _ = self.graphics.gpu.device.poll(wgpu::PollType::Poll);
+        if let Some(why) = self.graphics.gpu.lost() {
+            return Err(error(format!("the graphics device was lost ({why})")));
         }
         let frame = match self.graphics.frames.acquire() {
             Ok(frame) => frame,
@@ -339,18 +377,25 @@ impl PlateSculpt {
         self.graphics
             .frames
             .present(frame, &self.graphics.gpu.queue);
-        Ok(())
+        match self.graphics.gpu.take_error() {
+            Some(message) => Err(error(format!("graphics error: {message}"))),
+            None => Ok(()),
+        }
     }
 }
 
 impl PlateSculpt {
-    fn upload_mesh(&mut self) {
+    /// Uploads everything the renderer shows: mesh, weights, m, overlay.
+    fn upload_all(&mut self) {
         let (lo, hi) = self.scene.surface().domain();
         // About twelve grid lines across the chart.
         let spacing = ((hi - lo).max_element() / 12.0) as f32;
         self.graphics.renderer.set_mesh(self.scene.mesh(), spacing);
-        let (lo, hi) = self.scene.mesh().bounds();
-        self.camera = OrbitCamera::framing(lo, hi);
+        if let Some(region) = self.scene.region() {
+            self.graphics
+                .renderer
+                .set_weights(region.weights().samples());
+        }
         self.upload_amplitude();
         self.upload_overlay();
     }

@@ -7,6 +7,8 @@ const canvas = $('canvas');
 const viewport = canvas.parentElement;
 const alertBox = $('alert');
 const status = $('status');
+/** While a lost GPU device is being replaced, the app is busy: events wait. */
+let restoring = null;
 
 /** Shows a message where the visitor is looking; null hides it. */
 function showAlert(message) {
@@ -16,6 +18,7 @@ function showAlert(message) {
 
 /** Runs one action; a thrown error becomes the alert, prefixed by `what`. */
 function attempt(what, action) {
+  if (restoring) return undefined;
   try {
     const result = action();
     showAlert(null);
@@ -41,9 +44,12 @@ try {
   throw error;
 }
 
+// For tests and the browser console.
+window.plateSculpt = app;
+
 let frameRequested = false;
 function requestRender() {
-  if (frameRequested) return;
+  if (frameRequested || restoring) return;
   frameRequested = true;
   requestAnimationFrame(() => {
     frameRequested = false;
@@ -53,12 +59,31 @@ function requestRender() {
       // Counts drawn frames, so tests and embedders can wait for one.
       canvas.dataset.frames = String(Number(canvas.dataset.frames ?? 0) + 1);
     } catch (error) {
-      showAlert(`${error?.message ?? error}`);
+      if (app.deviceLost) restoreGraphics();
+      else showAlert(`${error?.message ?? error}`);
     }
   });
 }
 
+/** A lost GPU device gets a new one; the scene lives in Rust and is kept. */
+function restoreGraphics() {
+  if (restoring) return;
+  showAlert('The graphics device was lost; starting a new one. Your surface, boundary and settings are kept.');
+  restoring = app.restoreGraphics().then(
+    () => {
+      restoring = null;
+      showAlert('The graphics device was lost and has been restored; nothing was lost.');
+      requestRender();
+    },
+    (error) => {
+      restoring = null;
+      showAlert(`The graphics device was lost and could not be restored: ${error?.message ?? error}. Reload the page.`);
+    },
+  );
+}
+
 function updateReadouts() {
+  if (restoring) return;
   const r = app.readouts();
   const show = (key, text) => { document.querySelector(`[data-readout="${key}"]`).textContent = text; };
   show('D', plain(r.D));
@@ -116,8 +141,8 @@ function closeBoundary() {
   refresh();
 }
 $('close').addEventListener('click', closeBoundary);
-$('undo-point').addEventListener('click', () => { app.removeLastPoint(); showAlert(null); refresh(); });
-$('clear').addEventListener('click', () => { app.clearBoundary(); showAlert(null); refresh(); });
+$('undo-point').addEventListener('click', () => { attempt('Cannot remove the point', () => app.removeLastPoint()); refresh(); });
+$('clear').addEventListener('click', () => { attempt('Cannot clear', () => app.clearBoundary()); refresh(); });
 
 document.addEventListener('keydown', (event) => {
   const target = event.target;
@@ -127,12 +152,10 @@ document.addEventListener('keydown', (event) => {
     closeBoundary();
   } else if (event.key === 'Backspace') {
     event.preventDefault();
-    app.removeLastPoint();
-    showAlert(null);
+    attempt('Cannot remove the point', () => app.removeLastPoint());
     refresh();
   } else if (event.key === 'Escape') {
-    app.clearBoundary();
-    showAlert(null);
+    attempt('Cannot clear', () => app.clearBoundary());
     refresh();
   }
 });
@@ -149,7 +172,7 @@ canvas.addEventListener('pointermove', (event) => {
   if (!press.dragging && Math.hypot(event.clientX - press.x, event.clientY - press.y) > DRAG_THRESHOLD) {
     press.dragging = true;
   }
-  if (press.dragging) {
+  if (press.dragging && !restoring) {
     app.orbit(event.clientX - press.lastX, event.clientY - press.lastY);
     requestRender();
   }
@@ -168,11 +191,13 @@ canvas.addEventListener('pointerup', (event) => {
 canvas.addEventListener('pointercancel', () => { press = null; });
 canvas.addEventListener('wheel', (event) => {
   event.preventDefault();
+  if (restoring) return;
   app.zoom(Math.exp(event.deltaY * 0.0015));
   requestRender();
 }, { passive: false });
 
 new ResizeObserver(() => {
+  if (restoring) return;
   app.resize(canvas.clientWidth, canvas.clientHeight, devicePixelRatio);
   requestRender();
 }).observe(canvas);

@@ -1,8 +1,7 @@
 //! Getting an adapter, a device and a queue, in the browser (WebGPU or
 //! WebGL2, for a given surface) or natively without a window.
 
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// Why no GPU could be used.
 #[derive(Debug, Clone, thiserror::Error)]
@@ -27,7 +26,10 @@ pub struct Gpu {
     pub device: wgpu::Device,
     /// Its queue.
     pub queue: wgpu::Queue,
-    lost: Arc<AtomicBool>,
+    /// Why the device was lost, once it has been.
+    lost: Arc<Mutex<Option<String>>>,
+    /// The first error the device reported outside an error scope.
+    error: Arc<Mutex<Option<String>>>,
 }
 
 impl Gpu {
@@ -69,15 +71,32 @@ impl Gpu {
             })
             .await
             .map_err(|e| GpuError::NoDevice(e.to_string()))?;
-        let lost = Arc::new(AtomicBool::new(false));
-        let flag = lost.clone();
-        device
-            .set_device_lost_callback(move |_reason, _message| flag.store(true, Ordering::SeqCst));
+        let lost = Arc::new(Mutex::new(None));
+        let slot = lost.clone();
+        device.set_device_lost_callback(move |reason, message| {
+            let why = if message.is_empty() {
+                format!("{reason:?}")
+            } else {
+                format!("{reason:?}: {message}")
+            };
+            if let Ok(mut slot) = slot.lock() {
+                slot.get_or_insert(why);
+            }
+        });
+        // Record errors instead of wgpu's default of panicking on them.
+        let error = Arc::new(Mutex::new(None));
+        let slot = error.clone();
+        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+            if let Ok(mut slot) = slot.lock() {
+                slot.get_or_insert(e.to_string());
+            }
+        }));
         Ok(Gpu {
             adapter,
             device,
             queue,
             lost,
+            error,
         })
     }
 
@@ -105,9 +124,15 @@ impl Gpu {
         }
     }
 
-    /// True once the device has been lost (driver reset, tab in the
-    /// background too long, `destroy()`); everything on it must be rebuilt.
-    pub fn is_lost(&self) -> bool {
-        self.lost.load(Ordering::SeqCst)
+    /// Why the device was lost (driver reset, tab in the background too
+    /// long, `destroy()`), once it has been; everything on it must then be
+    /// rebuilt on a new device.
+    pub fn lost(&self) -> Option<String> {
+        self.lost.lock().ok().and_then(|slot| slot.clone())
+    }
+
+    /// Takes the first uncaptured device error, if any.
+    pub fn take_error(&self) -> Option<String> {
+        self.error.lock().ok().and_then(|mut slot| slot.take())
     }
 }

@@ -194,5 +194,22 @@ for (const backend of BACKENDS) {
       assert.equal(r.m, 1.70625);
       assert.ok(r.region > 100 && r.max > 0.9 * r.m, JSON.stringify(r));
     });
+
+    it('a lost GPU device is replaced and the scene is kept', async () => {
+      const page = await open();
+      await clickTriangle(page);
+      await afterFrame(page, () => page.keyboard.press('Enter'));
+      const before = await readouts(page);
+      const shot = await canvasPixels(page);
+      await page.evaluate(() => window.plateSculpt.simulateDeviceLoss());
+      // The next frame finds the device gone and restores it.
+      await setInput(page, 'Force q', 100);
+      const alert = page.locator('[role=alert]');
+      await page.waitForFunction(() => /has been restored/.test(document.querySelector('[role=alert]').textContent), null, { timeout: 20_000 });
+      assert.equal(await alert.isVisible(), true);
+      await afterFrame(page, () => setInput(page, 'Force q', 100));
+      assert.deepEqual(await readouts(page), before);
+      assert.ok(changedFraction(shot, await canvasPixels(page)) < 0.001, 'the same picture on the new device');
+    });
   });
 }
