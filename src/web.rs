@@ -51,15 +51,43 @@ pub struct PlateSculpt {
     /// The force's direction; its magnitude lives in the scene's load.
     axis: DVec3,
     force_webgl2: bool,
+    /// Names this session in the device-lost event.
+    id: u32,
+}
+
+/// Session ids, so that a page with several sessions knows whose device went.
+static NEXT_ID: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(1);
+
+/// The event a session dispatches on `window` when its GPU device is lost;
+/// `event.detail` is the session's `id`.
+const DEVICE_LOST_EVENT: &str = "plate-sculpt-device-lost";
+
+/// Dispatches the device-lost event from a microtask: WebGL2 reports the
+/// loss from inside a call into the session, which a listener calling back
+/// in would otherwise re-enter.
+fn announce_device_lost(id: u32) {
+    wasm_bindgen_futures::spawn_local(async move {
+        let Some(window) = web_sys::window() else {
+            return;
+        };
+        let init = web_sys::CustomEventInit::new();
+        init.set_detail(&JsValue::from(id));
+        if let Ok(event) = web_sys::CustomEvent::new_with_event_init_dict(DEVICE_LOST_EVENT, &init)
+        {
+            let _ = window.dispatch_event(&event);
+        }
+    });
 }
 
 impl Graphics {
     /// Opens a device for `canvas`: WebGPU where the browser offers an
-    /// adapter (unless `force_webgl2`), else WebGL2.
+    /// adapter (unless `force_webgl2`), else WebGL2. Its loss is announced
+    /// for session `id`.
     async fn new(
         canvas: &HtmlCanvasElement,
         viewport: Viewport,
         force_webgl2: bool,
+        id: u32,
     ) -> Result<Self, JsError> {
         let backends = if force_webgl2 {
             wgpu::Backends::GL
@@ -81,7 +109,9 @@ impl Graphics {
                     "this browser offers neither WebGPU nor WebGL2 for the canvas ({e})"
                 ))
             })?;
-        let gpu = Gpu::new(&instance, Some(&target)).await.map_err(error)?;
+        let gpu = Gpu::new(&instance, Some(&target), move || announce_device_lost(id))
+            .await
+            .map_err(error)?;
         let frames = SurfaceFrames::new(target, &gpu, (width, height)).map_err(error)?;
         let renderer = Renderer::new(&gpu, frames.view_format());
         Ok(Graphics {
@@ -127,7 +157,8 @@ impl PlateSculpt {
                 .clamp(0.5, 4.0),
         };
         let force_webgl2 = force_webgl2.unwrap_or(false);
-        let graphics = Graphics::new(&canvas, viewport, force_webgl2).await?;
+        let id = NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let graphics = Graphics::new(&canvas, viewport, force_webgl2, id).await?;
         let scene = Scene::new(surface, DEFAULT_RESOLUTION);
         let (lo, hi) = scene.mesh().bounds();
         let mut app = PlateSculpt {
@@ -138,6 +169,7 @@ impl PlateSculpt {
             graphics,
             axis: DVec3::Z,
             force_webgl2,
+            id,
         };
         app.upload_all();
         Ok(app)
@@ -147,7 +179,8 @@ impl PlateSculpt {
     /// uploads the scene again; the scene, boundary and camera are kept.
     #[wasm_bindgen(js_name = restoreGraphics)]
     pub async fn restore_graphics(&mut self) -> Result<(), JsError> {
-        self.graphics = Graphics::new(&self.canvas, self.viewport, self.force_webgl2).await?;
+        self.graphics =
+            Graphics::new(&self.canvas, self.viewport, self.force_webgl2, self.id).await?;
         self.upload_all();
         Ok(())
     }
@@ -158,6 +191,13 @@ impl PlateSculpt {
     #[wasm_bindgen(js_name = simulateDeviceLoss)]
     pub fn simulate_device_loss(&self) {
         self.graphics.gpu.device.destroy();
+    }
+
+    /// This session's id, as carried by the `plate-sculpt-device-lost`
+    /// event that is dispatched on `window` when its GPU device is lost.
+    #[wasm_bindgen(getter)]
+    pub fn id(&self) -> u32 {
+        self.id
     }
 
     /// The graphics backend in use: "webgpu" or "webgl2".

@@ -46,6 +46,11 @@ try {
 
 // For tests and the browser console.
 window.plateSculpt = app;
+// Read once: during a restore the session is busy and cannot be asked.
+const sessionId = app.id;
+addEventListener('plate-sculpt-device-lost', (event) => {
+  if (event.detail === sessionId) restoreGraphics();
+});
 
 let frameRequested = false;
 function requestRender() {
@@ -53,6 +58,7 @@ function requestRender() {
   frameRequested = true;
   requestAnimationFrame(() => {
     frameRequested = false;
+    if (restoring) return; // a restore began after this frame was asked for; it asks again
     try {
       app.render();
       viewport.dataset.backend = app.backend;

@@ -34,10 +34,13 @@ pub struct Gpu {
 
 impl Gpu {
     /// Opens a device on `instance`, able to draw to `surface` if given
-    /// (WebGL2 needs the surface to pick its adapter).
+    /// (WebGL2 needs the surface to pick its adapter). `on_lost` runs when
+    /// the device is lost, so that the owner can rebuild without waiting for
+    /// its next frame.
     pub async fn new(
         instance: &wgpu::Instance,
         surface: Option<&wgpu::Surface<'_>>,
+        on_lost: impl Fn() + Send + 'static,
     ) -> Result<Self, GpuError> {
         let adapter = instance
             .request_adapter(&wgpu::RequestAdapterOptions {
@@ -82,6 +85,7 @@ impl Gpu {
             if let Ok(mut slot) = slot.lock() {
                 slot.get_or_insert(why);
             }
+            on_lost();
         });
         // Record errors instead of wgpu's default of panicking on them.
         let error = Arc::new(Mutex::new(None));
@@ -108,7 +112,7 @@ impl Gpu {
                 .unwrap_or(wgpu::Backends::VULKAN | wgpu::Backends::GL),
             ..wgpu::InstanceDescriptor::new_without_display_handle()
         });
-        Self::new(&instance, None).await
+        Self::new(&instance, None, || {}).await
     }
 
     /// "webgpu", "webgl2", or the native backend's name.
