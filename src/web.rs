@@ -190,7 +190,10 @@ impl PlateSculpt {
     /// `restoreGraphics()`.
     #[wasm_bindgen(js_name = simulateDeviceLoss)]
     pub fn simulate_device_loss(&self) {
-        self.graphics.gpu.device.destroy();
+        self.graphics
+            .gpu
+            .destroy("destroyed by simulateDeviceLoss()");
+        announce_device_lost(self.id);
     }
 
     /// This session's id, as carried by the `plate-sculpt-device-lost`

@@ -46,10 +46,13 @@ try {
 
 // For tests and the browser console.
 window.plateSculpt = app;
-// Read once: during a restore the session is busy and cannot be asked.
+// A lost device is noticed by the next frame, which then restores it; the
+// event asks for that frame at once. (It may also come late from a device
+// already replaced: that frame then simply draws.) Read the id once: during
+// a restore the session is busy and cannot be asked.
 const sessionId = app.id;
 addEventListener('plate-sculpt-device-lost', (event) => {
-  if (event.detail === sessionId) restoreGraphics();
+  if (event.detail === sessionId) requestRender();
 });
 
 let frameRequested = false;

@@ -135,6 +135,15 @@ impl Gpu {
         self.lost.lock().ok().and_then(|slot| slot.clone())
     }
 
+    /// Destroys the device as a driver reset would, and records the loss at
+    /// once (the browser's own notification may come much later).
+    pub fn destroy(&self, why: &str) {
+        self.device.destroy();
+        if let Ok(mut slot) = self.lost.lock() {
+            slot.get_or_insert_with(|| why.to_string());
+        }
+    }
+
     /// Takes the first uncaptured device error, if any.
     pub fn take_error(&self) -> Option<String> {
         self.error.lock().ok().and_then(|mut slot| slot.take())

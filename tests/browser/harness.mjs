@@ -71,6 +71,7 @@ export async function openPage(browser, url, { width = 1000, height = 720 } = {}
   const problems = [];
   page.on('console', (message) => {
     if (message.type() === 'error') problems.push(`console: ${message.text()}`);
+    if (process.env.PLATE_SCULPT_CONSOLE) console.log(`[page ${message.type()}] ${message.text()}`);
   });
   page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
   await page.goto(url);

@@ -29,9 +29,11 @@ for (const backend of BACKENDS) {
       await browser?.close();
       await server?.close();
     });
-    afterEach(() => {
-      for (const { problems } of opened) assert.deepEqual(problems, [], 'no console errors or page errors');
+    afterEach(async () => {
+      const pages = opened;
       opened = [];
+      for (const { page } of pages) await page.close();
+      for (const { problems } of pages) assert.deepEqual(problems, [], 'no console errors or page errors');
     });
 
     async function open(query = '') {
@@ -202,10 +204,14 @@ for (const backend of BACKENDS) {
       const before = await readouts(page);
       const shot = await canvasPixels(page);
       await page.evaluate(() => window.plateSculpt.simulateDeviceLoss());
-      // The next frame finds the device gone and restores it.
-      await setInput(page, 'Force q', 100);
+      // The page notices by itself, with no further input, and restores.
       const alert = page.locator('[role=alert]');
-      await page.waitForFunction(() => /has been restored/.test(document.querySelector('[role=alert]').textContent), null, { timeout: 20_000 });
+      await page
+        .waitForFunction(() => /has been restored/.test(document.querySelector('[role=alert]').textContent), null, { timeout: 20_000 })
+        .catch(async (error) => {
+          const state = await page.evaluate(() => ({ alert: document.querySelector('[role=alert]').textContent, frames: document.querySelector('canvas').dataset.frames }));
+          throw new Error(`${error.message}: ${JSON.stringify(state)}`);
+        });
       assert.equal(await alert.isVisible(), true);
       await afterFrame(page, () => setInput(page, 'Force q', 100));
       assert.deepEqual(await readouts(page), before);
