@@ -31,6 +31,19 @@ impl WeightSample {
         gradient: [0.0; 3],
     };
 
+    /// The sample of a vertex at chart point `x` (gradient still zero).
+    #[inline]
+    pub fn at(map: &RadialMap, x: Vec2) -> Self {
+        let x = DVec2::new(x.x as f64, x.y as f64);
+        if !map.may_contain(x) {
+            return WeightSample::OUTSIDE;
+        }
+        WeightSample {
+            rho: map.rho(x).min(RHO_OUTSIDE as f64) as f32,
+            gradient: [0.0; 3],
+        }
+    }
+
     /// w = (ρ² − 1)² inside, 0 outside (as [`crate::plate::weight`], in f32).
     #[inline]
     pub fn weight(&self) -> f32 {
@@ -92,14 +105,7 @@ impl Weights {
         let mut max_weight = 0.0f32;
         self.samples.clear();
         self.samples.extend(chart.iter().enumerate().map(|(i, &x)| {
-            let x = DVec2::new(x.x as f64, x.y as f64);
-            if !map.may_contain(x) {
-                return WeightSample::OUTSIDE;
-            }
-            let sample = WeightSample {
-                rho: map.rho(x).min(RHO_OUTSIDE as f64) as f32,
-                gradient: [0.0; 3],
-            };
+            let sample = WeightSample::at(map, x);
             if sample.is_inside() {
                 inside.push(i as u32);
                 max_weight = max_weight.max(sample.weight());
@@ -154,6 +160,20 @@ impl Weights {
         }
         if lo > hi {
             return;
+        }
+        // A seam vertex gets the gradient of the triangles on both sides
+        // (as `mesh::share_across_seams`, on the samples in place).
+        for &[other, rep] in mesh.seams() {
+            let g = Vec3::from_array(samples[other as usize].gradient);
+            let r = &mut samples[rep as usize].gradient;
+            *r = (Vec3::from_array(*r) + g).to_array();
+        }
+        for &[other, rep] in mesh.seams() {
+            samples[other as usize].gradient = samples[rep as usize].gradient;
+            if samples[other as usize].gradient != [0.0; 3] {
+                lo = lo.min(other.min(rep) as usize);
+                hi = hi.max(other.max(rep) as usize);
+            }
         }
         let areas = &mesh.vertex_areas()[lo..=hi];
         for (sample, &area) in samples[lo..=hi].iter_mut().zip(areas) {

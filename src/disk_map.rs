@@ -10,10 +10,24 @@
 //! Finding the sector is a binary search over the rays sorted by angle, so
 //! one point costs O(log B) for B boundary points. The angle used for the
 //! search is a pseudo-angle (monotone in the true angle, no trigonometry).
+//!
+//! On a curved surface the paper measures |OX| and |OP| along the surface
+//! curve from O to P, not in the chart. [`RadialMap::measured_on`] does that
+//! with a table: along rays at evenly spaced pseudo-angles, the arc length
+//! from O as a fraction of the whole ray, at evenly spaced chart fractions;
+//! a point's ρ is the table interpolated at its pseudo-angle and chart
+//! fraction. That keeps ρ = 0 at O, ρ = 1 on the boundary and ρ increasing
+//! along every ray, at O(1) extra cost per point.
 
 use crate::region::Region;
+use crate::surfaces::Parametrization;
 use glam::DVec2;
 use std::f64::consts::TAU;
+
+/// Rays in the surface-length table.
+const TABLE_RAYS: usize = 256;
+/// Steps along each ray in the table.
+const TABLE_STEPS: usize = 32;
 
 /// Where a chart point lands on the disk.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -43,9 +57,23 @@ pub struct RadialMap {
     /// i to i + 1 in the boundary's own order).
     edges: Vec<usize>,
     region: Region,
-    /// Corners of the boundary's bounding box: outside it ρ > 1 without a search.
+    /// Corners of the boundary's bounding box relative to O: outside it ρ > 1
+    /// without a search.
     lower: DVec2,
     upper: DVec2,
+    /// Periods of chart coordinates that wrap round (a sphere's longitude):
+    /// a point is taken at its copy nearest O.
+    periods: [Option<f64>; 2],
+    /// Surface-measured ρ as a fraction of each ray's length, if measured on a surface.
+    lengths: Option<RayLengths>,
+}
+
+/// Normalised arc length along rays from O: `table[k * (TABLE_STEPS + 1) + j]`
+/// is the length from O to the point at chart fraction j / TABLE_STEPS of ray k,
+/// divided by the whole ray's length; ray k leaves O at pseudo-angle 4k / TABLE_RAYS.
+#[derive(Debug, Clone)]
+struct RayLengths {
+    table: Vec<f64>,
 }
 
 impl RadialMap {
@@ -93,9 +121,89 @@ impl RadialMap {
             gauges,
             edges,
             region: region.clone(),
-            lower,
-            upper,
+            lower: lower - centre,
+            upper: upper - centre,
+            periods: [None, None],
+            lengths: None,
         }
+    }
+
+    /// The same map for a chart whose coordinates wrap round with these
+    /// periods: every point is read at its copy nearest O (the region must
+    /// span less than a period).
+    pub fn with_periods(mut self, periods: [Option<f64>; 2]) -> Self {
+        self.periods = periods;
+        self
+    }
+
+    /// The same map with |OX| and |OP| measured along the surface curve from
+    /// O to P on `surface`, instead of in the chart (see the module docs).
+    pub fn measured_on(mut self, surface: &dyn Parametrization) -> Self {
+        let mut table = Vec::with_capacity(TABLE_RAYS * (TABLE_STEPS + 1));
+        for k in 0..TABLE_RAYS {
+            let d = pseudo_direction(4.0 * k as f64 / TABLE_RAYS as f64);
+            // The boundary point on this ray, where the chart fraction is 1.
+            let reach = d / self.gauges[self.sector(d)].dot(d);
+            let mut last = surface.point(self.centre);
+            let mut run = vec![0.0];
+            for j in 1..=TABLE_STEPS {
+                let next = surface.point(self.centre + reach * (j as f64 / TABLE_STEPS as f64));
+                run.push(run[j - 1] + last.distance(next));
+                last = next;
+            }
+            let total = run[TABLE_STEPS];
+            table.extend(
+                run.iter()
+                    .map(|l| if total > 0.0 { l / total } else { 0.0 }),
+            );
+            // Exactly 1 at the boundary, whatever the rounding.
+            if let Some(end) = table.last_mut() {
+                *end = 1.0;
+            }
+        }
+        self.lengths = Some(RayLengths { table });
+        self
+    }
+
+    /// The point relative to O, at its copy nearest O on a wrapping chart.
+    #[inline]
+    fn offset(&self, x: DVec2) -> DVec2 {
+        let mut d = x - self.centre;
+        if let Some(p) = self.periods[0] {
+            d.x -= (d.x / p).round() * p;
+        }
+        if let Some(p) = self.periods[1] {
+            d.y -= (d.y / p).round() * p;
+        }
+        d
+    }
+
+    /// The copy of chart point `x` nearest O (itself on a chart that does not wrap).
+    pub fn nearest_copy(&self, x: DVec2) -> DVec2 {
+        self.centre + self.offset(x)
+    }
+
+    /// ρ from the chart fraction τ along the ray at pseudo-angle `angle`.
+    #[inline]
+    fn measured(&self, angle: f64, tau: f64) -> f64 {
+        let Some(lengths) = &self.lengths else {
+            return tau;
+        };
+        if tau >= 1.0 {
+            return tau;
+        }
+        let u = angle * (TABLE_RAYS as f64 / 4.0);
+        let k0 = (u.floor() as usize).min(TABLE_RAYS - 1);
+        let k1 = (k0 + 1) % TABLE_RAYS;
+        let fu = u - k0 as f64;
+        let v = tau.max(0.0) * TABLE_STEPS as f64;
+        let j0 = (v.floor() as usize).min(TABLE_STEPS - 1);
+        let fv = v - j0 as f64;
+        let row = |k: usize| {
+            let r = &lengths.table[k * (TABLE_STEPS + 1)..];
+            r[j0] + (r[j0 + 1] - r[j0]) * fv
+        };
+        row(k0) + (row(k1) - row(k0)) * fu
     }
 
     /// The region this map belongs to.
@@ -111,60 +219,77 @@ impl RadialMap {
     /// True when the chart point may be inside (within the boundary's bounding box).
     #[inline]
     pub fn may_contain(&self, x: DVec2) -> bool {
-        x.cmpge(self.lower).all() && x.cmple(self.upper).all()
+        let d = self.offset(x);
+        d.cmpge(self.lower).all() && d.cmple(self.upper).all()
     }
 
     #[inline]
     fn sector(&self, d: DVec2) -> usize {
+        self.locate(d).0
+    }
+
+    /// The sector holding direction d, and d's pseudo-angle.
+    #[inline]
+    fn locate(&self, d: DVec2) -> (usize, f64) {
         let a = pseudo_angle(d);
-        match self.starts.partition_point(|&s| s <= a) {
+        let k = match self.starts.partition_point(|&s| s <= a) {
             0 => self.starts.len() - 1, // before the first ray: the wrap-around sector
             k => k - 1,
-        }
+        };
+        (k, a)
     }
 
     /// ρ of a chart point: 0 at O, 1 on the boundary, above 1 outside.
     #[inline]
     pub fn rho(&self, x: DVec2) -> f64 {
-        let d = x - self.centre;
+        let d = self.offset(x);
         if d == DVec2::ZERO {
             return 0.0;
         }
-        self.gauges[self.sector(d)].dot(d)
+        let (k, angle) = self.locate(d);
+        self.measured(angle, self.gauges[k].dot(d))
     }
 
-    /// ρ and, within the sector, the gauge vector ∇ρ (constant per sector).
-    #[inline]
-    pub fn rho_and_gradient(&self, x: DVec2) -> (f64, DVec2) {
-        let d = x - self.centre;
-        if d == DVec2::ZERO {
-            return (0.0, DVec2::ZERO);
+    /// The chart point on the straight chart segment from O to the boundary
+    /// point `p` whose ρ is `rho` (0 ≤ rho ≤ 1): where a ρ-contour crosses
+    /// that ray.
+    pub fn point_on_ray(&self, p: DVec2, rho: f64) -> DVec2 {
+        let d = self.offset(p);
+        let (_, angle) = self.locate(d);
+        // ρ is increasing in the chart fraction: bisect.
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..40 {
+            let mid = 0.5 * (lo + hi);
+            if self.measured(angle, mid) < rho {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
         }
-        let g = self.gauges[self.sector(d)];
-        (g.dot(d), g)
+        self.centre + d * (0.5 * (lo + hi))
     }
 
     /// The full disk image (ρ, θ) of a chart point other than O itself
     /// (which maps to ρ = 0, θ = 0).
     pub fn map(&self, x: DVec2) -> DiskPoint {
-        let d = x - self.centre;
+        let d = self.offset(x);
         if d == DVec2::ZERO {
             return DiskPoint {
                 rho: 0.0,
                 theta: 0.0,
             };
         }
-        let k = self.sector(d);
-        let rho = self.gauges[k].dot(d);
+        let (k, angle) = self.locate(d);
+        let tau = self.gauges[k].dot(d);
         let boundary = self.region.boundary();
         let i = self.edges[k];
         let points = boundary.points();
         let (a, b) = (points[i], points[(i + 1) % points.len()]);
-        let hit = self.centre + d / rho;
+        let hit = self.centre + d / tau;
         let t = ((hit - a).dot(b - a) / (b - a).length_squared()).clamp(0.0, 1.0);
         let s = boundary.arc_length(i) + t * boundary.segment_length(i);
         DiskPoint {
-            rho,
+            rho: self.measured(angle, tau),
             theta: boundary.angle_at_arc_length(s),
         }
     }
@@ -186,6 +311,20 @@ impl RadialMap {
         let points = boundary.points();
         let t = (s - boundary.arc_length(i)) / boundary.segment_length(i);
         points[i].lerp(points[(i + 1) % points.len()], t)
+    }
+}
+
+/// A direction whose pseudo-angle is `p` (the inverse of [`pseudo_angle`], up to length).
+fn pseudo_direction(p: f64) -> DVec2 {
+    let p = p.rem_euclid(4.0);
+    if p < 1.0 {
+        DVec2::new(1.0 - p, p)
+    } else if p < 2.0 {
+        DVec2::new(1.0 - p, 2.0 - p)
+    } else if p < 3.0 {
+        DVec2::new(p - 3.0, 2.0 - p)
+    } else {
+        DVec2::new(p - 3.0, p - 4.0)
     }
 }
 
@@ -220,6 +359,25 @@ mod tests {
             assert!(p > last && (0.0..4.0).contains(&p), "{k}: {p} after {last}");
             last = p;
         }
+    }
+
+    #[test]
+    fn pseudo_direction_inverts_pseudo_angle() {
+        for k in 0..400 {
+            let p = k as f64 / 100.0;
+            assert!((pseudo_angle(pseudo_direction(p)) - p).abs() < 1e-12, "{p}");
+        }
+    }
+
+    #[test]
+    fn periodic_charts_read_points_at_their_copy_nearest_the_centre() {
+        let c = [(6.0, -0.5), (6.6, -0.5), (6.6, 0.5), (6.0, 0.5)];
+        let map = RadialMap::new(&region(&c)).with_periods([Some(TAU), None]);
+        // 6.3 + ... : the centre sits at s = 6.3, past the seam at 2π.
+        let across = DVec2::new(6.5 - TAU, 0.0);
+        assert!((map.rho(across) - map.rho(DVec2::new(6.5, 0.0))).abs() < 1e-12);
+        assert!(map.rho(across) < 1.0);
+        assert!(map.may_contain(across));
     }
 
     #[test]

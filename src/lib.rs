@@ -22,6 +22,7 @@ pub mod plate;
 pub mod region;
 pub mod render;
 pub mod scene;
+pub mod surface_metric;
 pub mod surfaces;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

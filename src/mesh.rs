@@ -55,6 +55,9 @@ pub struct Mesh {
     vertex_areas: Vec<f32>,
     chart: Option<Vec<Vec2>>,
     adjacency: VertexTriangles,
+    /// Pairs [other, representative] of vertices that are one point of the
+    /// surface, split only because the chart jumps there (a seam, a pole).
+    seams: Vec<[u32; 2]>,
 }
 
 /// For every vertex, the triangles around it (compressed rows: the
@@ -99,6 +102,20 @@ impl Mesh {
         triangles: Vec<[u32; 3]>,
         chart: Option<Vec<Vec2>>,
     ) -> Result<Self, MeshError> {
+        Self::with_seams(positions, triangles, chart, Vec::new())
+    }
+
+    /// As [`Mesh::new`], for a mesh whose chart is cut open: each
+    /// `[other, representative]` pair in `seams` is one point of the surface
+    /// held by two vertices (the chart differs, the position must not).
+    /// Normals, areas and gradients are summed over both, so the seam does
+    /// not show. A representative must not itself be an `other`.
+    pub fn with_seams(
+        positions: Vec<Vec3>,
+        triangles: Vec<[u32; 3]>,
+        chart: Option<Vec<Vec2>>,
+        seams: Vec<[u32; 2]>,
+    ) -> Result<Self, MeshError> {
         if triangles.is_empty() || positions.is_empty() {
             return Err(MeshError::NoTriangles);
         }
@@ -115,6 +132,16 @@ impl Mesh {
                 });
             }
         }
+        if let Some(&[other, rep]) = seams
+            .iter()
+            .find(|p| p.iter().any(|&i| i as usize >= vertices))
+        {
+            return Err(MeshError::IndexOutOfRange {
+                triangle: 0,
+                index: other.max(rep),
+                vertices,
+            });
+        }
         if let Some(chart) = &chart {
             if chart.len() != vertices {
                 return Err(MeshError::ChartLength {
@@ -123,7 +150,7 @@ impl Mesh {
                 });
             }
         }
-        let (normals, vertex_areas) = normals_and_areas(&positions, &triangles);
+        let (normals, vertex_areas) = normals_and_areas(&positions, &triangles, &seams);
         let adjacency = VertexTriangles::new(positions.len(), &triangles);
         Ok(Mesh {
             positions,
@@ -132,6 +159,7 @@ impl Mesh {
             vertex_areas,
             chart,
             adjacency,
+            seams,
         })
     }
 
@@ -166,6 +194,11 @@ impl Mesh {
         &a.triangles[a.offsets[v as usize] as usize..a.offsets[v as usize + 1] as usize]
     }
 
+    /// The [other, representative] vertex pairs that are one surface point.
+    pub fn seams(&self) -> &[[u32; 2]] {
+        &self.seams
+    }
+
     /// Number of vertices.
     pub fn vertex_count(&self) -> usize {
         self.positions.len()
@@ -196,7 +229,7 @@ impl Mesh {
         if let Some(i) = positions.iter().position(|p| !p.is_finite()) {
             return Err(MeshError::NotFinite(i));
         }
-        let (normals, areas) = normals_and_areas(&positions, &self.triangles);
+        let (normals, areas) = normals_and_areas(&positions, &self.triangles, &self.seams);
         self.positions = positions;
         self.normals = normals;
         self.vertex_areas = areas;
@@ -204,7 +237,92 @@ impl Mesh {
     }
 }
 
-fn normals_and_areas(positions: &[Vec3], triangles: &[[u32; 3]]) -> (Vec<Vec3>, Vec<f32>) {
+/// Adds each seam vertex's sum into its representative's, then gives the
+/// total back to both: one surface point, one value.
+pub(crate) fn share_across_seams<T: Copy + std::ops::AddAssign>(
+    values: &mut [T],
+    seams: &[[u32; 2]],
+) {
+    for &[other, rep] in seams {
+        let v = values[other as usize];
+        values[rep as usize] += v;
+    }
+    for &[other, rep] in seams {
+        values[other as usize] = values[rep as usize];
+    }
+}
+
+impl Mesh {
+    /// Moves some vertices in place and brings normals and areas up to date
+    /// around them only: the work is proportional to the vertices moved, and
+    /// nothing of the mesh is copied (undo of a large deformation relies on
+    /// this). Positions must be finite; non-finite ones are skipped.
+    pub fn move_vertices(&mut self, moves: impl IntoIterator<Item = (u32, Vec3)>) {
+        let mut moved = Vec::new();
+        for (v, p) in moves {
+            if p.is_finite() && (v as usize) < self.positions.len() {
+                self.positions[v as usize] = p;
+                moved.push(v);
+            }
+        }
+        if moved.is_empty() {
+            return;
+        }
+        // Normals change for every corner of a triangle that has a moved corner.
+        let mut marked = vec![false; self.positions.len()];
+        let mut affected = Vec::new();
+        for &v in &moved {
+            for &t in self.triangles_around(v) {
+                for c in self.triangles[t as usize] {
+                    if !std::mem::replace(&mut marked[c as usize], true) {
+                        affected.push(c);
+                    }
+                }
+            }
+        }
+        // A seam point's value is shared by all its vertices: redo them all.
+        for _ in 0..2 {
+            for &[other, rep] in &self.seams {
+                let (o, r) = (other as usize, rep as usize);
+                if marked[o] != marked[r] {
+                    let newcomer = if marked[o] { rep } else { other };
+                    marked[o] = true;
+                    marked[r] = true;
+                    affected.push(newcomer);
+                }
+            }
+        }
+        for &v in &affected {
+            let (mut n, mut area) = (Vec3::ZERO, 0.0);
+            for &t in self.triangles_around(v) {
+                let [a, b, c] = self.triangles[t as usize].map(|i| self.positions[i as usize]);
+                let cross = (b - a).cross(c - a);
+                n += cross;
+                area += cross.length() / 6.0;
+            }
+            self.normals[v as usize] = n;
+            self.vertex_areas[v as usize] = area;
+        }
+        let seams: Vec<[u32; 2]> = self
+            .seams
+            .iter()
+            .copied()
+            .filter(|&[o, _]| marked[o as usize])
+            .collect();
+        share_across_seams(&mut self.normals, &seams);
+        share_across_seams(&mut self.vertex_areas, &seams);
+        for &v in &affected {
+            let n = &mut self.normals[v as usize];
+            *n = n.try_normalize().unwrap_or(Vec3::Z);
+        }
+    }
+}
+
+fn normals_and_areas(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+    seams: &[[u32; 2]],
+) -> (Vec<Vec3>, Vec<f32>) {
     let mut normals = vec![Vec3::ZERO; positions.len()];
     let mut areas = vec![0.0f32; positions.len()];
     for &[a, b, c] in triangles {
@@ -221,6 +339,8 @@ fn normals_and_areas(positions: &[Vec3], triangles: &[[u32; 3]]) -> (Vec<Vec3>, 
             areas[i as usize] += third;
         }
     }
+    share_across_seams(&mut normals, seams);
+    share_across_seams(&mut areas, seams);
     for n in &mut normals {
         // A vertex with only degenerate triangles keeps a usable normal.
         *n = n.try_normalize().unwrap_or(Vec3::Z);
@@ -258,6 +378,33 @@ mod tests {
         assert_eq!(mesh.triangles_around(1), &[0]);
         assert_eq!(mesh.triangles_around(2), &[0, 1]);
         assert_eq!(mesh.triangles_around(3), &[1]);
+    }
+
+    #[test]
+    fn moving_vertices_updates_normals_like_a_rebuild() {
+        let mut mesh = crate::surfaces::BuiltinSurface::Sphere.tessellate(16);
+        let lifted: Vec<(u32, Vec3)> = (0..mesh.vertex_count() as u32)
+            .filter(|&v| mesh.positions()[v as usize].z > 1.5)
+            .map(|v| (v, mesh.positions()[v as usize] * 1.2))
+            .collect();
+        let mut expected: Vec<Vec3> = mesh.positions().to_vec();
+        for &(v, p) in &lifted {
+            expected[v as usize] = p;
+        }
+        mesh.move_vertices(lifted);
+        let rebuilt = Mesh::with_seams(
+            expected,
+            mesh.triangles().to_vec(),
+            None,
+            mesh.seams().to_vec(),
+        )
+        .unwrap();
+        for (a, b) in mesh.normals().iter().zip(rebuilt.normals()) {
+            assert!((*a - *b).length() < 1e-5, "{a} vs {b}");
+        }
+        for (a, b) in mesh.vertex_areas().iter().zip(rebuilt.vertex_areas()) {
+            assert!((a - b).abs() < 1e-5);
+        }
     }
 
     #[test]

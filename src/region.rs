@@ -93,6 +93,25 @@ impl Boundary {
         Self::build(cleaned, lengths)
     }
 
+    /// The same boundary with its segment lengths measured another way (on
+    /// the surface in 3D): `lengths[i]` for the segment from point i to i + 1.
+    pub fn remeasured(mut self, lengths: Vec<f64>) -> Result<Self, RegionError> {
+        if lengths.len() != self.points.len() {
+            return Err(RegionError::BadSegmentLength(
+                lengths.len().min(self.points.len()),
+            ));
+        }
+        if let Some(i) = lengths.iter().position(|l| !(l.is_finite() && *l > 0.0)) {
+            return Err(RegionError::BadSegmentLength(i));
+        }
+        let mut s = 0.0;
+        for (i, l) in lengths.iter().enumerate() {
+            s += l;
+            self.cumulative[i + 1] = s;
+        }
+        Ok(self)
+    }
+
     fn build(points: Vec<DVec2>, lengths: Vec<f64>) -> Result<Self, RegionError> {
         let signed_area = signed_area(&points);
         let extent = bounding_box(&points);

@@ -1,17 +1,19 @@
 //! What a visitor edits, free of GPU and browser: a surface, the boundary
-//! being drawn on it, the closed region's weights, and the plate parameters.
+//! being drawn on it, the closed region's weights, the plate parameters,
+//! and the deformations already applied.
 //!
 //! The browser shell and the command line drive the same `Scene`; the
 //! renderer only reads it. Every edit either succeeds or leaves the scene
 //! exactly as it was.
 
-use crate::deform::Weights;
+use crate::deform::{WeightSample, Weights};
 use crate::disk_map::RadialMap;
 use crate::mesh::Mesh;
 use crate::pick::{self, SurfacePoint};
 use crate::plate::{self, Material, PlateError};
 use crate::region::{Boundary, Region, RegionError};
-use crate::surfaces::BuiltinSurface;
+use crate::surface_metric;
+use crate::surfaces::{BuiltinSurface, Parametrization};
 use glam::{DVec2, DVec3, Vec3};
 
 /// Why an edit was refused.
@@ -28,15 +30,21 @@ pub enum SceneError {
         "the region is too small to contain any vertex of the mesh; draw a larger one or raise the resolution"
     )]
     EmptyRegion,
-    /// A point could not be placed on the surface.
-    #[error("point {0} is not on the surface")]
-    OffSurface(usize),
+    /// The boundary winds round a periodic chart coordinate (round a
+    /// sphere's axis, a torus's tube).
+    #[error("{0}")]
+    WrapsAround(String),
+    /// Apply needs a closed boundary.
+    #[error("there is no closed region to apply; close a boundary first")]
+    NothingToApply,
 }
 
 /// One clicked boundary point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BoundaryPoint {
-    /// Where it lies in the surface's (s, t) chart.
+    /// Where it lies in the surface's (s, t) chart; on a chart that wraps
+    /// round, the copy nearest the previous point, so the boundary's chart
+    /// polygon has no jumps.
     pub chart: DVec2,
     /// Where it lies in space.
     pub position: Vec3,
@@ -95,13 +103,62 @@ pub struct Query {
     pub displacement: DVec3,
 }
 
+/// A built-in surface with the deformations applied to it so far: still a
+/// parametric surface, S'(s, t) = S(s, t) + Σ w_k(s, t) m_k, so boundaries
+/// drawn after an apply follow the deformed surface and are measured on it.
+#[derive(Debug, Clone)]
+pub struct SculptedSurface {
+    base: BuiltinSurface,
+    applied: Vec<(RadialMap, DVec3)>,
+}
+
+impl SculptedSurface {
+    /// The undeformed surface.
+    pub fn base(&self) -> BuiltinSurface {
+        self.base
+    }
+
+    /// How many deformations have been applied.
+    pub fn applied(&self) -> usize {
+        self.applied.len()
+    }
+}
+
+impl Parametrization for SculptedSurface {
+    fn point(&self, st: DVec2) -> DVec3 {
+        self.applied
+            .iter()
+            .fold(self.base.point(st), |p, (map, m)| {
+                p + plate::weight(map.rho(st)) * *m
+            })
+    }
+
+    fn is_flat(&self) -> bool {
+        self.base.is_flat() && self.applied.is_empty()
+    }
+
+    fn periods(&self) -> [Option<f64>; 2] {
+        self.base.periods()
+    }
+}
+
+/// An applied deformation, recorded sparsely for undo: the vertices it moved
+/// and where they were.
+#[derive(Debug, Clone)]
+struct Applied {
+    map: RadialMap,
+    amplitude: DVec3,
+    moved: Vec<u32>,
+    before: Vec<Vec3>,
+}
+
 /// Segments drawn per boundary edge so that it follows a curved surface.
 const SAMPLES_PER_EDGE: usize = 24;
 
 /// A surface, a boundary on it and the plate that deforms its region.
 #[derive(Debug, Clone)]
 pub struct Scene {
-    surface: BuiltinSurface,
+    surface: SculptedSurface,
     mesh: Mesh,
     points: Vec<BoundaryPoint>,
     closed: Option<ClosedRegion>,
@@ -110,6 +167,8 @@ pub struct Scene {
     amplitude: DVec3,
     /// Weights of a region no longer shown, recycled by the next close.
     spare: Option<Weights>,
+    history: Vec<Applied>,
+    undone: Vec<Applied>,
 }
 
 impl Scene {
@@ -120,7 +179,10 @@ impl Scene {
         let load = DVec3::new(0.0, 0.0, 100.0);
         let amplitude = load / (64.0 * material.rigidity());
         Scene {
-            surface,
+            surface: SculptedSurface {
+                base: surface,
+                applied: Vec::new(),
+            },
             mesh: surface.tessellate(resolution),
             points: Vec::new(),
             closed: None,
@@ -128,15 +190,22 @@ impl Scene {
             load,
             amplitude,
             spare: None,
+            history: Vec::new(),
+            undone: Vec::new(),
         }
     }
 
-    /// The surface.
-    pub fn surface(&self) -> BuiltinSurface {
-        self.surface
+    /// The built-in surface the scene started from.
+    pub fn base_surface(&self) -> BuiltinSurface {
+        self.surface.base
     }
 
-    /// The undeformed mesh.
+    /// The surface as it is now, with every applied deformation.
+    pub fn surface(&self) -> &SculptedSurface {
+        &self.surface
+    }
+
+    /// The mesh, with applied deformations but not the current one.
     pub fn mesh(&self) -> &Mesh {
         &self.mesh
     }
@@ -169,11 +238,19 @@ impl Scene {
     /// Adds a boundary point where a ray or snap met the mesh. A click after
     /// the boundary was closed starts a new boundary.
     pub fn add_point(&mut self, hit: SurfacePoint) {
+        let chart = hit.chart(&self.mesh).unwrap_or_default();
+        self.add_chart_point(DVec2::new(chart.x as f64, chart.y as f64));
+    }
+
+    /// Adds a boundary point given by its chart coordinates.
+    pub fn add_chart_point(&mut self, chart: DVec2) {
         if self.open() {
             self.points.clear();
         }
-        let chart = hit.chart(&self.mesh).unwrap_or_default();
-        let chart = DVec2::new(chart.x as f64, chart.y as f64);
+        let chart = match self.points.last() {
+            Some(last) => nearest_copy(chart, last.chart, self.surface.periods()),
+            None => chart,
+        };
         self.points.push(BoundaryPoint {
             chart,
             position: self.surface.point(chart).as_vec3(),
@@ -211,17 +288,26 @@ impl Scene {
         }
     }
 
+    /// The disk map the current points would make once closed, without
+    /// closing: for drawing the mapping while the boundary is being drawn.
+    pub fn tentative_map(&self) -> Result<RadialMap, SceneError> {
+        if let Some(region) = &self.closed {
+            return Ok(region.map.clone());
+        }
+        let chart: Vec<DVec2> = self.points.iter().map(|p| p.chart).collect();
+        build_map(&self.surface, &chart)
+    }
+
     /// Closes the boundary from the last point to the first and computes
     /// the region's weights. On failure the open boundary stays as it was.
     pub fn close(&mut self) -> Result<(), SceneError> {
-        let boundary = Boundary::new(self.points.iter().map(|p| p.chart))?;
-        let region = Region::new(boundary)?;
-        let map = RadialMap::new(&region);
+        let chart: Vec<DVec2> = self.points.iter().map(|p| p.chart).collect();
+        let map = build_map(&self.surface, &chart)?;
         // Closing again (a repeated Enter) recomputes into the same buffers.
         self.open();
-        let chart = self.mesh.chart().unwrap_or_default();
+        let vertex_chart = self.mesh.chart().unwrap_or_default();
         let mut weights = self.spare.take().unwrap_or_else(|| Weights::none(0));
-        weights.recompute(&self.mesh, chart, &map);
+        weights.recompute(&self.mesh, vertex_chart, &map);
         if weights.region_vertices() == 0 {
             self.spare = Some(weights);
             return Err(SceneError::EmptyRegion);
@@ -240,6 +326,94 @@ impl Scene {
         self.material = material;
         self.load = load;
         Ok(())
+    }
+
+    /// Bakes the current deformation into the mesh and the surface, so that
+    /// a new region can be drawn on the result; the boundary is cleared.
+    /// Undo takes it back.
+    pub fn apply(&mut self) -> Result<(), SceneError> {
+        let Some(region) = self.closed.take() else {
+            return Err(SceneError::NothingToApply);
+        };
+        let m = self.amplitude.as_vec3();
+        let samples = region.weights.samples();
+        let moved: Vec<u32> = (0..samples.len() as u32)
+            .filter(|&i| samples[i as usize].weight() > 0.0)
+            .collect();
+        let before: Vec<Vec3> = moved
+            .iter()
+            .map(|&i| self.mesh.positions()[i as usize])
+            .collect();
+        let after = moved
+            .iter()
+            .zip(&before)
+            .map(|(&i, p)| (i, *p + samples[i as usize].weight() * m));
+        self.mesh.move_vertices(after);
+        self.surface
+            .applied
+            .push((region.map.clone(), self.amplitude));
+        self.history.push(Applied {
+            map: region.map,
+            amplitude: self.amplitude,
+            moved,
+            before,
+        });
+        self.undone.clear();
+        self.spare = Some(region.weights);
+        self.points.clear();
+        Ok(())
+    }
+
+    /// Applied deformations that can be undone.
+    pub fn undo_depth(&self) -> usize {
+        self.history.len()
+    }
+
+    /// Undone deformations that can be redone.
+    pub fn redo_depth(&self) -> usize {
+        self.undone.len()
+    }
+
+    /// Takes back the last applied deformation, restoring the moved vertices
+    /// exactly. The current boundary is cleared. False if there is none.
+    pub fn undo(&mut self) -> bool {
+        let Some(step) = self.history.pop() else {
+            return false;
+        };
+        self.clear();
+        self.mesh
+            .move_vertices(step.moved.iter().copied().zip(step.before.iter().copied()));
+        self.surface.applied.pop();
+        self.undone.push(step);
+        true
+    }
+
+    /// Applies again the last undone deformation. False if there is none.
+    pub fn redo(&mut self) -> bool {
+        let Some(step) = self.undone.pop() else {
+            return false;
+        };
+        self.clear();
+        let chart = self.mesh.chart().unwrap_or_default();
+        let m = step.amplitude.as_vec3();
+        // The same weights as when it was applied: the map is deterministic.
+        let after: Vec<(u32, Vec3)> = step
+            .moved
+            .iter()
+            .zip(&step.before)
+            .map(|(&i, p)| {
+                (
+                    i,
+                    *p + WeightSample::at(&step.map, chart[i as usize]).weight() * m,
+                )
+            })
+            .collect();
+        self.mesh.move_vertices(after);
+        self.surface
+            .applied
+            .push((step.map.clone(), step.amplitude));
+        self.history.push(step);
+        true
     }
 
     /// The numbers for the readouts.
@@ -275,7 +449,11 @@ impl Scene {
     pub fn query(&self, point: Vec3) -> Query {
         let hit = pick::closest_point(&self.mesh, point);
         let chart = hit.chart(&self.mesh).unwrap_or_default();
-        let chart = DVec2::new(chart.x as f64, chart.y as f64);
+        self.query_chart(DVec2::new(chart.x as f64, chart.y as f64))
+    }
+
+    /// The displacement at a chart point, from the disk map.
+    pub fn query_chart(&self, chart: DVec2) -> Query {
         let rho = self
             .closed
             .as_ref()
@@ -300,21 +478,75 @@ impl Scene {
         };
         let mut line = Vec::with_capacity(edges * SAMPLES_PER_EDGE + 1);
         for i in 0..edges {
-            let (a, b) = (self.points[i].chart, self.points[(i + 1) % n].chart);
+            let a = self.points[i].chart;
+            let b = nearest_copy(self.points[(i + 1) % n].chart, a, self.surface.periods());
             for k in 0..SAMPLES_PER_EDGE {
                 let st = a.lerp(b, k as f64 / SAMPLES_PER_EDGE as f64);
                 line.push(self.surface.point(st).as_vec3());
             }
         }
-        if let Some(last) = self.points.get(if self.closed.is_some() {
+        let end = if self.closed.is_some() {
             0
         } else {
             n.wrapping_sub(1)
-        }) {
+        };
+        if let Some(last) = self.points.get(end) {
             line.push(last.position);
         }
         line
     }
+}
+
+/// The copy of chart point `x` nearest `near`, on a chart that wraps round
+/// with `periods` (x itself on one that does not).
+pub fn nearest_copy(x: DVec2, near: DVec2, periods: [Option<f64>; 2]) -> DVec2 {
+    let mut d = x - near;
+    if let Some(p) = periods[0] {
+        d.x -= (d.x / p).round() * p;
+    }
+    if let Some(p) = periods[1] {
+        d.y -= (d.y / p).round() * p;
+    }
+    near + d
+}
+
+/// The disk map of the region inside `chart` (a closed polygon, consecutive
+/// points already at nearest copies), with arc length, centre and ρ measured
+/// on `surface` unless it is flat.
+fn build_map(surface: &SculptedSurface, chart: &[DVec2]) -> Result<RadialMap, SceneError> {
+    let periods = surface.periods();
+    if let (Some(first), Some(last)) = (chart.first(), chart.last()) {
+        // Closing from the last point back to the first must land on the
+        // first point itself, not a copy a period away: otherwise the loop
+        // winds round the chart.
+        let back = nearest_copy(*first, *last, periods);
+        for axis in 0..2 {
+            if (back[axis] - first[axis]).abs() > 1e-9 {
+                return Err(SceneError::WrapsAround(surface.base.wrap_message(axis)));
+            }
+        }
+    }
+    let boundary = Boundary::new(chart.iter().copied())?;
+    let (boundary, centre) = if surface.is_flat() {
+        let centre = boundary.area_centroid();
+        (boundary, centre)
+    } else {
+        let points = boundary.points();
+        let lengths = (0..points.len())
+            .map(|i| {
+                surface_metric::segment_length(surface, points[i], points[(i + 1) % points.len()])
+            })
+            .collect();
+        let (centre, _) = surface_metric::area_centroid(surface, points);
+        (boundary.remeasured(lengths)?, centre)
+    };
+    let region = Region::with_centre(boundary, centre)?;
+    let map = RadialMap::new(&region).with_periods(periods);
+    Ok(if surface.is_flat() {
+        map
+    } else {
+        map.measured_on(surface)
+    })
 }
 
 #[cfg(test)]
@@ -364,6 +596,7 @@ mod tests {
         let bad = Material::new(1e-10, 0.0, 1e-10).unwrap();
         assert!(scene.set_plate(bad, DVec3::new(0.0, 0.0, 1e300)).is_err());
         assert_eq!(scene.amplitude(), m);
+        assert_eq!(scene.apply(), Err(SceneError::NothingToApply));
     }
 
     #[test]
@@ -384,5 +617,55 @@ mod tests {
         scene.add_point_near(Vec3::ZERO);
         assert!(scene.region().is_none());
         assert_eq!(scene.points().len(), 1);
+    }
+
+    #[test]
+    fn apply_undo_redo_give_back_exact_positions() {
+        let mut scene = triangle_scene();
+        let flat = scene.mesh().positions().to_vec();
+        scene.close().unwrap();
+        let bulged = scene.deformed_positions();
+        scene.apply().unwrap();
+        assert_eq!(scene.mesh().positions(), &bulged[..]);
+        assert!(scene.points().is_empty() && scene.region().is_none());
+        // A second region on the bulge is measured on the deformed surface.
+        assert!(!scene.surface().is_flat());
+        assert!(scene.undo());
+        assert_eq!(scene.mesh().positions(), &flat[..]);
+        assert!(scene.surface().is_flat());
+        assert!(scene.redo());
+        assert_eq!(scene.mesh().positions(), &bulged[..]);
+        assert!(!scene.redo());
+    }
+
+    #[test]
+    fn a_boundary_round_the_sphere_is_refused() {
+        let mut scene = Scene::new(BuiltinSurface::Sphere, 32);
+        for k in 0..6 {
+            scene.add_chart_point(DVec2::new(k as f64 * std::f64::consts::TAU / 6.0, 0.8));
+        }
+        let err = scene.close().unwrap_err();
+        assert!(matches!(err, SceneError::WrapsAround(_)));
+        assert!(err.to_string().contains("pole"), "{err}");
+    }
+
+    #[test]
+    fn a_region_across_the_sphere_seam_deforms_both_sides() {
+        let mut scene = Scene::new(BuiltinSurface::Sphere, 64);
+        for (s, t) in [(-0.4, -0.3), (0.4, -0.3), (0.4, 0.3), (-0.4, 0.3)] {
+            scene.add_chart_point(DVec2::new(s, t));
+        }
+        scene.close().unwrap();
+        let chart = scene.mesh().chart().unwrap();
+        let w = scene.region().unwrap().weights().samples();
+        let near = |s: f32| {
+            (0..chart.len())
+                .filter(|&i| (chart[i].x - s).abs() < 0.05 && chart[i].y.abs() < 0.05)
+                .any(|i| w[i].is_inside())
+        };
+        assert!(
+            near(0.2) && near(std::f32::consts::TAU - 0.2),
+            "vertices on both sides of s = 0 move"
+        );
     }
 }

@@ -430,7 +430,7 @@ impl PlateSculpt {
 impl PlateSculpt {
     /// Uploads everything the renderer shows: mesh, weights, m, overlay.
     fn upload_all(&mut self) {
-        let (lo, hi) = self.scene.surface().domain();
+        let (lo, hi) = self.scene.base_surface().domain();
         // About twelve grid lines across the chart.
         let spacing = ((hi - lo).max_element() / 12.0) as f32;
         self.graphics.renderer.set_mesh(self.scene.mesh(), spacing);
