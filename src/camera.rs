@@ -28,6 +28,29 @@ pub struct OrbitCamera {
     pub fov_y: f32,
 }
 
+/// How a camera looks at a mesh, independent of its size: turned and
+/// tilted as [`OrbitCamera`], at `zoom` times the distance that frames it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CameraPose {
+    /// Angle about z.
+    pub yaw: f32,
+    /// Angle above the x-y plane.
+    pub pitch: f32,
+    /// Factor on the framing distance.
+    pub zoom: f32,
+}
+
+impl Default for CameraPose {
+    fn default() -> Self {
+        let camera = OrbitCamera::default();
+        CameraPose {
+            yaw: camera.yaw,
+            pitch: camera.pitch,
+            zoom: 1.0,
+        }
+    }
+}
+
 const PITCH_LIMIT: f32 = 89.0 * std::f32::consts::PI / 180.0;
 const MIN_DISTANCE: f32 = 0.5;
 const MAX_DISTANCE: f32 = 200.0;
@@ -55,6 +78,17 @@ impl OrbitCamera {
             distance: (radius / (camera.fov_y * 0.5).sin() * 0.95)
                 .clamp(MIN_DISTANCE, MAX_DISTANCE),
             ..camera
+        }
+    }
+
+    /// A camera that frames a box in the given pose.
+    pub fn posed(lower: Vec3, upper: Vec3, pose: CameraPose) -> Self {
+        let framed = OrbitCamera::framing(lower, upper);
+        OrbitCamera {
+            yaw: pose.yaw,
+            pitch: pose.pitch.clamp(-PITCH_LIMIT, PITCH_LIMIT),
+            distance: (framed.distance * pose.zoom).clamp(MIN_DISTANCE, MAX_DISTANCE),
+            ..framed
         }
     }
 

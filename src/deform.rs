@@ -112,6 +112,26 @@ impl Weights {
             }
             sample
         }));
+        // A seam point is one point: all its vertices take the
+        // representative's weight (their chart coordinates differ by a period,
+        // which rounds differently).
+        let mut changed = false;
+        for &[other, rep] in mesh.seams() {
+            let shared = self.samples[rep as usize];
+            let sample = &mut self.samples[other as usize];
+            changed |= *sample != shared;
+            *sample = shared;
+        }
+        if changed {
+            inside.clear();
+            max_weight = 0.0;
+            for (i, sample) in self.samples.iter().enumerate() {
+                if sample.is_inside() {
+                    inside.push(i as u32);
+                    max_weight = max_weight.max(sample.weight());
+                }
+            }
+        }
         self.region_vertices = inside.len();
         self.max_weight = max_weight;
         self.accumulate_gradients(mesh, &inside);

@@ -19,10 +19,12 @@ pub mod export;
 pub mod mesh;
 pub mod pick;
 pub mod plate;
+pub mod presets;
 pub mod region;
 pub mod render;
 pub mod scene;
 pub mod surface_metric;
 pub mod surfaces;
+pub mod teaching;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

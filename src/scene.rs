@@ -6,7 +6,7 @@
 //! renderer only reads it. Every edit either succeeds or leaves the scene
 //! exactly as it was.
 
-use crate::deform::{WeightSample, Weights};
+use crate::deform::Weights;
 use crate::disk_map::RadialMap;
 use crate::mesh::Mesh;
 use crate::pick::{self, SurfacePoint};
@@ -142,14 +142,28 @@ impl Parametrization for SculptedSurface {
     }
 }
 
-/// An applied deformation, recorded sparsely for undo: the vertices it moved
-/// and where they were.
+/// An applied deformation, recorded sparsely for undo and redo: the
+/// vertices it moved, where they were, and their weights.
 #[derive(Debug, Clone)]
 struct Applied {
     map: RadialMap,
     amplitude: DVec3,
     moved: Vec<u32>,
     before: Vec<Vec3>,
+    weights: Vec<f32>,
+}
+
+impl Applied {
+    /// Where the moved vertices go: before + w m, the same arithmetic as
+    /// the renderer's, so apply and redo land on the same bits.
+    fn after(&self) -> impl Iterator<Item = (u32, Vec3)> + '_ {
+        let m = self.amplitude.as_vec3();
+        self.moved
+            .iter()
+            .zip(&self.before)
+            .zip(&self.weights)
+            .map(move |((&i, p), &w)| (i, *p + w * m))
+    }
 }
 
 /// Segments drawn per boundary edge so that it follows a curved surface.
@@ -335,29 +349,28 @@ impl Scene {
         let Some(region) = self.closed.take() else {
             return Err(SceneError::NothingToApply);
         };
-        let m = self.amplitude.as_vec3();
         let samples = region.weights.samples();
         let moved: Vec<u32> = (0..samples.len() as u32)
             .filter(|&i| samples[i as usize].weight() > 0.0)
             .collect();
-        let before: Vec<Vec3> = moved
-            .iter()
-            .map(|&i| self.mesh.positions()[i as usize])
-            .collect();
-        let after = moved
-            .iter()
-            .zip(&before)
-            .map(|(&i, p)| (i, *p + samples[i as usize].weight() * m));
-        self.mesh.move_vertices(after);
-        self.surface
-            .applied
-            .push((region.map.clone(), self.amplitude));
-        self.history.push(Applied {
+        let step = Applied {
+            before: moved
+                .iter()
+                .map(|&i| self.mesh.positions()[i as usize])
+                .collect(),
+            weights: moved
+                .iter()
+                .map(|&i| samples[i as usize].weight())
+                .collect(),
+            moved,
             map: region.map,
             amplitude: self.amplitude,
-            moved,
-            before,
-        });
+        };
+        self.mesh.move_vertices(step.after());
+        self.surface
+            .applied
+            .push((step.map.clone(), step.amplitude));
+        self.history.push(step);
         self.undone.clear();
         self.spare = Some(region.weights);
         self.points.clear();
@@ -394,21 +407,7 @@ impl Scene {
             return false;
         };
         self.clear();
-        let chart = self.mesh.chart().unwrap_or_default();
-        let m = step.amplitude.as_vec3();
-        // The same weights as when it was applied: the map is deterministic.
-        let after: Vec<(u32, Vec3)> = step
-            .moved
-            .iter()
-            .zip(&step.before)
-            .map(|(&i, p)| {
-                (
-                    i,
-                    *p + WeightSample::at(&step.map, chart[i as usize]).weight() * m,
-                )
-            })
-            .collect();
-        self.mesh.move_vertices(after);
+        self.mesh.move_vertices(step.after());
         self.surface
             .applied
             .push((step.map.clone(), step.amplitude));
@@ -470,31 +469,45 @@ impl Scene {
     /// it follows the surface; closed (ending at the first point) once the
     /// region is closed.
     pub fn boundary_polyline(&self) -> Vec<Vec3> {
-        let n = self.points.len();
-        let edges = if self.closed.is_some() {
-            n
-        } else {
-            n.saturating_sub(1)
-        };
-        let mut line = Vec::with_capacity(edges * SAMPLES_PER_EDGE + 1);
-        for i in 0..edges {
-            let a = self.points[i].chart;
-            let b = nearest_copy(self.points[(i + 1) % n].chart, a, self.surface.periods());
-            for k in 0..SAMPLES_PER_EDGE {
-                let st = a.lerp(b, k as f64 / SAMPLES_PER_EDGE as f64);
-                line.push(self.surface.point(st).as_vec3());
-            }
-        }
-        let end = if self.closed.is_some() {
-            0
-        } else {
-            n.wrapping_sub(1)
-        };
-        if let Some(last) = self.points.get(end) {
-            line.push(last.position);
-        }
-        line
+        let chart: Vec<DVec2> = self.points.iter().map(|p| p.chart).collect();
+        chart_polyline(&self.surface, &chart, self.closed.is_some())
     }
+}
+
+impl Scene {
+    /// The boundaries of the applied deformations, drawn on the surface as
+    /// it is now.
+    pub fn applied_boundary_polylines(&self) -> Vec<Vec<Vec3>> {
+        self.surface
+            .applied
+            .iter()
+            .map(|(map, _)| chart_polyline(&self.surface, map.region().boundary().points(), true))
+            .collect()
+    }
+}
+
+/// A chart polygon (consecutive points at nearest copies) drawn on the
+/// surface, each edge sampled so that it follows the surface.
+fn chart_polyline(surface: &SculptedSurface, chart: &[DVec2], closed: bool) -> Vec<Vec3> {
+    let n = chart.len();
+    let edges = if closed { n } else { n.saturating_sub(1) };
+    let mut line = Vec::with_capacity(edges * SAMPLES_PER_EDGE + 1);
+    for i in 0..edges {
+        let a = chart[i];
+        let b = nearest_copy(chart[(i + 1) % n], a, surface.periods());
+        for k in 0..SAMPLES_PER_EDGE {
+            line.push(
+                surface
+                    .point(a.lerp(b, k as f64 / SAMPLES_PER_EDGE as f64))
+                    .as_vec3(),
+            );
+        }
+    }
+    let end = if closed { 0 } else { n.wrapping_sub(1) };
+    if let Some(last) = chart.get(end) {
+        line.push(surface.point(*last).as_vec3());
+    }
+    line
 }
 
 /// The copy of chart point `x` nearest `near`, on a chart that wraps round

@@ -263,3 +263,132 @@ fn bad_input_is_refused_with_one_line() {
     assert_refused(&["deform", "--boundary", TRIANGLE, "--nu", "abc"], "abc");
     assert_refused(&["deform"], "--boundary");
 }
+
+#[test]
+fn presets_give_the_table_from_the_command_line() {
+    for (id, d, m) in [
+        ("fig3", 0.915751, 1.70625),
+        ("fig4c", 1.831502, 0.853125),
+        ("fig5c", 2.747253, 1.1375),
+        ("fig5d", 2.747253, -0.6825),
+    ] {
+        let out = run(&["deform", "--preset", id, "--stats", "-"]);
+        assert!(
+            out.status.success(),
+            "{id}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let stats: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert!((stats["D"].as_f64().unwrap() - d).abs() <= 5e-6 * d, "{id}");
+        assert!(
+            (stats["m"][2].as_f64().unwrap() - m).abs() <= 5e-6 * m.abs(),
+            "{id}"
+        );
+        assert_eq!(stats["preset"], id);
+    }
+    let out = run(&["deform", "--preset", "fig5a", "--stats", "-"]);
+    let stats: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(stats["max_displacement"].as_f64(), Some(0.0));
+    // Flags override the figure's parameters.
+    let out = run(&["deform", "--preset", "fig3", "--E", "20000", "--stats", "-"]);
+    let stats: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!((stats["m"][2].as_f64().unwrap() - 0.853125).abs() < 1e-12);
+    assert_refused(&["deform", "--preset", "fig9"], "unknown preset \"fig9\"");
+    assert_refused(
+        &["deform", "--preset", "fig3", "--boundary", TRIANGLE],
+        "cannot be used with",
+    );
+}
+
+fn read_png(path: &std::path::Path) -> (u32, u32, Vec<u8>) {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let mut pixels = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut pixels).unwrap();
+    pixels.truncate(info.buffer_size());
+    (info.width, info.height, pixels)
+}
+
+#[test]
+fn figures_render_every_preset_at_the_asked_size() {
+    let dir = std::env::temp_dir().join(format!("plate-sculpt-figures-{}", std::process::id()));
+    let out = run(&[
+        "figures",
+        "--out-dir",
+        dir.to_str().unwrap(),
+        "--size",
+        "120x90",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let ids: Vec<&str> = plate_sculpt::presets::all().iter().map(|p| p.id).collect();
+    assert_eq!(ids.len(), 16);
+    let background = [231u8, 235, 240, 255];
+    let mut images = std::collections::HashMap::new();
+    for id in ids {
+        let (w, h, pixels) = read_png(&dir.join(format!("{id}.png")));
+        assert_eq!((w, h), (120, 90), "{id}");
+        let drawn = pixels.chunks(4).filter(|p| *p != background).count();
+        assert!(
+            drawn > (w * h / 10) as usize,
+            "{id}: only {drawn} pixels are not background"
+        );
+        images.insert(id, pixels);
+    }
+    let differing = |a: &str, b: &str| {
+        images[a]
+            .chunks(4)
+            .zip(images[b].chunks(4))
+            .filter(|(p, q)| p != q)
+            .count()
+    };
+    assert!(
+        differing("fig5b", "fig5c") > 200,
+        "the strong pull looks different"
+    );
+    assert!(
+        differing("fig4a", "fig4b") > 200,
+        "the undeformed figure looks different"
+    );
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn one_figure_at_a_time_and_bad_sizes_refused() {
+    let dir = std::env::temp_dir().join(format!("plate-sculpt-figure-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("fig6f.png");
+    let out = run(&[
+        "figure",
+        "fig6f",
+        "--out",
+        path.to_str().unwrap(),
+        "--size",
+        "160x200",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(read_png(&path).0, 160);
+    assert_refused(
+        &[
+            "figure",
+            "fig6f",
+            "--out",
+            path.to_str().unwrap(),
+            "--size",
+            "8x8",
+        ],
+        "--size",
+    );
+    assert_refused(
+        &["figure", "nope", "--out", path.to_str().unwrap()],
+        "unknown preset \"nope\"",
+    );
+    std::fs::remove_dir_all(dir).ok();
+}

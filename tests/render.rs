@@ -29,13 +29,15 @@ fn a_deformed_region_shows_up_in_the_pixels() {
     }
     scene.close().unwrap();
     let mut target = Offscreen::new(&gpu, SIZE.0, SIZE.1);
-    target.renderer.set_mesh(scene.mesh(), 0.5);
+    target
+        .renderer
+        .set_mesh(scene.mesh(), glam::Vec2::splat(0.5));
     target
         .renderer
         .set_weights(scene.region().unwrap().weights().samples());
     target
         .renderer
-        .set_overlay(render::scene_overlay(&scene).instances());
+        .set_overlay(render::scene_overlay(&scene, render::OverlayOptions::default()).instances());
     let camera = OrbitCamera::framing(Vec3::new(-3.0, -3.0, 0.0), Vec3::new(3.0, 3.0, 0.0));
     let view = View::from_camera(&camera, Vec2::new(SIZE.0 as f32, SIZE.1 as f32), 1.0);
 

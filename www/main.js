@@ -1,10 +1,11 @@
 // The page: forwards clicks, drags and slider values to the Rust core and
 // shows what it reports. All geometry and physics happen in Rust.
 import init, { PlateSculpt } from './pkg/plate_sculpt.js';
+import { drawMapping, drawProfile, formulas } from './teaching.js';
 
 const $ = (id) => document.getElementById(id);
 const canvas = $('canvas');
-const viewport = canvas.parentElement;
+const viewport = canvas.closest('.viewport');
 const alertBox = $('alert');
 const status = $('status');
 /** While a lost GPU device is being replaced, the app is busy: events wait. */
@@ -33,6 +34,7 @@ function attempt(what, action) {
 const plain = (x) => String(Number(x.toPrecision(6)));
 
 const params = new URLSearchParams(location.search);
+const hash = () => new URLSearchParams(location.hash.slice(1));
 let app;
 try {
   await init();
@@ -91,6 +93,47 @@ function restoreGraphics() {
   );
 }
 
+// Teaching views: on by default where there is room for them.
+const views = {
+  mapping: $('show-mapping'),
+  profile: $('show-profile'),
+  formulas: $('show-formulas'),
+  colours: $('show-colours'),
+};
+const roomy = matchMedia('(min-width: 721px)').matches;
+for (const key of ['mapping', 'profile', 'formulas']) views[key].checked = roomy;
+/** The profile's vertical scale: steady while sliders move, reset with the boundary. */
+let profileRange = 0;
+let boundaryVersion = 0;
+let drawnVersion = -1;
+
+function updateTeaching(r) {
+  $('mapping-view').hidden = !views.mapping.checked;
+  $('profile-view').hidden = !views.profile.checked;
+  $('formulas').hidden = !views.formulas.checked;
+  $('legend').hidden = !views.colours.checked;
+  $('legend-max').textContent = `|m| = ${plain(Math.abs(r.m))}`;
+  if (drawnVersion !== boundaryVersion) profileRange = 0;
+  profileRange = Math.max(profileRange, 1.25 * Math.abs(r.m), 1e-3);
+  if (views.mapping.checked || views.profile.checked) {
+    const fetch = (get) => {
+      try {
+        return get();
+      } catch (error) {
+        return new Error(r.points < 3 ? 'Place at least three boundary points to see the mapping.' : error.message);
+      }
+    };
+    if (views.mapping.checked) drawMapping($('mapping'), fetch(() => app.mappingView()), r.m);
+    if (views.profile.checked) drawProfile($('profile'), fetch(() => app.profile()), r.m, profileRange);
+  }
+  drawnVersion = boundaryVersion;
+  if (views.formulas.checked) {
+    const text = formulas(app.plate(), r);
+    $('formula-D').textContent = text.D;
+    $('formula-m').textContent = text.m;
+  }
+}
+
 function updateReadouts() {
   if (restoring) return;
   const r = app.readouts();
@@ -105,6 +148,7 @@ function updateReadouts() {
     : r.points === 0
       ? 'Click on the surface to place boundary points.'
       : `${r.points} point${r.points === 1 ? '' : 's'} placed. Press Enter or click the first point to close.`;
+  updateTeaching(r);
 }
 
 function refresh() {
@@ -112,15 +156,18 @@ function refresh() {
   requestRender();
 }
 
-// Surfaces.
-const surfaceSelect = $('surface');
-for (const { name, label } of PlateSculpt.surfaces()) {
-  surfaceSelect.append(new Option(label, name, false, name === (params.get('surface') ?? 'plane')));
-}
-surfaceSelect.addEventListener('change', () => {
-  attempt('Cannot switch surface', () => app.setSurface(surfaceSelect.value));
+/** After the boundary changed: the teaching views must be recomputed. */
+function boundaryEdited() {
+  boundaryVersion++;
   refresh();
-});
+}
+
+for (const view of Object.values(views)) {
+  view.addEventListener('change', () => {
+    app.setColourMap(views.colours.checked);
+    refresh();
+  });
+}
 
 // Sliders, each paired with a number box; both drive the same setter.
 const materialIds = ['E', 'nu', 'h'];
@@ -144,14 +191,58 @@ for (const id of [...materialIds, 'q']) {
 }
 $('axis').addEventListener('change', () => { applyForce(); refresh(); });
 
+/** Shows the session's parameters in the controls (after a preset). */
+function showParameters() {
+  const p = app.plate();
+  for (const [id, value] of [['E', p.E], ['nu', p.nu], ['h', p.h], ['q', p.q]]) {
+    $(id).value = String(value);
+    $(`${id}-value`).value = String(value);
+  }
+  $('axis').value = p.axis;
+  surfaceSelect.value = app.surface;
+}
+
+// Surfaces and the paper's figures.
+const surfaceSelect = $('surface');
+for (const { name, label } of PlateSculpt.surfaces()) {
+  surfaceSelect.append(new Option(label, name, false, name === app.surface));
+}
+surfaceSelect.addEventListener('change', () => {
+  attempt('Cannot switch surface', () => app.setSurface(surfaceSelect.value));
+  presetSelect.value = '';
+  history.replaceState(null, '', location.pathname + location.search);
+  boundaryEdited();
+});
+const presetSelect = $('preset');
+for (const { id, title } of PlateSculpt.presets()) presetSelect.append(new Option(title, id));
+
+function loadPreset(id) {
+  const loaded = attempt(`Cannot load figure "${id}"`, () => { app.loadPreset(id); return true; });
+  if (loaded) {
+    presetSelect.value = id;
+    showParameters();
+  }
+  boundaryEdited();
+  return loaded;
+}
+presetSelect.addEventListener('change', () => {
+  if (!presetSelect.value) return;
+  if (loadPreset(presetSelect.value)) history.replaceState(null, '', `#preset=${presetSelect.value}`);
+});
+function loadFromHash() {
+  const id = hash().get('preset');
+  if (id) loadPreset(id);
+}
+addEventListener('hashchange', loadFromHash);
+
 // Boundary editing.
 function closeBoundary() {
   attempt('Cannot close the boundary', () => app.close());
-  refresh();
+  boundaryEdited();
 }
 $('close').addEventListener('click', closeBoundary);
-$('undo-point').addEventListener('click', () => { attempt('Cannot remove the point', () => app.removeLastPoint()); refresh(); });
-$('clear').addEventListener('click', () => { attempt('Cannot clear', () => app.clearBoundary()); refresh(); });
+$('undo-point').addEventListener('click', () => { attempt('Cannot remove the point', () => app.removeLastPoint()); boundaryEdited(); });
+$('clear').addEventListener('click', () => { attempt('Cannot clear', () => app.clearBoundary()); boundaryEdited(); });
 
 document.addEventListener('keydown', (event) => {
   const target = event.target;
@@ -162,10 +253,10 @@ document.addEventListener('keydown', (event) => {
   } else if (event.key === 'Backspace') {
     event.preventDefault();
     attempt('Cannot remove the point', () => app.removeLastPoint());
-    refresh();
+    boundaryEdited();
   } else if (event.key === 'Escape') {
     attempt('Cannot clear', () => app.clearBoundary());
-    refresh();
+    boundaryEdited();
   }
 });
 
@@ -192,7 +283,7 @@ canvas.addEventListener('pointerup', (event) => {
   if (press && !press.dragging) {
     const box = canvas.getBoundingClientRect();
     const result = attempt('Cannot place a point', () => app.click(event.clientX - box.left, event.clientY - box.top));
-    refresh();
+    boundaryEdited();
     if (result === 'missed') status.textContent = 'That click missed the surface: click on the surface itself to place a point.';
   }
   press = null;
@@ -208,7 +299,8 @@ canvas.addEventListener('wheel', (event) => {
 new ResizeObserver(() => {
   if (restoring) return;
   app.resize(canvas.clientWidth, canvas.clientHeight, devicePixelRatio);
-  requestRender();
+  refresh();
 }).observe(canvas);
 
+loadFromHash();
 refresh();

@@ -11,8 +11,10 @@ struct Frame {
 
 struct Deform {
     amplitude: vec4<f32>,
-    // x: chart grid spacing (0: none), y: region tint (0 or 1)
+    // x: region tint (0 or 1), y: displacement colour map (0 or 1)
     style: vec4<f32>,
+    // xy: chart grid spacing in s and t (0: no lines)
+    grid: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> frame: Frame;
@@ -32,6 +34,7 @@ struct VertexOut {
     @location(1) normal: vec3<f32>,
     @location(2) chart: vec2<f32>,
     @location(3) rho: f32,
+    @location(4) displacement: f32,
 };
 
 @vertex
@@ -46,15 +49,32 @@ fn vs_main(v: VertexIn) -> VertexOut {
     out.normal = v.normal * (1.0 + dot(v.gradient, m)) - dot(m, v.normal) * v.gradient;
     out.chart = v.chart;
     out.rho = v.rho;
+    out.displacement = w;
     return out;
 }
 
-// 1 on a line of the chart grid, fading to 0 within about a pixel.
-fn grid_line(chart: vec2<f32>, spacing: f32) -> f32 {
-    let cell = chart / spacing;
+// 1 on a line of the chart grid, fading to 0 within about a pixel; an axis
+// with spacing 0 has no lines.
+fn grid_line(chart: vec2<f32>, spacing: vec2<f32>) -> f32 {
+    let cell = chart / max(spacing, vec2<f32>(1e-6));
     let width = max(fwidth(cell), vec2<f32>(1e-6));
     let distance = abs(fract(cell - 0.5) - 0.5) / width;
-    return 1.0 - min(min(distance.x, distance.y), 1.0);
+    let line = vec2<f32>(1.0) - min(distance, vec2<f32>(1.0));
+    let on = select(vec2<f32>(0.0), line, spacing > vec2<f32>(0.0));
+    return max(on.x, on.y);
+}
+
+// Viridis, as a polynomial fit (Matt Zucker's), t in [0, 1].
+fn viridis(t: f32) -> vec3<f32> {
+    let c0 = vec3<f32>(0.2777273, 0.0054073, 0.3340998);
+    let c1 = vec3<f32>(0.1050930, 1.4046134, 1.3845901);
+    let c2 = vec3<f32>(-0.3308618, 0.2148476, 0.0950952);
+    let c3 = vec3<f32>(-4.6342305, -5.7991008, -19.3324409);
+    let c4 = vec3<f32>(6.2282699, 14.1799333, 56.6905526);
+    let c5 = vec3<f32>(4.7763849, -13.7451453, -65.3530326);
+    let c6 = vec3<f32>(-5.4354559, 4.6458521, 26.3124352);
+    let x = clamp(t, 0.0, 1.0);
+    return c0 + x * (c1 + x * (c2 + x * (c3 + x * (c4 + x * (c5 + x * c6)))));
 }
 
 // 1 on the rho = 1/4, 1/2, 3/4 contours, which show the disk map's rings.
@@ -68,8 +88,7 @@ fn rho_contour(rho: f32) -> f32 {
 @fragment
 fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
     // Derivatives first, while control flow is still uniform.
-    let spacing = deform.style.x;
-    let grid = select(0.0, grid_line(in.chart, max(spacing, 1e-6)), spacing > 0.0);
+    let grid = grid_line(in.chart, deform.grid.xy);
     let contour = rho_contour(in.rho);
 
     var n = normalize(in.normal);
@@ -83,7 +102,11 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
 
     var albedo = vec3<f32>(0.42, 0.47, 0.55);
     let inside = in.rho < 1.0;
-    if inside && deform.style.y > 0.5 {
+    if deform.style.y > 0.5 {
+        // Displacement magnitude w |m| over |m|: the weight itself. The
+        // fit is in sRGB; the target encodes linear colour, so decode.
+        albedo = pow(viridis(in.displacement), vec3<f32>(2.2));
+    } else if inside && deform.style.x > 0.5 {
         albedo = mix(albedo, vec3<f32>(0.95, 0.50, 0.16), 0.7);
     }
     albedo = albedo * (1.0 - 0.35 * grid);

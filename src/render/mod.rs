@@ -6,6 +6,8 @@
 //! boundary closes. The plate amplitude m is one uniform, so moving a slider
 //! writes 32 bytes whatever the mesh size.
 
+#[cfg(not(target_arch = "wasm32"))]
+mod figure;
 mod gpu;
 #[cfg(not(target_arch = "wasm32"))]
 mod offscreen;
@@ -13,10 +15,12 @@ mod overlay;
 mod surface;
 mod targets;
 
+#[cfg(not(target_arch = "wasm32"))]
+pub use figure::{FigureError, render_preset};
 pub use gpu::{Gpu, GpuError};
 #[cfg(not(target_arch = "wasm32"))]
 pub use offscreen::{Offscreen, ReadbackError};
-pub use overlay::{OverlayBuilder, OverlayInstance, scene_overlay};
+pub use overlay::{OverlayBuilder, OverlayInstance, OverlayOptions, scene_overlay};
 pub use surface::{Frame, SurfaceError, SurfaceFrames};
 
 use crate::deform::WeightSample;
@@ -53,8 +57,10 @@ struct FrameUniform {
 struct DeformUniform {
     /// m in x, y, z.
     amplitude: [f32; 4],
-    /// Chart grid spacing (0: no grid), region tint on/off, unused, unused.
+    /// Region tint on/off, displacement colour map on/off, unused, unused.
     style: [f32; 4],
+    /// Chart grid spacing in s and t (0: no lines), unused, unused.
+    grid: [f32; 4],
 }
 
 /// One vertex of the mesh buffer.
@@ -139,7 +145,8 @@ impl Renderer {
         });
         let deform = DeformUniform {
             amplitude: [0.0; 4],
-            style: [0.0, 1.0, 0.0, 0.0],
+            style: [1.0, 0.0, 0.0, 0.0],
+            grid: [0.0; 4],
         };
         let deform_uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("deform"),
@@ -204,23 +211,15 @@ impl Renderer {
         self.sample_count
     }
 
-    /// Uploads a mesh; its weights start out all outside. `grid_spacing` is
-    /// the chart distance between grid lines (0 for none).
-    pub fn set_mesh(&mut self, mesh: &Mesh, grid_spacing: f32) {
-        let chart = mesh.chart();
-        let vertices: Vec<MeshVertex> = (0..mesh.vertex_count())
-            .map(|i| MeshVertex {
-                position: mesh.positions()[i].to_array(),
-                normal: mesh.normals()[i].to_array(),
-                chart: chart.map_or([0.0; 2], |c| c[i].to_array()),
-            })
-            .collect();
+    /// Uploads a mesh; its weights start out all outside. `grid` is the
+    /// chart distance between grid lines in s and t (0 for none).
+    pub fn set_mesh(&mut self, mesh: &Mesh, grid: glam::Vec2) {
         let vertices = self
             .device
             .create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some("mesh vertices"),
-                contents: bytemuck::cast_slice(&vertices),
-                usage: wgpu::BufferUsages::VERTEX,
+                contents: bytemuck::cast_slice(&mesh_vertices(mesh)),
+                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
             });
         let weights = self
             .device
@@ -243,8 +242,32 @@ impl Renderer {
             index_count: 3 * mesh.triangle_count() as u32,
             vertex_count: mesh.vertex_count(),
         });
-        self.deform.style[0] = grid_spacing;
+        self.deform.grid = [grid.x, grid.y, 0.0, 0.0];
         self.write_deform();
+    }
+
+    /// Re-uploads the positions and normals of the current mesh (same
+    /// vertex count) after an apply or undo moved some of them.
+    pub fn update_mesh(&mut self, mesh: &Mesh) {
+        if let Some(gpu_mesh) = &self.mesh {
+            if gpu_mesh.vertex_count == mesh.vertex_count() {
+                self.queue.write_buffer(
+                    &gpu_mesh.vertices,
+                    0,
+                    bytemuck::cast_slice(&mesh_vertices(mesh)),
+                );
+            }
+        }
+    }
+
+    /// Uploads everything a scene shows: mesh, weights, amplitude, overlay.
+    pub fn load_scene(&mut self, scene: &crate::scene::Scene, overlay: &OverlayBuilder) {
+        self.set_mesh(scene.mesh(), grid_spacing(scene));
+        if let Some(region) = scene.region() {
+            self.set_weights(region.weights().samples());
+        }
+        self.set_amplitude(scene.amplitude().as_vec3());
+        self.set_overlay(overlay.instances());
     }
 
     /// Uploads the weights of a region (one sample per vertex of the current
@@ -278,6 +301,13 @@ impl Renderer {
 
     /// Shows or hides the region tint.
     pub fn set_tint(&mut self, on: bool) {
+        self.deform.style[0] = if on { 1.0 } else { 0.0 };
+        self.write_deform();
+    }
+
+    /// Colours the surface by displacement magnitude, from 0 to |m|
+    /// (viridis), instead of the plain tint.
+    pub fn set_colour_map(&mut self, on: bool) {
         self.deform.style[1] = if on { 1.0 } else { 0.0 };
         self.write_deform();
     }
@@ -392,6 +422,23 @@ impl Renderer {
         self.queue.submit(Some(encoder.finish()));
         self.targets = Some(targets);
     }
+}
+
+fn mesh_vertices(mesh: &Mesh) -> Vec<MeshVertex> {
+    let chart = mesh.chart();
+    (0..mesh.vertex_count())
+        .map(|i| MeshVertex {
+            position: mesh.positions()[i].to_array(),
+            normal: mesh.normals()[i].to_array(),
+            chart: chart.map_or([0.0; 2], |c| c[i].to_array()),
+        })
+        .collect()
+}
+
+/// About twelve grid lines across each chart coordinate of a built-in surface.
+pub fn grid_spacing(scene: &crate::scene::Scene) -> glam::Vec2 {
+    let (lo, hi) = scene.base_surface().domain();
+    ((hi - lo) / 12.0).as_vec2()
 }
 
 fn mesh_pipeline(

@@ -75,20 +75,20 @@ export async function openPage(browser, url, { width = 1000, height = 720 } = {}
   });
   page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
   await page.goto(url);
-  await page.waitForSelector('canvas[data-frames]', { timeout: 30_000 });
+  await page.waitForSelector('#canvas[data-frames]', { timeout: 30_000 });
   return { page, problems };
 }
 
 /** The number of frames the page has drawn so far. */
 export async function frames(page) {
-  return Number(await page.getAttribute('canvas', 'data-frames'));
+  return Number(await page.getAttribute('#canvas', 'data-frames'));
 }
 
 /** Runs `action`, then waits until the page has drawn a new frame and the compositor has shown it. */
 export async function afterFrame(page, action) {
   const before = await frames(page);
   await action();
-  await page.waitForFunction((n) => Number(document.querySelector('canvas').dataset.frames) > n, before, { timeout: 15_000 });
+  await page.waitForFunction((n) => Number(document.getElementById('canvas').dataset.frames) > n, before, { timeout: 15_000 });
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
 }
 
@@ -106,13 +106,13 @@ export async function readoutTexts(page) {
 
 /** Clicks the canvas at fractions (fx, fy) of its size. */
 export async function clickCanvas(page, fx, fy) {
-  const box = await page.locator('canvas').boundingBox();
+  const box = await page.locator('#canvas').boundingBox();
   await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
 }
 
 /** The canvas as decoded pixels: { width, height, at(x, y) → [r, g, b] }. */
 export async function canvasPixels(page) {
-  const png = PNG.sync.read(await page.locator('canvas').screenshot());
+  const png = PNG.sync.read(await page.locator('#canvas').screenshot());
   return {
     width: png.width,
     height: png.height,
@@ -167,4 +167,35 @@ export async function saveArtifact(page, name) {
   const dir = path.join(here, 'artifacts');
   await fs.mkdir(dir, { recursive: true });
   await page.screenshot({ path: path.join(dir, name) });
+}
+
+/**
+ * A 2D canvas's pixels, every other one in each direction (enough to see a
+ * change, a quarter of the transfer): how many are painted (alpha > 0), and
+ * their RGBA data.
+ */
+export async function canvas2d(page, id) {
+  return page.evaluate((canvasId) => {
+    const c = document.getElementById(canvasId);
+    const all = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    const data = [];
+    let painted = 0;
+    for (let y = 0; y < c.height; y += 2) {
+      for (let x = 0; x < c.width; x += 2) {
+        const i = (y * c.width + x) * 4;
+        data.push(all[i], all[i + 1], all[i + 2], all[i + 3]);
+        if (all[i + 3] > 0) painted++;
+      }
+    }
+    return { painted, total: data.length / 4, data };
+  }, id);
+}
+
+/** Fraction of differing pixels between two canvas2d() results of the same size. */
+export function changed2d(a, b) {
+  let changed = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    if (a.data[i] !== b.data[i] || a.data[i + 1] !== b.data[i + 1] || a.data[i + 2] !== b.data[i + 2] || a.data[i + 3] !== b.data[i + 3]) changed++;
+  }
+  return changed / a.total;
 }

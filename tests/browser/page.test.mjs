@@ -166,7 +166,7 @@ for (const backend of BACKENDS) {
     it('dragging orbits and the wheel zooms without placing points', async () => {
       const page = await open();
       const start = await canvasPixels(page);
-      const box = await page.locator('canvas').boundingBox();
+      const box = await page.locator('#canvas').boundingBox();
       await afterFrame(page, async () => {
         await page.mouse.move(box.x + box.width * 0.3, box.y + box.height * 0.5);
         await page.mouse.down();
@@ -209,7 +209,7 @@ for (const backend of BACKENDS) {
       await page
         .waitForFunction(() => /has been restored/.test(document.querySelector('[role=alert]').textContent), null, { timeout: 20_000 })
         .catch(async (error) => {
-          const state = await page.evaluate(() => ({ alert: document.querySelector('[role=alert]').textContent, frames: document.querySelector('canvas').dataset.frames }));
+          const state = await page.evaluate(() => ({ alert: document.querySelector('[role=alert]').textContent, frames: document.getElementById('canvas').dataset.frames }));
           throw new Error(`${error.message}: ${JSON.stringify(state)}`);
         });
       assert.equal(await alert.isVisible(), true);

@@ -1,16 +1,25 @@
 //! The browser's thin shell: a `PlateSculpt` object that a page drives with
 //! canvas clicks, drags and slider values. It owns a [`Scene`] (what is
-//! edited), an [`OrbitCamera`] (how it is seen) and a [`Graphics`] (how it
-//! is drawn); every method either succeeds or throws an `Error` whose
-//! message is meant for the visitor, and leaves the scene as it was.
+//! edited), an [`OrbitCamera`] (how it is seen) and the graphics (how it is
+//! drawn); every method either succeeds or throws an `Error` whose message
+//! is meant for the visitor, and leaves the scene as it was.
+
+mod graphics;
+mod headless;
+mod js;
+
+pub use headless::SculptCore;
 
 use crate::camera::OrbitCamera;
 use crate::plate::Material;
-use crate::render::{self, Gpu, Renderer, SurfaceError, SurfaceFrames, View};
+use crate::presets::{self, CameraPose};
+use crate::render::{self, OverlayOptions, SurfaceError, View};
 use crate::scene::Scene;
 use crate::surfaces::BuiltinSurface;
+use crate::teaching::{self, MappingView, Profile};
 use glam::{DVec3, Vec2};
-use js_sys::{Array, Object, Reflect};
+use graphics::{Graphics, announce_device_lost};
+use js_sys::{Array, Object};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
@@ -18,13 +27,6 @@ use web_sys::HtmlCanvasElement;
 const DEFAULT_RESOLUTION: u32 = 160;
 /// A click this close (CSS pixels) to the first point closes the boundary.
 const CLOSE_RADIUS: f32 = 12.0;
-
-/// The GPU side: device, canvas surface and renderer.
-struct Graphics {
-    gpu: Gpu,
-    frames: SurfaceFrames,
-    renderer: Renderer,
-}
 
 /// The canvas's size in CSS pixels and its device pixel ratio.
 #[derive(Debug, Clone, Copy)]
@@ -40,6 +42,9 @@ impl Viewport {
     }
 }
 
+/// The teaching views' data for one boundary, or why there is none.
+type Teaching = Result<(MappingView, Profile), String>;
+
 /// A sculpting session on one canvas.
 #[wasm_bindgen]
 pub struct PlateSculpt {
@@ -50,92 +55,46 @@ pub struct PlateSculpt {
     graphics: Graphics,
     /// The force's direction; its magnitude lives in the scene's load.
     axis: DVec3,
+    overlay: OverlayOptions,
     force_webgl2: bool,
     /// Names this session in the device-lost event.
     id: u32,
+    /// Computed on demand once per boundary; dropped when the boundary changes.
+    teaching: Option<Teaching>,
 }
 
 /// Session ids, so that a page with several sessions knows whose device went.
 static NEXT_ID: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(1);
 
-/// The event a session dispatches on `window` when its GPU device is lost;
-/// `event.detail` is the session's `id`.
-const DEVICE_LOST_EVENT: &str = "plate-sculpt-device-lost";
-
-/// Dispatches the device-lost event from a microtask: WebGL2 reports the
-/// loss from inside a call into the session, which a listener calling back
-/// in would otherwise re-enter.
-fn announce_device_lost(id: u32) {
-    wasm_bindgen_futures::spawn_local(async move {
-        let Some(window) = web_sys::window() else {
-            return;
-        };
-        let init = web_sys::CustomEventInit::new();
-        init.set_detail(&JsValue::from(id));
-        if let Ok(event) = web_sys::CustomEvent::new_with_event_init_dict(DEVICE_LOST_EVENT, &init)
-        {
-            let _ = window.dispatch_event(&event);
-        }
-    });
-}
-
-impl Graphics {
-    /// Opens a device for `canvas`: WebGPU where the browser offers an
-    /// adapter (unless `force_webgl2`), else WebGL2. Its loss is announced
-    /// for session `id`.
-    async fn new(
-        canvas: &HtmlCanvasElement,
-        viewport: Viewport,
-        force_webgl2: bool,
-        id: u32,
-    ) -> Result<Self, JsError> {
-        let backends = if force_webgl2 {
-            wgpu::Backends::GL
-        } else {
-            wgpu::Backends::BROWSER_WEBGPU | wgpu::Backends::GL
-        };
-        let instance = wgpu::util::new_instance_with_webgpu_detection(wgpu::InstanceDescriptor {
-            backends,
-            ..wgpu::InstanceDescriptor::new_without_display_handle()
-        })
-        .await;
-        let (width, height) = viewport.device_pixels();
-        canvas.set_width(width);
-        canvas.set_height(height);
-        let target = instance
-            .create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone()))
-            .map_err(|e| {
-                error(format!(
-                    "this browser offers neither WebGPU nor WebGL2 for the canvas ({e})"
-                ))
-            })?;
-        let gpu = Gpu::new(&instance, Some(&target), move || announce_device_lost(id))
-            .await
-            .map_err(error)?;
-        let frames = SurfaceFrames::new(target, &gpu, (width, height)).map_err(error)?;
-        let renderer = Renderer::new(&gpu, frames.view_format());
-        Ok(Graphics {
-            gpu,
-            frames,
-            renderer,
-        })
-    }
-}
-
 fn error(message: impl std::fmt::Display) -> JsError {
     JsError::new(&message.to_string())
 }
 
-fn set(object: &Object, key: &str, value: impl Into<JsValue>) {
-    // Setting a property on a plain object cannot fail.
-    let _ = Reflect::set(object, &JsValue::from_str(key), &value.into());
+fn surface_named(name: &str) -> Result<BuiltinSurface, JsError> {
+    BuiltinSurface::from_name(name).ok_or_else(|| {
+        let names: Vec<_> = BuiltinSurface::ALL.iter().map(|s| s.name()).collect();
+        error(format!(
+            "unknown surface \"{name}\"; choose one of {}",
+            names.join(", ")
+        ))
+    })
+}
+
+fn check_resolution(resolution: u32) -> Result<u32, JsError> {
+    if (1..=1024).contains(&resolution) {
+        Ok(resolution)
+    } else {
+        Err(error(format!(
+            "resolution {resolution} is outside 1 to 1024 quads per side"
+        )))
+    }
 }
 
 #[wasm_bindgen]
 impl PlateSculpt {
     /// Starts a session on `canvas`: picks WebGPU where the browser offers
     /// an adapter, else WebGL2 (always WebGL2 with `force_webgl2`), and shows
-    /// the surface named `surface` ("plane", "dome", "wave").
+    /// the built-in surface named `surface` (see `surfaces()`).
     pub async fn create(
         canvas: HtmlCanvasElement,
         surface: Option<String>,
@@ -144,8 +103,7 @@ impl PlateSculpt {
         install_panic_hook();
         let surface = match surface.as_deref() {
             None | Some("") => BuiltinSurface::Plane,
-            Some(name) => BuiltinSurface::from_name(name)
-                .ok_or_else(|| error(format!("unknown surface \"{name}\"")))?,
+            Some(name) => surface_named(name)?,
         };
         let viewport = Viewport {
             css: Vec2::new(
@@ -168,8 +126,10 @@ impl PlateSculpt {
             canvas,
             graphics,
             axis: DVec3::Z,
+            overlay: OverlayOptions::default(),
             force_webgl2,
             id,
+            teaching: None,
         };
         app.upload_all();
         Ok(app)
@@ -215,10 +175,18 @@ impl PlateSculpt {
             .iter()
             .map(|s| {
                 let entry = Object::new();
-                set(&entry, "name", s.name());
-                set(&entry, "label", s.label());
+                js::set(&entry, "name", s.name());
+                js::set(&entry, "label", s.label());
                 JsValue::from(entry)
             })
+            .collect()
+    }
+
+    /// The paper's figures as `[{ id, title }]`, for `loadPreset`.
+    pub fn presets() -> Array {
+        presets::all()
+            .iter()
+            .map(|p| JsValue::from(js::preset(p)))
             .collect()
     }
 
@@ -226,23 +194,55 @@ impl PlateSculpt {
     /// (default 160); the boundary is cleared, the parameters kept.
     #[wasm_bindgen(js_name = setSurface)]
     pub fn set_surface(&mut self, name: &str, resolution: Option<u32>) -> Result<(), JsError> {
-        let surface = BuiltinSurface::from_name(name)
-            .ok_or_else(|| error(format!("unknown surface \"{name}\"")))?;
-        let resolution = resolution.unwrap_or(DEFAULT_RESOLUTION);
-        if !(1..=1024).contains(&resolution) {
-            return Err(error(format!(
-                "resolution {resolution} is outside 1 to 1024 quads per side"
-            )));
-        }
+        let surface = surface_named(name)?;
+        let resolution = check_resolution(resolution.unwrap_or(DEFAULT_RESOLUTION))?;
         let mut scene = Scene::new(surface, resolution);
         scene
             .set_plate(self.scene.material(), self.scene.load())
             .map_err(error)?;
-        self.scene = scene;
-        let (lo, hi) = self.scene.mesh().bounds();
-        self.camera = OrbitCamera::framing(lo, hi);
+        self.replace_scene(scene, CameraPose::default());
+        self.overlay = OverlayOptions::default();
         self.upload_all();
         Ok(())
+    }
+
+    /// Loads one of the paper's figures (see `presets()`): its surface,
+    /// regions, parameters and camera.
+    #[wasm_bindgen(js_name = loadPreset)]
+    pub fn load_preset(&mut self, id: &str) -> Result<(), JsError> {
+        let preset = presets::find(id).ok_or_else(|| error(format!("unknown preset \"{id}\"")))?;
+        let scene = preset.scene().map_err(error)?;
+        let load = scene.load();
+        // The sliders show one axis: the one the preset's force acts along.
+        self.axis = [DVec3::X, DVec3::Y, DVec3::Z]
+            .into_iter()
+            .find(|a| load.dot(*a) != 0.0)
+            .unwrap_or(DVec3::Z);
+        self.replace_scene(scene, preset.camera);
+        self.overlay = OverlayOptions {
+            boundary: preset.show_boundary,
+            applied: preset.show_boundary,
+        };
+        self.upload_all();
+        Ok(())
+    }
+
+    /// The built-in surface the scene is on (its `name`).
+    #[wasm_bindgen(getter)]
+    pub fn surface(&self) -> String {
+        self.scene.base_surface().name().to_string()
+    }
+
+    /// The plate parameters as the sliders show them: `{ E, nu, h, q, axis }`.
+    pub fn plate(&self) -> Object {
+        let m = self.scene.material();
+        let out = Object::new();
+        js::set(&out, "E", m.youngs_modulus());
+        js::set(&out, "nu", m.poisson_ratio());
+        js::set(&out, "h", m.thickness());
+        js::set(&out, "q", self.scene.load().dot(self.axis));
+        js::set(&out, "axis", axis_name(self.axis));
+        out
     }
 
     /// Handles a click at canvas position (x, y) in CSS pixels: adds a
@@ -270,7 +270,7 @@ impl PlateSculpt {
                     self.graphics.renderer.clear_weights();
                 }
                 self.scene.add_point(hit);
-                self.upload_overlay();
+                self.boundary_changed();
                 Ok("added".into())
             }
             None => Ok("missed".into()),
@@ -285,7 +285,7 @@ impl PlateSculpt {
                 .renderer
                 .set_weights(region.weights().samples());
         }
-        self.upload_overlay();
+        self.boundary_changed();
         Ok(())
     }
 
@@ -297,7 +297,7 @@ impl PlateSculpt {
         if was_closed {
             self.graphics.renderer.clear_weights();
         }
-        self.upload_overlay();
+        self.boundary_changed();
         removed
     }
 
@@ -308,7 +308,7 @@ impl PlateSculpt {
             self.graphics.renderer.clear_weights();
         }
         self.scene.clear();
-        self.upload_overlay();
+        self.boundary_changed();
     }
 
     /// Sets Young's modulus E, Poisson's ratio μ (−1 < μ < 1; 0.5 and above
@@ -349,23 +349,37 @@ impl PlateSculpt {
     /// closed, centre: [x, y, z] | null, warnings: [string] }`, where m is
     /// the signed amplitude along the force direction.
     pub fn readouts(&self) -> Object {
-        let r = self.scene.readouts();
-        let out = Object::new();
-        set(&out, "D", r.rigidity);
-        set(&out, "m", r.amplitude.dot(self.axis));
-        set(&out, "amplitude", vector(r.amplitude));
-        set(&out, "max", r.max_displacement);
-        set(&out, "region", r.region_vertices as u32);
-        set(&out, "points", self.scene.points().len() as u32);
-        set(&out, "closed", r.centre.is_some());
-        set(
-            &out,
-            "centre",
-            r.centre.map_or(JsValue::NULL, |c| vector(c).into()),
-        );
-        let warnings: Array = r.warnings.iter().map(|w| JsValue::from_str(w)).collect();
-        set(&out, "warnings", warnings);
+        let out = js::readouts(&self.scene.readouts(), self.axis);
+        js::set(&out, "points", self.scene.points().len() as u32);
         out
+    }
+
+    /// Colours the surface by displacement magnitude (0 to |m|) instead of
+    /// tinting the region.
+    #[wasm_bindgen(js_name = setColourMap)]
+    pub fn set_colour_map(&mut self, on: bool) {
+        self.graphics.renderer.set_colour_map(on);
+    }
+
+    /// The mapping inset's data for the current boundary (closed, or the
+    /// region it would close into): see the README. Throws with the reason
+    /// when the points do not make a region yet.
+    #[wasm_bindgen(js_name = mappingView)]
+    pub fn mapping_view(&mut self) -> Result<Object, JsError> {
+        match self.teaching() {
+            Ok((view, _)) => Ok(js::mapping(view)),
+            Err(why) => Err(error(why)),
+        }
+    }
+
+    /// The deflection profile along the line through O parallel to the
+    /// chart's s axis: `{ distance, weight, centre }`; the displacement is
+    /// weight × m. Throws with the reason when there is no region yet.
+    pub fn profile(&mut self) -> Result<Object, JsError> {
+        match self.teaching() {
+            Ok((_, profile)) => Ok(js::profile(profile)),
+            Err(why) => Err(error(why)),
+        }
     }
 
     /// Turns the camera by a drag of (dx, dy) CSS pixels.
@@ -428,19 +442,17 @@ impl PlateSculpt {
 }
 
 impl PlateSculpt {
+    fn replace_scene(&mut self, scene: Scene, pose: CameraPose) {
+        self.scene = scene;
+        let (lo, hi) = self.scene.mesh().bounds();
+        self.camera = OrbitCamera::posed(lo, hi, pose);
+        self.teaching = None;
+    }
+
     /// Uploads everything the renderer shows: mesh, weights, m, overlay.
     fn upload_all(&mut self) {
-        let (lo, hi) = self.scene.base_surface().domain();
-        // About twelve grid lines across the chart.
-        let spacing = ((hi - lo).max_element() / 12.0) as f32;
-        self.graphics.renderer.set_mesh(self.scene.mesh(), spacing);
-        if let Some(region) = self.scene.region() {
-            self.graphics
-                .renderer
-                .set_weights(region.weights().samples());
-        }
-        self.upload_amplitude();
-        self.upload_overlay();
+        let overlay = render::scene_overlay(&self.scene, self.overlay);
+        self.graphics.renderer.load_scene(&self.scene, &overlay);
     }
 
     fn upload_amplitude(&mut self) {
@@ -449,17 +461,35 @@ impl PlateSculpt {
             .set_amplitude(self.scene.amplitude().as_vec3());
     }
 
-    fn upload_overlay(&mut self) {
-        let overlay = render::scene_overlay(&self.scene);
+    /// The boundary moved: redraw the overlay, forget the teaching views.
+    fn boundary_changed(&mut self) {
+        // Drawing a boundary shows it, even on a figure that hid its own.
+        self.overlay.boundary = true;
+        let overlay = render::scene_overlay(&self.scene, self.overlay);
         self.graphics.renderer.set_overlay(overlay.instances());
+        self.teaching = None;
+    }
+
+    fn teaching(&mut self) -> &Teaching {
+        let scene = &self.scene;
+        self.teaching.get_or_insert_with(|| {
+            let map = scene.tentative_map().map_err(|e| e.to_string())?;
+            Ok((
+                teaching::mapping_view(&map),
+                teaching::profile(&map, scene.surface()),
+            ))
+        })
     }
 }
 
-fn vector(v: DVec3) -> Array {
-    [v.x, v.y, v.z]
-        .iter()
-        .map(|&c| JsValue::from_f64(c))
-        .collect()
+fn axis_name(axis: DVec3) -> &'static str {
+    if axis == DVec3::X {
+        "x"
+    } else if axis == DVec3::Y {
+        "y"
+    } else {
+        "z"
+    }
 }
 
 #[wasm_bindgen]
@@ -485,85 +515,4 @@ fn install_panic_hook() {
             }
         }));
     });
-}
-
-/// The deformation core without a canvas: a surface, a boundary given in
-/// world coordinates, and the readouts. For measuring the core in the
-/// browser and for pages that want the numbers without the picture.
-#[wasm_bindgen]
-pub struct SculptCore {
-    scene: Scene,
-}
-
-#[wasm_bindgen]
-impl SculptCore {
-    /// A built-in surface at `resolution` quads per side (1 to 1024).
-    #[wasm_bindgen(constructor)]
-    pub fn new(surface: &str, resolution: u32) -> Result<SculptCore, JsError> {
-        let surface = BuiltinSurface::from_name(surface)
-            .ok_or_else(|| error(format!("unknown surface \"{surface}\"")))?;
-        if !(1..=1024).contains(&resolution) {
-            return Err(error(format!(
-                "resolution {resolution} is outside 1 to 1024 quads per side"
-            )));
-        }
-        Ok(SculptCore {
-            scene: Scene::new(surface, resolution),
-        })
-    }
-
-    /// Number of mesh vertices.
-    #[wasm_bindgen(getter, js_name = vertexCount)]
-    pub fn vertex_count(&self) -> u32 {
-        self.scene.mesh().vertex_count() as u32
-    }
-
-    /// Adds the surface point closest to (x, y, z) to the boundary.
-    #[wasm_bindgen(js_name = addPoint)]
-    pub fn add_point(&mut self, x: f32, y: f32, z: f32) -> Result<(), JsError> {
-        let p = glam::Vec3::new(x, y, z);
-        if !p.is_finite() {
-            return Err(error(
-                "the point has a coordinate that is not a finite number",
-            ));
-        }
-        self.scene.add_point_near(p);
-        Ok(())
-    }
-
-    /// Closes the boundary and computes the weights; returns the number of
-    /// vertices in the region.
-    pub fn close(&mut self) -> Result<u32, JsError> {
-        self.scene.close().map_err(error)?;
-        Ok(self.scene.readouts().region_vertices as u32)
-    }
-
-    /// Sets the material and the force vector (qx, qy, qz).
-    #[wasm_bindgen(js_name = setPlate)]
-    pub fn set_plate(
-        &mut self,
-        e: f64,
-        nu: f64,
-        h: f64,
-        qx: f64,
-        qy: f64,
-        qz: f64,
-    ) -> Result<(), JsError> {
-        let material = Material::new(e, nu, h).map_err(error)?;
-        self.scene
-            .set_plate(material, DVec3::new(qx, qy, qz))
-            .map_err(error)
-    }
-
-    /// The readouts, as [`PlateSculpt::readouts`] with m along z.
-    pub fn readouts(&self) -> Object {
-        let r = self.scene.readouts();
-        let out = Object::new();
-        set(&out, "D", r.rigidity);
-        set(&out, "m", r.amplitude.z);
-        set(&out, "amplitude", vector(r.amplitude));
-        set(&out, "max", r.max_displacement);
-        set(&out, "region", r.region_vertices as u32);
-        out
-    }
 }

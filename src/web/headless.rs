@@ -1,0 +1,74 @@
+//! The deformation core without a canvas, for measuring it in the browser
+//! and for pages that want the numbers without the picture.
+
+use super::{check_resolution, error, js, surface_named};
+use crate::plate::Material;
+use crate::scene::Scene;
+use glam::DVec3;
+use js_sys::Object;
+use wasm_bindgen::prelude::*;
+
+/// A surface, a boundary given in world coordinates, and the readouts.
+#[wasm_bindgen]
+pub struct SculptCore {
+    scene: Scene,
+}
+
+#[wasm_bindgen]
+impl SculptCore {
+    /// A built-in surface at `resolution` quads per side (1 to 1024).
+    #[wasm_bindgen(constructor)]
+    pub fn new(surface: &str, resolution: u32) -> Result<SculptCore, JsError> {
+        Ok(SculptCore {
+            scene: Scene::new(surface_named(surface)?, check_resolution(resolution)?),
+        })
+    }
+
+    /// Number of mesh vertices.
+    #[wasm_bindgen(getter, js_name = vertexCount)]
+    pub fn vertex_count(&self) -> u32 {
+        self.scene.mesh().vertex_count() as u32
+    }
+
+    /// Adds the surface point closest to (x, y, z) to the boundary.
+    #[wasm_bindgen(js_name = addPoint)]
+    pub fn add_point(&mut self, x: f32, y: f32, z: f32) -> Result<(), JsError> {
+        let p = glam::Vec3::new(x, y, z);
+        if !p.is_finite() {
+            return Err(error(
+                "the point has a coordinate that is not a finite number",
+            ));
+        }
+        self.scene.add_point_near(p);
+        Ok(())
+    }
+
+    /// Closes the boundary and computes the weights; returns the number of
+    /// vertices in the region.
+    pub fn close(&mut self) -> Result<u32, JsError> {
+        self.scene.close().map_err(error)?;
+        Ok(self.scene.readouts().region_vertices as u32)
+    }
+
+    /// Sets the material and the force vector (qx, qy, qz).
+    #[wasm_bindgen(js_name = setPlate)]
+    pub fn set_plate(
+        &mut self,
+        e: f64,
+        nu: f64,
+        h: f64,
+        qx: f64,
+        qy: f64,
+        qz: f64,
+    ) -> Result<(), JsError> {
+        let material = Material::new(e, nu, h).map_err(error)?;
+        self.scene
+            .set_plate(material, DVec3::new(qx, qy, qz))
+            .map_err(error)
+    }
+
+    /// The readouts, as `PlateSculpt.readouts()` with m along z.
+    pub fn readouts(&self) -> Object {
+        js::readouts(&self.scene.readouts(), DVec3::Z)
+    }
+}
