@@ -3,7 +3,7 @@
 //! not depend on the mesh size. `cargo xtask bench` prints ns/vertex.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use glam::{DVec3, Vec3};
+use glam::{DVec2, DVec3, Vec3};
 use plate_sculpt::plate::Material;
 use plate_sculpt::scene::Scene;
 use plate_sculpt::surfaces::BuiltinSurface;
@@ -50,6 +50,26 @@ fn weights(c: &mut Criterion) {
     group.finish();
 }
 
+/// A cap on the sphere, across its seam: ρ measured along the surface
+/// (the per-ray length table) and the chart read modulo its period.
+fn curved(c: &mut Criterion) {
+    let mut group = c.benchmark_group("weights-curved");
+    group.sample_size(20);
+    for (quads, label) in [(255u32, "65k"), (999, "1M")] {
+        let vertices = ((quads + 1) * (quads + 1)) as u64;
+        group.throughput(Throughput::Elements(vertices));
+        let mut scene = Scene::new(BuiltinSurface::Sphere, quads);
+        for k in 0..32 {
+            let t = std::f64::consts::TAU * k as f64 / 32.0;
+            scene.add_chart_point(DVec2::new(0.9 * t.cos(), 0.2 + 0.6 * t.sin()));
+        }
+        group.bench_function(BenchmarkId::new("sphere-cap", label), |b| {
+            b.iter(|| black_box(&mut scene).close().unwrap())
+        });
+    }
+    group.finish();
+}
+
 fn slider(c: &mut Criterion) {
     let mut group = c.benchmark_group("slider");
     for (quads, label) in [(31u32, "1k"), (999, "1M")] {
@@ -68,5 +88,5 @@ fn slider(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, weights, slider);
+criterion_group!(benches, weights, curved, slider);
 criterion_main!(benches);

@@ -34,13 +34,12 @@ impl WeightSample {
     /// The sample of a vertex at chart point `x` (gradient still zero).
     #[inline]
     pub fn at(map: &RadialMap, x: Vec2) -> Self {
-        let x = DVec2::new(x.x as f64, x.y as f64);
-        if !map.may_contain(x) {
-            return WeightSample::OUTSIDE;
-        }
-        WeightSample {
-            rho: map.rho(x).min(RHO_OUTSIDE as f64) as f32,
-            gradient: [0.0; 3],
+        match map.rho_in_box(DVec2::new(x.x as f64, x.y as f64)) {
+            Some(rho) => WeightSample {
+                rho: rho.min(RHO_OUTSIDE as f64) as f32,
+                gradient: [0.0; 3],
+            },
+            None => WeightSample::OUTSIDE,
         }
     }
 

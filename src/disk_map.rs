@@ -239,6 +239,22 @@ impl RadialMap {
         (k, a)
     }
 
+    /// ρ of a chart point inside the boundary's bounding box, None outside
+    /// it (where ρ > 1): [`RadialMap::may_contain`] and [`RadialMap::rho`]
+    /// in one, for the per-vertex loop.
+    #[inline]
+    pub fn rho_in_box(&self, x: DVec2) -> Option<f64> {
+        let d = self.offset(x);
+        if !(d.cmpge(self.lower).all() && d.cmple(self.upper).all()) {
+            return None;
+        }
+        if d == DVec2::ZERO {
+            return Some(0.0);
+        }
+        let (k, angle) = self.locate(d);
+        Some(self.measured(angle, self.gauges[k].dot(d)))
+    }
+
     /// ρ of a chart point: 0 at O, 1 on the boundary, above 1 outside.
     #[inline]
     pub fn rho(&self, x: DVec2) -> f64 {

@@ -31,6 +31,14 @@ pub fn run() -> Result<(), String> {
             ns / vertices
         );
     }
+    for (name, vertices) in [("sphere-cap/65k", 65_536.0), ("sphere-cap/1M", 1_000_000.0)] {
+        let ns = median_ns(&criterion.join("weights-curved").join(name))?;
+        println!(
+            "  {name:<14} {vertices:>8} vertices  {:>8.2} ms  {:>6.2} ns/vertex (ρ measured on the surface)",
+            ns / 1e6,
+            ns / vertices
+        );
+    }
     println!("slider change (Scene::set_plate + readouts, native, median):");
     for name in ["1k", "1M"] {
         let ns = median_ns(&criterion.join("slider").join(name))?;
