@@ -5,7 +5,7 @@ import { describe, it, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   BACKENDS, launch, serve, openPage, afterFrame, readouts, readoutTexts,
-  clickCanvas, canvasPixels, changedFraction, setInput, canvas2d, changed2d,
+  clickCanvas, canvasPixels, changedFraction, setInput, canvas2d, changed2d, saveArtifact,
 } from './harness.mjs';
 
 for (const backend of BACKENDS) {
@@ -74,6 +74,7 @@ for (const backend of BACKENDS) {
 
     it('the mapping inset and the profile draw, and follow the force when it changes sign', async () => {
       const page = await open('#preset=fig3');
+      await saveArtifact(page, `${backend.name}-fig3-teaching.png`);
       for (const id of ['mapping-view', 'profile-view', 'formulas']) {
         assert.equal(await page.locator(`#${id}`).isVisible(), true, `${id} is shown on a wide screen`);
       }
