@@ -15,7 +15,7 @@
 pub mod camera;
 pub mod deform;
 pub mod disk_map;
-pub mod export;
+pub mod io;
 pub mod mesh;
 pub mod pick;
 pub mod plate;

@@ -14,7 +14,6 @@ fn main() {}
 mod cli {
     use clap::{Args, Parser, Subcommand};
     use glam::DVec3;
-    use plate_sculpt::export;
     use plate_sculpt::mesh::Mesh;
     use plate_sculpt::plate::Material;
     use plate_sculpt::scene::Scene;
@@ -195,7 +194,7 @@ mod cli {
             let file = std::fs::File::create(path)
                 .map_err(|e| format!("cannot create {}: {e}", path.display()))?;
             let mut out = std::io::BufWriter::new(file);
-            export::write_obj(&mesh, &mut out)
+            plate_sculpt::io::write_obj(&mesh, &mut out)
                 .and_then(|_| out.flush())
                 .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         }

@@ -1,0 +1,212 @@
+//! Reading and writing triangle-mesh files: OBJ, STL (ASCII and binary), PLY
+//! (ASCII and binary, either byte order) and GLB (binary glTF 2.0).
+//!
+//! Everything works on bytes in memory (the browser hands over an
+//! `ArrayBuffer`; the command line reads the file first), needs no threads and
+//! no file system, and refuses a bad file with an [`ImportError`] that names
+//! the file and its problem in one line instead of panicking.
+//!
+//! Import keeps only positions and faces: normals, texture coordinates and
+//! colours in the file are skipped (the mesh derives its own normals).
+//! Polygons are split into a fan of triangles around their first corner,
+//! which is right for convex polygons (what OBJ and PLY writers emit). Corners
+//! at exactly the same position are welded into one vertex, so the triangle
+//! soup of an STL file becomes a connected surface.
+
+mod error;
+mod glb;
+mod json;
+mod obj;
+mod ply;
+mod stl;
+mod text;
+mod weld;
+
+pub use error::ImportError;
+pub use obj::write_obj;
+
+use crate::mesh::Mesh;
+use error::Problem;
+
+/// The largest file [`import`] reads: 64 MiB.
+///
+/// A browser tab holds the file's bytes, the parsed arrays, the welding table
+/// and the finished mesh with its GPU buffers at the same time, a few hundred
+/// MiB at this size, which tabs handle on ordinary machines. It is also about
+/// the size of the largest meshes [`MAX_VERTICES`] admits: a 64 MiB binary STL
+/// holds 1.3 million triangles (about 0.7 million vertices once welded), a
+/// 64 MiB OBJ about 1.5 million vertices with their faces.
+pub const MAX_FILE_BYTES: usize = 64 * 1024 * 1024;
+
+/// The most vertices an imported mesh may have, counted after welding: 2
+/// million.
+///
+/// Every vertex costs the mesh, the deformation and the renderer about a
+/// hundred bytes and some work on every parameter change; at two million the
+/// browser still stays interactive, and it is more than a [`MAX_FILE_BYTES`]
+/// file of any format but binary PLY or GLB can describe.
+pub const MAX_VERTICES: usize = 2_000_000;
+
+/// The most triangles an imported mesh may have: 4 million, twice
+/// [`MAX_VERTICES`], which a closed surface of that many vertices has.
+///
+/// Without it a 64 MiB OBJ of long polygons with one-digit indices could ask
+/// for 30 million triangles, more memory than a tab has.
+pub const MAX_TRIANGLES: usize = 2 * MAX_VERTICES;
+
+/// A mesh file format this module reads and writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum MeshFormat {
+    /// Wavefront OBJ (text).
+    Obj,
+    /// STL: read as ASCII or binary, written as binary.
+    Stl,
+    /// PLY: read as ASCII or binary of either byte order, written as binary
+    /// little endian.
+    Ply,
+    /// Binary glTF 2.0.
+    Glb,
+}
+
+impl MeshFormat {
+    /// Every format, in the order a file picker lists them.
+    pub const ALL: [MeshFormat; 4] = [
+        MeshFormat::Obj,
+        MeshFormat::Stl,
+        MeshFormat::Ply,
+        MeshFormat::Glb,
+    ];
+
+    /// The format a file name's extension names (case-insensitive), if any.
+    pub fn from_file_name(file_name: &str) -> Option<Self> {
+        let (_, extension) = file_name.rsplit_once('.')?;
+        Self::ALL
+            .into_iter()
+            .find(|f| f.extension().eq_ignore_ascii_case(extension))
+    }
+
+    /// The file name extension, without the dot.
+    pub fn extension(self) -> &'static str {
+        match self {
+            MeshFormat::Obj => "obj",
+            MeshFormat::Stl => "stl",
+            MeshFormat::Ply => "ply",
+            MeshFormat::Glb => "glb",
+        }
+    }
+
+    /// The media type for a download. PLY has no registered one, so it goes
+    /// out as plain bytes.
+    pub fn mime_type(self) -> &'static str {
+        match self {
+            MeshFormat::Obj => "model/obj",
+            MeshFormat::Stl => "model/stl",
+            MeshFormat::Ply => "application/octet-stream",
+            MeshFormat::Glb => "model/gltf-binary",
+        }
+    }
+
+    /// A short name to show a person ("OBJ", "STL", "PLY", "GLB").
+    pub fn label(self) -> &'static str {
+        match self {
+            MeshFormat::Obj => "OBJ",
+            MeshFormat::Stl => "STL",
+            MeshFormat::Ply => "PLY",
+            MeshFormat::Glb => "GLB",
+        }
+    }
+
+    /// The format the bytes themselves announce, where it is unambiguous:
+    /// PLY and GLB open with a magic word, so a misnamed file still loads.
+    fn sniff(bytes: &[u8]) -> Option<Self> {
+        if bytes.starts_with(b"glTF") {
+            Some(MeshFormat::Glb)
+        } else if bytes.starts_with(b"ply\n") || bytes.starts_with(b"ply\r\n") {
+            Some(MeshFormat::Ply)
+        } else {
+            None
+        }
+    }
+}
+
+impl std::fmt::Display for MeshFormat {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.label())
+    }
+}
+
+/// A mesh read from a file, and what the reading did to it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Imported {
+    /// The mesh, with its vertices welded.
+    pub mesh: Mesh,
+    /// The format the file was read as (the extension's, unless the content
+    /// announced another).
+    pub format: MeshFormat,
+    /// How many vertices of the file were duplicates of an earlier one's
+    /// position and were merged into it (for an STL file, the corners shared
+    /// between triangles).
+    pub welded_vertices: usize,
+}
+
+/// Reads a mesh from a file's bytes; `file_name` picks the format by its
+/// extension and names the file in errors.
+///
+/// The format comes from the extension, except that content opening with
+/// PLY's or GLB's magic word is read as that format. STL is read as binary
+/// when its size matches the triangle count in its header, even if the
+/// header starts with "solid" as some binary writers' do, and as ASCII
+/// otherwise.
+pub fn import(bytes: &[u8], file_name: &str) -> Result<Imported, ImportError> {
+    let Some(named) = MeshFormat::from_file_name(file_name) else {
+        return Err(ImportError::UnknownFormat {
+            file: file_name.to_owned(),
+        });
+    };
+    if bytes.len() > MAX_FILE_BYTES {
+        return Err(ImportError::TooLarge {
+            file: file_name.to_owned(),
+            bytes: bytes.len(),
+            limit: MAX_FILE_BYTES,
+        });
+    }
+    if bytes.is_empty() {
+        return Err(ImportError::Empty {
+            file: file_name.to_owned(),
+        });
+    }
+    let format = MeshFormat::sniff(bytes).unwrap_or(named);
+    read(bytes, format).map_err(|p| p.in_file(file_name, format))
+}
+
+fn read(bytes: &[u8], format: MeshFormat) -> Result<Imported, Problem> {
+    let raw = match format {
+        MeshFormat::Obj => obj::read(bytes)?,
+        MeshFormat::Stl => stl::read(bytes)?,
+        MeshFormat::Ply => ply::read(bytes)?,
+        MeshFormat::Glb => glb::read(bytes)?,
+    };
+    let welded = weld::weld(raw)?;
+    let mesh = Mesh::new(welded.positions, welded.triangles, None).map_err(Problem::from)?;
+    Ok(Imported {
+        mesh,
+        format,
+        welded_vertices: welded.merged,
+    })
+}
+
+/// Writes `mesh` (positions as they are, its vertex normals and its
+/// triangles) in `format`: OBJ text, binary STL (face normals; STL has no
+/// others), binary little-endian PLY, or GLB.
+pub fn export(mesh: &Mesh, format: MeshFormat) -> Vec<u8> {
+    match format {
+        MeshFormat::Obj => {
+            let mut bytes = Vec::new();
+            write_obj(mesh, &mut bytes).expect("writing to a Vec cannot fail");
+            bytes
+        }
+        MeshFormat::Stl => stl::write(mesh),
+        MeshFormat::Ply => ply::write(mesh),
+        MeshFormat::Glb => glb::write(mesh),
+    }
+}

@@ -1,0 +1,208 @@
+//! What every reader hands over (positions as the file lists them and
+//! triangles into them), and the welding of corners that share a position.
+
+use super::error::Problem;
+use super::{MAX_TRIANGLES, MAX_VERTICES};
+use glam::Vec3;
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hash, Hasher};
+
+/// A file's vertices and triangles before welding. The readers check
+/// finiteness and index ranges themselves, in their own numbering.
+#[derive(Debug, Default)]
+pub(crate) struct RawMesh {
+    pub positions: Vec<Vec3>,
+    pub triangles: Vec<[u32; 3]>,
+}
+
+impl RawMesh {
+    /// Adds a polygon of three or more corners as a fan around its first
+    /// corner (right for the convex polygons OBJ and PLY writers emit).
+    pub fn push_polygon(&mut self, corners: &[u32]) -> Result<(), Problem> {
+        if self.triangles.len() + corners.len().saturating_sub(2) > MAX_TRIANGLES {
+            return Err(Problem::TooManyTriangles);
+        }
+        for pair in corners[1..].windows(2) {
+            self.triangles.push([corners[0], pair[0], pair[1]]);
+        }
+        Ok(())
+    }
+}
+
+/// Fails with the file's own numbering if `p` has a NaN or infinite
+/// coordinate.
+pub(crate) fn check_finite(p: Vec3, element: &'static str, number: usize) -> Result<(), Problem> {
+    if p.is_finite() {
+        Ok(())
+    } else {
+        Err(Problem::NotFinite { element, number })
+    }
+}
+
+/// A mesh whose vertices all have different positions.
+#[derive(Debug)]
+pub(crate) struct Welded {
+    pub positions: Vec<Vec3>,
+    pub triangles: Vec<[u32; 3]>,
+    /// How many of the file's vertices were merged into an earlier one.
+    pub merged: usize,
+}
+
+/// Merges vertices with exactly equal positions (bit for bit, with -0.0 equal
+/// to 0.0), keeping the first of each; vertices no face uses stay.
+pub(crate) fn weld(raw: RawMesh) -> Result<Welded, Problem> {
+    if raw.triangles.is_empty() {
+        return Err(Problem::NoFaces);
+    }
+    let mut first: HashMap<Key, u32, BuildHasherDefault<KeyHasher>> =
+        HashMap::with_capacity_and_hasher(
+            raw.positions.len().min(MAX_VERTICES),
+            Default::default(),
+        );
+    let mut positions = Vec::with_capacity(raw.positions.len().min(MAX_VERTICES));
+    let mut new_index = Vec::with_capacity(raw.positions.len());
+    for &p in &raw.positions {
+        let next = positions.len() as u32;
+        let index = *first.entry(Key::of(p)).or_insert(next);
+        if index == next {
+            if positions.len() == MAX_VERTICES {
+                return Err(Problem::TooManyVertices);
+            }
+            positions.push(p);
+        }
+        new_index.push(index);
+    }
+    // The readers check indices; this keeps a miss an error, not a panic.
+    let vertices = raw.positions.len();
+    let mut triangles = Vec::with_capacity(raw.triangles.len());
+    for (t, tri) in raw.triangles.iter().enumerate() {
+        let mut welded = [0; 3];
+        for (w, &i) in welded.iter_mut().zip(tri) {
+            *w = *new_index.get(i as usize).ok_or(Problem::IndexOutOfRange {
+                face: t + 1,
+                index: i.into(),
+                vertices,
+            })?;
+        }
+        triangles.push(welded);
+    }
+    Ok(Welded {
+        merged: vertices - positions.len(),
+        positions,
+        triangles,
+    })
+}
+
+/// A position's bit patterns, with -0.0 made 0.0 so the two weld.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Key([u32; 3]);
+
+impl Key {
+    fn of(p: Vec3) -> Self {
+        Key(p.to_array().map(|c| if c == 0.0 { 0 } else { c.to_bits() }))
+    }
+}
+
+impl Hash for Key {
+    // One well-mixed word instead of std's SipHash over 12 bytes: welding a
+    // million-vertex file spends most of its time here. The files are the
+    // user's own, so there is no adversary to fear collisions from.
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        let [x, y, z] = self.0.map(u64::from);
+        let mut h = (x | y << 32).wrapping_mul(0x9e37_79b9_7f4a_7c15)
+            ^ z.wrapping_mul(0xc2b2_ae3d_27d4_eb4f);
+        // MurmurHash3's finaliser: every input bit reaches every output bit,
+        // so grid coordinates that differ in few bits still spread out.
+        h ^= h >> 33;
+        h = h.wrapping_mul(0xff51_afd7_ed55_8ccd);
+        h ^= h >> 33;
+        h = h.wrapping_mul(0xc4ce_b9fe_1a85_ec53);
+        h ^= h >> 33;
+        state.write_u64(h);
+    }
+}
+
+/// Passes on the one word [`Key`] writes.
+#[derive(Default)]
+struct KeyHasher(u64);
+
+impl Hasher for KeyHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        // Only `write_u64` is used; this keeps any other use well defined.
+        for &b in bytes {
+            self.0 = (self.0.rotate_left(8) ^ u64::from(b)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        }
+    }
+
+    fn write_u64(&mut self, word: u64) {
+        self.0 = word;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn raw(positions: &[[f32; 3]], triangles: &[[u32; 3]]) -> RawMesh {
+        RawMesh {
+            positions: positions.iter().map(|&p| Vec3::from_array(p)).collect(),
+            triangles: triangles.to_vec(),
+        }
+    }
+
+    #[test]
+    fn merges_equal_positions_and_renumbers_triangles() {
+        let square = raw(
+            &[
+                [0.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0],
+                [1.0, 1.0, 0.0],
+                [0.0, 0.0, 0.0],
+                [1.0, 1.0, 0.0],
+                [0.0, 1.0, 0.0],
+            ],
+            &[[0, 1, 2], [3, 4, 5]],
+        );
+        let w = weld(square).unwrap();
+        assert_eq!(w.merged, 2);
+        assert_eq!(w.positions.len(), 4);
+        assert_eq!(w.triangles, vec![[0, 1, 2], [0, 2, 3]]);
+    }
+
+    #[test]
+    fn negative_zero_welds_with_zero_but_nearby_values_do_not() {
+        let w = weld(raw(
+            &[[0.0, 1.0, 0.0], [-0.0, 1.0, -0.0], [1e-7, 1.0, 0.0]],
+            &[[0, 1, 2]],
+        ))
+        .unwrap();
+        assert_eq!(w.merged, 1);
+        assert_eq!(w.triangles, vec![[0, 0, 1]]);
+        assert_eq!(w.positions[1], Vec3::new(1e-7, 1.0, 0.0));
+    }
+
+    #[test]
+    fn fans_polygons_and_refuses_no_faces() {
+        let mut r = raw(&[[0.0; 3]; 5], &[]);
+        r.push_polygon(&[0, 1, 2, 3, 4]).unwrap();
+        assert_eq!(r.triangles, vec![[0, 1, 2], [0, 2, 3], [0, 3, 4]]);
+        assert_eq!(weld(raw(&[[0.0; 3]], &[])).unwrap_err(), Problem::NoFaces);
+    }
+
+    #[test]
+    fn hashing_keeps_a_grid_apart() {
+        let mut r = RawMesh::default();
+        for i in 0..300 {
+            for j in 0..300 {
+                r.positions
+                    .push(Vec3::new(i as f32 * 0.01, j as f32 * 0.01, 0.0));
+            }
+        }
+        r.triangles.push([0, 1, 2]);
+        assert_eq!(weld(r).unwrap().merged, 0);
+    }
+}
