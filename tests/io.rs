@@ -218,7 +218,7 @@ fn size_extension_and_empty_files_are_refused_before_parsing() {
     let big = vec![b' '; MAX_FILE_BYTES + 1];
     assert_eq!(
         message(&big, "big.stl"),
-        "big.stl is 64.1 MiB, larger than the 64 MiB this program reads"
+        "big.stl is 256.1 MiB, larger than the 256 MiB this program reads"
     );
 }
 
@@ -287,15 +287,8 @@ fn files_without_faces_are_refused() {
 
 #[test]
 fn random_bytes_are_refused_under_every_name() {
-    let mut state = 0x2545_f491_4f6c_dd1du64;
-    let garbage: Vec<u8> = (0..4096)
-        .map(|_| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 24) as u8
-        })
-        .collect();
+    let mut next = noise(0x2545_f491_4f6c_dd1d);
+    let garbage: Vec<u8> = (0..4096).map(|_| (next() >> 24) as u8).collect();
     let obj = message(&garbage, "noise.obj");
     assert!(
         obj.starts_with("noise.obj is not a valid OBJ file: it holds binary data (byte "),
@@ -367,4 +360,45 @@ fn import_errors_are_matchable() {
             ..
         })
     ));
+}
+
+/// Bytes from a fixed xorshift sequence.
+fn noise(seed: u64) -> impl FnMut() -> u64 {
+    let mut state = seed | 1;
+    move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state
+    }
+}
+
+#[test]
+fn damaged_files_give_errors_not_panics() {
+    let mesh = BuiltinSurface::Dome.tessellate(3);
+    let mut next = noise(0x9e37_79b9_7f4a_7c15);
+    let mut refused = 0;
+    for format in MeshFormat::ALL {
+        let name = format!("damaged.{}", format.extension());
+        let good = io::export(&mesh, format);
+        for round in 0..300 {
+            let mut bytes = good.clone();
+            if round % 3 == 0 {
+                bytes.truncate(next() as usize % good.len());
+            } else {
+                // A few bytes overwritten, anywhere (headers included).
+                for _ in 0..1 + round % 4 {
+                    let at = next() as usize % bytes.len();
+                    bytes[at] = next() as u8;
+                }
+            }
+            if let Err(e) = import(&bytes, &name) {
+                refused += 1;
+                let text = e.to_string();
+                assert!(text.starts_with(&name) && !text.contains('\n'), "{text}");
+            }
+        }
+    }
+    // Truncation alone refuses a third of the rounds.
+    assert!(refused >= 400, "{refused}");
 }

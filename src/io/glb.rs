@@ -64,14 +64,14 @@ pub(crate) fn read(bytes: &[u8]) -> Result<RawMesh, Problem> {
                 "a chunk header at byte {at} is cut off"
             )));
         };
-        let data = bytes
-            .get(at + 8..at + 8 + chunk_length as usize)
-            .ok_or_else(|| {
-                Problem::Truncated(format!(
-                    "the chunk at byte {at} announces {chunk_length} bytes but only {} follow",
-                    bytes.len() - at - 8
-                ))
-            })?;
+        // Checked: a u32 length overflows wasm32's usize past `at`.
+        let end = (at + 8).checked_add(chunk_length as usize);
+        let data = end.and_then(|end| bytes.get(at + 8..end)).ok_or_else(|| {
+            Problem::Truncated(format!(
+                "the chunk at byte {at} announces {chunk_length} bytes but only {} follow",
+                bytes.len() - at - 8
+            ))
+        })?;
         match kind {
             JSON_CHUNK if json.is_none() => json = Some(data),
             BIN_CHUNK if bin.is_none() => bin = Some(data),
@@ -278,18 +278,28 @@ impl<'a> Gltf<'a> {
             .get("byteStride")
             .and_then(Json::as_usize)
             .unwrap_or(element_size);
+        // Elements may not overlap (and a zero stride would let a tiny view
+        // announce billions of them).
+        if stride < element_size {
+            return Err(invalid(format!(
+                "buffer view {v} has a stride of {stride} bytes, less than an element's {element_size}"
+            )));
+        }
         let data = self.view(v, view)?;
-        let needed = if count == 0 {
-            0
-        } else {
-            offset + stride * (count - 1) + element_size
+        // Checked: the sizes come from the file and wasm32's usize is small.
+        let needed = match count {
+            0 => Some(0),
+            n => stride
+                .checked_mul(n - 1)
+                .and_then(|s| s.checked_add(offset)?.checked_add(element_size)),
         };
-        let data = data
-            .get(offset..)
-            .filter(|_| needed <= data.len())
+        let data = needed
+            .filter(|&needed| needed <= data.len())
+            .and_then(|_| data.get(offset..))
             .ok_or_else(|| {
                 invalid(format!(
-                    "accessor {a} needs {needed} bytes of buffer view {v}, which has {}",
+                    "accessor {a} needs {} bytes of buffer view {v}, which has {}",
+                    needed.map_or_else(|| "more".to_owned(), |n| n.to_string()),
                     data.len()
                 ))
             })?;
@@ -307,10 +317,10 @@ impl<'a> Gltf<'a> {
         let bin = self.bin.ok_or_else(|| invalid("it has no BIN chunk"))?;
         let length = view.get("byteLength").and_then(Json::as_usize).unwrap_or(0);
         let offset = view.get("byteOffset").and_then(Json::as_usize).unwrap_or(0);
-        bin.get(offset..offset + length).ok_or_else(|| {
+        let end = offset.saturating_add(length);
+        bin.get(offset..end).ok_or_else(|| {
             Problem::Truncated(format!(
-                "buffer view {v} needs bytes {offset} to {} but the BIN chunk has {}",
-                offset + length,
+                "buffer view {v} needs bytes {offset} to {end} but the BIN chunk has {}",
                 bin.len()
             ))
         })

@@ -28,23 +28,25 @@ pub use obj::write_obj;
 use crate::mesh::Mesh;
 use error::Problem;
 
-/// The largest file [`import`] reads: 64 MiB.
+/// The largest file [`import`] reads: 256 MiB.
 ///
-/// A browser tab holds the file's bytes, the parsed arrays, the welding table
-/// and the finished mesh with its GPU buffers at the same time, a few hundred
-/// MiB at this size, which tabs handle on ordinary machines. It is also about
-/// the size of the largest meshes [`MAX_VERTICES`] admits: a 64 MiB binary STL
-/// holds 1.3 million triangles (about 0.7 million vertices once welded), a
-/// 64 MiB OBJ about 1.5 million vertices with their faces.
-pub const MAX_FILE_BYTES: usize = 64 * 1024 * 1024;
+/// Big enough for this module's own exports of the meshes the project works
+/// with: a million-vertex grid is 46 MiB as GLB, 48 MiB as PLY, 95 MiB as STL
+/// and 156 MiB as OBJ, and at [`MAX_VERTICES`] GLB, PLY and STL (190 MiB)
+/// still fit; OBJ, the most verbose, up to about 1.6 million vertices.
+/// Small enough for a browser tab: reading a file this size holds its bytes
+/// twice (JavaScript's copy and the module's) plus the parsed arrays, under a
+/// GiB at worst (binary STL, whose corners are all listed before welding),
+/// well inside wasm32's 4 GiB.
+pub const MAX_FILE_BYTES: usize = 256 * 1024 * 1024;
 
 /// The most vertices an imported mesh may have, counted after welding: 2
 /// million.
 ///
 /// Every vertex costs the mesh, the deformation and the renderer about a
-/// hundred bytes and some work on every parameter change; at two million the
-/// browser still stays interactive, and it is more than a [`MAX_FILE_BYTES`]
-/// file of any format but binary PLY or GLB can describe.
+/// hundred bytes and work on every change of the region, so twice the
+/// million vertices the project benchmarks is where interaction in the
+/// browser ends.
 pub const MAX_VERTICES: usize = 2_000_000;
 
 /// The most triangles an imported mesh may have: 4 million, twice

@@ -399,7 +399,7 @@ fn read_data(header: &Header, mut values: impl Values) -> Result<RawMesh, Proble
         {
             let announced = match (header.encoding, stride) {
                 (Encoding::Ascii, _) | (_, None) => String::new(),
-                (_, Some(s)) => format!(" ({} bytes)", element.count * s),
+                (_, Some(s)) => format!(" ({} bytes)", element.count.saturating_mul(s)),
             };
             return Err(Problem::Truncated(format!(
                 "its header announces {} {}{announced} but only {} bytes are left for them",

@@ -2,6 +2,7 @@
 //! and ASCII (`solid … facet … vertex x y z … endsolid`). Each triangle lists
 //! its own corners; welding joins them afterwards.
 
+use super::MAX_TRIANGLES;
 use super::error::Problem;
 use super::text::{Words, first_binary_byte, parse_f32, quote};
 use super::weld::{RawMesh, check_finite};
@@ -15,8 +16,10 @@ const TRIANGLE: usize = 50;
 /// `84 + 50 n` bytes for the `n` in their header, and some start with
 /// "solid" just as ASCII files do.
 pub(crate) fn read(bytes: &[u8]) -> Result<RawMesh, Problem> {
+    // In u64: 50 times a u32 count overflows wasm32's usize.
+    let announced = |count: usize| HEADER as u64 + TRIANGLE as u64 * count as u64;
     if let Some(count) = binary_count(bytes) {
-        if HEADER + TRIANGLE * count == bytes.len() {
+        if announced(count) == bytes.len() as u64 {
             return read_binary(bytes, count);
         }
     }
@@ -32,7 +35,7 @@ pub(crate) fn read(bytes: &[u8]) -> Result<RawMesh, Problem> {
             bytes.len()
         )));
     };
-    let announced = HEADER as u64 + TRIANGLE as u64 * count as u64;
+    let announced = announced(count);
     if (bytes.len() as u64) < announced {
         return Err(Problem::Truncated(format!(
             "its header announces {count} triangles ({announced} bytes) but the file has {} bytes",
@@ -52,6 +55,9 @@ fn binary_count(bytes: &[u8]) -> Option<usize> {
 fn read_binary(bytes: &[u8], count: usize) -> Result<RawMesh, Problem> {
     if count == 0 {
         return Err(Problem::NoFaces);
+    }
+    if count > MAX_TRIANGLES {
+        return Err(Problem::TooManyTriangles);
     }
     let mut mesh = RawMesh {
         positions: Vec::with_capacity(3 * count),
@@ -262,6 +268,11 @@ mod tests {
             )
         );
         assert_eq!(read(&binary(b"", &[])).unwrap_err(), Problem::NoFaces);
+        // Refused before any memory is reserved for the triangles.
+        assert_eq!(
+            read_binary(&[0; HEADER], MAX_TRIANGLES + 1).unwrap_err(),
+            Problem::TooManyTriangles
+        );
     }
 
     #[test]

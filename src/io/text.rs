@@ -77,12 +77,15 @@ pub(crate) fn parse_i64(word: &[u8]) -> Option<i64> {
 }
 
 /// A word from the file as it can appear in a one-line message: quoted,
-/// control characters escaped, long words cut.
+/// control characters shown as '?', long words cut.
 pub(crate) fn quote(word: &[u8]) -> String {
     const MAX: usize = 24;
-    let text = String::from_utf8_lossy(&word[..word.len().min(MAX)]);
+    let text: String = String::from_utf8_lossy(&word[..word.len().min(MAX)])
+        .chars()
+        .map(|c| if c.is_control() { '?' } else { c })
+        .collect();
     let ellipsis = if word.len() > MAX { "…" } else { "" };
-    format!("\"{}{ellipsis}\"", text.escape_debug())
+    format!("\"{text}{ellipsis}\"")
 }
 
 /// Where a text file holds a byte no text has (a NUL or another control
@@ -118,7 +121,7 @@ mod tests {
         assert_eq!(parse_f32(b"1,5"), None);
         assert_eq!(parse_i64(b"-12"), Some(-12));
         assert_eq!(parse_i64(b"1.0"), None);
-        assert_eq!(quote(b"a\x01b"), "\"a\\u{1}b\"");
+        assert_eq!(quote(b"a\x01b\xff"), "\"a?b\u{fffd}\"");
         assert_eq!(quote(&[b'x'; 30]), format!("\"{}…\"", "x".repeat(24)));
         assert_eq!(first_binary_byte(b"v 1 2 3\r\n\tf 1 2 3"), None);
         assert_eq!(first_binary_byte(b"v 1\0"), Some(3));
