@@ -12,7 +12,6 @@ use super::json::Json;
 use super::weld::{RawMesh, check_finite};
 use crate::mesh::Mesh;
 use glam::{Mat4, Quat, Vec3};
-use std::fmt::Write;
 
 const MAGIC: &[u8; 4] = b"glTF";
 const JSON_CHUNK: u32 = 0x4e4f_534a;
@@ -413,9 +412,7 @@ pub(crate) fn write(mesh: &Mesh) -> Vec<u8> {
         let [x, y, z] = v.to_array().map(f64::from);
         format!("[{x},{y},{z}]")
     };
-    let mut json = String::new();
-    let _ = write!(
-        json,
+    let mut json = format!(
         concat!(
             r#"{{"asset":{{"version":"2.0","generator":"plate-sculpt"}},"scene":0,"scenes":[{{"nodes":[0]}}],"#,
             r#""nodes":[{{"mesh":0}}],"meshes":[{{"primitives":[{{"attributes":{{"POSITION":0,"NORMAL":1}},"indices":2,"mode":4}}]}}],"#,

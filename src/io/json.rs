@@ -1,6 +1,6 @@
 //! The little JSON that GLB import needs: a whole document parsed into
-//! values. A crate would cost more of the browser download than the glTF
-//! reading it serves (see the module's notes on size).
+//! values. `serde_json` would add more to the browser build (about 150 KB
+//! with serde's derive) than all of this module's readers together.
 
 /// A JSON value. Objects keep their members in file order; glTF objects are
 /// small, so lookups scan them.

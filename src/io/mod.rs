@@ -2,7 +2,7 @@
 //! (ASCII and binary, either byte order) and GLB (binary glTF 2.0).
 //!
 //! Everything works on bytes in memory (the browser hands over an
-//! `ArrayBuffer`; the command line reads the file first), needs no threads and
+//! `ArrayBuffer`; a native caller reads the file first), needs no threads and
 //! no file system, and refuses a bad file with an [`ImportError`] that names
 //! the file and its problem in one line instead of panicking.
 //!
@@ -12,6 +12,14 @@
 //! which is right for convex polygons (what OBJ and PLY writers emit). Corners
 //! at exactly the same position are welded into one vertex, so the triangle
 //! soup of an STL file becomes a connected surface.
+//!
+//! The readers are this module's own rather than crates'. All four formats
+//! cost the browser build about 75 KB of code, where `tobj`, `stl_io`,
+//! `ply-rs-bw` and `gltf` alone (each measured in an otherwise empty wasm
+//! module) add about 65, 99, 157 and 417 KB. And the crates' errors do not
+//! say which face or vertex is at fault, `stl_io` takes every file that
+//! starts with "solid " for ASCII, and the current `ply-rs-bw` needs a
+//! newer Rust than this crate's 1.85.
 
 mod error;
 mod glb;
