@@ -4,7 +4,7 @@
 use crate::parse;
 use clap::Args;
 use glam::DVec3;
-use plate_sculpt::export;
+use plate_sculpt::io;
 use plate_sculpt::plate::Material;
 use plate_sculpt::presets;
 use plate_sculpt::scene::Scene;
@@ -101,7 +101,7 @@ pub fn run(args: DeformArgs) -> Result<(), String> {
         let file = std::fs::File::create(path)
             .map_err(|e| format!("cannot create {}: {e}", path.display()))?;
         let mut out = std::io::BufWriter::new(file);
-        export::write_obj(&mesh, &mut out)
+        io::write_obj(&mesh, &mut out)
             .and_then(|_| out.flush())
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
