@@ -4,7 +4,7 @@
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::{DVec2, DVec3, Vec3};
-use plate_sculpt::plate::Material;
+use plate_sculpt::plate::{Load, Material};
 use plate_sculpt::scene::Scene;
 use plate_sculpt::surfaces::BuiltinSurface;
 use std::hint::black_box;
@@ -29,7 +29,7 @@ fn ellipse() -> Vec<Vec3> {
 fn scene(quads: u32, boundary: &[Vec3]) -> Scene {
     let mut scene = Scene::new(BuiltinSurface::Plane, quads);
     for &p in boundary {
-        scene.add_point_near(p);
+        scene.add_point_near(p).unwrap();
     }
     scene
 }
@@ -61,7 +61,9 @@ fn curved(c: &mut Criterion) {
         let mut scene = Scene::new(BuiltinSurface::Sphere, quads);
         for k in 0..32 {
             let t = std::f64::consts::TAU * k as f64 / 32.0;
-            scene.add_chart_point(DVec2::new(0.9 * t.cos(), 0.2 + 0.6 * t.sin()));
+            scene
+                .add_chart_point(DVec2::new(0.9 * t.cos(), 0.2 + 0.6 * t.sin()))
+                .unwrap();
         }
         group.bench_function(BenchmarkId::new("sphere-cap", label), |b| {
             b.iter(|| black_box(&mut scene).close().unwrap())
@@ -80,7 +82,9 @@ fn slider(c: &mut Criterion) {
         group.bench_function(label, |b| {
             b.iter(|| {
                 q += 1.0;
-                scene.set_plate(material, DVec3::new(0.0, 0.0, q)).unwrap();
+                scene
+                    .set_plate(material, Load::Fixed(DVec3::new(0.0, 0.0, q)))
+                    .unwrap();
                 black_box(scene.readouts());
             })
         });

@@ -8,7 +8,8 @@
 
 use crate::disk_map::RadialMap;
 use crate::mesh::Mesh;
-use glam::{DVec2, DVec3, Vec2, Vec3};
+use crate::plate::Amplitude;
+use glam::{DVec2, Vec2, Vec3};
 
 /// ρ stored for vertices outside the region (anything ≥ 1 means outside).
 pub const RHO_OUTSIDE: f32 = 2.0;
@@ -219,18 +220,22 @@ impl Weights {
     }
 
     /// The largest displacement of any vertex for amplitude m.
-    pub fn max_displacement(&self, m: DVec3) -> f64 {
-        self.max_weight as f64 * m.length()
+    pub fn max_displacement(&self, m: f64) -> f64 {
+        self.max_weight as f64 * m.abs()
     }
 
-    /// Positions displaced by w · m: what the GPU draws, computed on the CPU
-    /// for baking, picking on the deformed surface and export.
-    pub fn displaced_positions(&self, mesh: &Mesh, m: DVec3) -> Vec<Vec3> {
-        let m = m.as_vec3();
+    /// Positions displaced by w m (along each vertex's normal for a normal
+    /// load): what the GPU draws, computed on the CPU for export.
+    pub fn displaced_positions(&self, mesh: &Mesh, m: Amplitude) -> Vec<Vec3> {
+        let (fixed, along) = match m {
+            Amplitude::Fixed(v) => (v.as_vec3(), 0.0),
+            Amplitude::Normal(s) => (Vec3::ZERO, s as f32),
+        };
         mesh.positions()
             .iter()
+            .zip(mesh.normals())
             .zip(&self.samples)
-            .map(|(p, s)| *p + s.weight() * m)
+            .map(|((p, n), s)| *p + s.weight() * (fixed + *n * along))
             .collect()
     }
 }
@@ -241,6 +246,7 @@ mod tests {
     use crate::plate;
     use crate::region::{Boundary, Region};
     use crate::surfaces::BuiltinSurface;
+    use glam::DVec3;
 
     fn square_map(half: f64) -> RadialMap {
         let c = [(-half, -half), (half, -half), (half, half), (-half, half)];
@@ -295,10 +301,10 @@ mod tests {
         let mesh = BuiltinSurface::Plane.tessellate(30);
         let w = Weights::compute(&mesh, mesh.chart().unwrap(), &square_map(1.5));
         let m = DVec3::new(0.0, 0.0, 1.70625);
-        let moved = w.displaced_positions(&mesh, m);
+        let moved = w.displaced_positions(&mesh, Amplitude::Fixed(m));
         for ((p, q), s) in mesh.positions().iter().zip(&moved).zip(w.samples()) {
             assert!(((*q - *p).z - s.weight() * 1.70625).abs() < 1e-6);
         }
-        assert!((w.max_displacement(m) - 1.70625).abs() < 1e-6);
+        assert!((w.max_displacement(m.z) - 1.70625).abs() < 1e-6);
     }
 }

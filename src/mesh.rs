@@ -69,6 +69,10 @@ struct VertexTriangles {
 }
 
 impl VertexTriangles {
+    fn around(&self, v: u32) -> &[u32] {
+        &self.triangles[self.offsets[v as usize] as usize..self.offsets[v as usize + 1] as usize]
+    }
+
     fn new(vertex_count: usize, triangles: &[[u32; 3]]) -> Self {
         let mut offsets = vec![0u32; vertex_count + 1];
         for tri in triangles {
@@ -150,8 +154,8 @@ impl Mesh {
                 });
             }
         }
-        let (normals, vertex_areas) = normals_and_areas(&positions, &triangles, &seams);
         let adjacency = VertexTriangles::new(positions.len(), &triangles);
+        let (normals, vertex_areas) = normals_and_areas(&positions, &triangles, &adjacency, &seams);
         Ok(Mesh {
             positions,
             triangles,
@@ -190,8 +194,7 @@ impl Mesh {
 
     /// The indices of the triangles that have vertex `v` as a corner.
     pub fn triangles_around(&self, v: u32) -> &[u32] {
-        let a = &self.adjacency;
-        &a.triangles[a.offsets[v as usize] as usize..a.offsets[v as usize + 1] as usize]
+        self.adjacency.around(v)
     }
 
     /// The [other, representative] vertex pairs that are one surface point.
@@ -229,7 +232,8 @@ impl Mesh {
         if let Some(i) = positions.iter().position(|p| !p.is_finite()) {
             return Err(MeshError::NotFinite(i));
         }
-        let (normals, areas) = normals_and_areas(&positions, &self.triangles, &self.seams);
+        let (normals, areas) =
+            normals_and_areas(&positions, &self.triangles, &self.adjacency, &self.seams);
         self.positions = positions;
         self.normals = normals;
         self.vertex_areas = areas;
@@ -257,7 +261,11 @@ impl Mesh {
     /// around them only: the work is proportional to the vertices moved, and
     /// nothing of the mesh is copied (undo of a large deformation relies on
     /// this). Positions must be finite; non-finite ones are skipped.
-    pub fn move_vertices(&mut self, moves: impl IntoIterator<Item = (u32, Vec3)>) {
+    /// Returns the range of vertex indices whose position or normal changed.
+    pub fn move_vertices(
+        &mut self,
+        moves: impl IntoIterator<Item = (u32, Vec3)>,
+    ) -> Option<std::ops::RangeInclusive<u32>> {
         let mut moved = Vec::new();
         for (v, p) in moves {
             if p.is_finite() && (v as usize) < self.positions.len() {
@@ -266,7 +274,7 @@ impl Mesh {
             }
         }
         if moved.is_empty() {
-            return;
+            return None;
         }
         // Normals change for every corner of a triangle that has a moved corner.
         let mut marked = vec![false; self.positions.len()];
@@ -293,13 +301,7 @@ impl Mesh {
             }
         }
         for &v in &affected {
-            let (mut n, mut area) = (Vec3::ZERO, 0.0);
-            for &t in self.triangles_around(v) {
-                let [a, b, c] = self.triangles[t as usize].map(|i| self.positions[i as usize]);
-                let cross = (b - a).cross(c - a);
-                n += cross;
-                area += cross.length() / 6.0;
-            }
+            let (n, area) = vertex_sums(&self.positions, &self.triangles, self.adjacency.around(v));
             self.normals[v as usize] = n;
             self.vertex_areas[v as usize] = area;
         }
@@ -315,30 +317,37 @@ impl Mesh {
             let n = &mut self.normals[v as usize];
             *n = n.try_normalize().unwrap_or(Vec3::Z);
         }
+        let lo = affected.iter().copied().min()?;
+        let hi = affected.iter().copied().max()?;
+        Some(lo..=hi)
     }
+}
+
+/// The area-weighted normal sum (twice the area times the unit normal, per
+/// triangle) and a third of the area of the triangles around `v`. Gathered
+/// per vertex, in the adjacency's order, so that a local update after moving
+/// vertices computes exactly the bits a full rebuild would: undo and redo
+/// rely on normals being a function of positions alone.
+fn vertex_sums(positions: &[Vec3], triangles: &[[u32; 3]], around: &[u32]) -> (Vec3, f32) {
+    let (mut n, mut area) = (Vec3::ZERO, 0.0);
+    for &t in around {
+        let [a, b, c] = triangles[t as usize].map(|i| positions[i as usize]);
+        let cross = (b - a).cross(c - a);
+        n += cross;
+        area += cross.length() / 6.0;
+    }
+    (n, area)
 }
 
 fn normals_and_areas(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
+    adjacency: &VertexTriangles,
     seams: &[[u32; 2]],
 ) -> (Vec<Vec3>, Vec<f32>) {
-    let mut normals = vec![Vec3::ZERO; positions.len()];
-    let mut areas = vec![0.0f32; positions.len()];
-    for &[a, b, c] in triangles {
-        let (pa, pb, pc) = (
-            positions[a as usize],
-            positions[b as usize],
-            positions[c as usize],
-        );
-        // Twice the area times the unit normal: summing it weights by area.
-        let n = (pb - pa).cross(pc - pa);
-        let third = n.length() / 6.0;
-        for i in [a, b, c] {
-            normals[i as usize] += n;
-            areas[i as usize] += third;
-        }
-    }
+    let (mut normals, mut areas): (Vec<Vec3>, Vec<f32>) = (0..positions.len())
+        .map(|v| vertex_sums(positions, triangles, adjacency.around(v as u32)))
+        .unzip();
     share_across_seams(&mut normals, seams);
     share_across_seams(&mut areas, seams);
     for n in &mut normals {
@@ -399,12 +408,9 @@ mod tests {
             mesh.seams().to_vec(),
         )
         .unwrap();
-        for (a, b) in mesh.normals().iter().zip(rebuilt.normals()) {
-            assert!((*a - *b).length() < 1e-5, "{a} vs {b}");
-        }
-        for (a, b) in mesh.vertex_areas().iter().zip(rebuilt.vertex_areas()) {
-            assert!((a - b).abs() < 1e-5);
-        }
+        // Bit for bit: normals are a function of positions alone.
+        assert_eq!(mesh.normals(), rebuilt.normals());
+        assert_eq!(mesh.vertex_areas(), rebuilt.vertex_areas());
     }
 
     #[test]

@@ -34,10 +34,16 @@ pub enum PlateError {
     /// E h³ over- or underflows a double.
     #[error("the rigidity D = E h³ / (12 (1 − μ²)) = {0} is not a usable number")]
     RigidityUnusable(f64),
-    /// q / (64 D) overflows a double.
-    #[error("the force {0} is too large for this material: m = q / (64 D) overflows")]
+    /// q / (64 D) is beyond any displacement that can be drawn.
+    #[error(
+        "the force {0} is too large for this material: m = q / (64 D) would move the surface more than a million units"
+    )]
     AmplitudeOverflow(f64),
 }
+
+/// The largest |m| accepted: displacements beyond this are not a sculpt
+/// (the built-in surfaces are 6 units across) and lose f32 precision on the GPU.
+pub const MAX_AMPLITUDE: f64 = 1e6;
 
 /// A condition that is allowed but worth telling the user about.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -158,10 +164,61 @@ impl Material {
             }
         }
         let m = load / (64.0 * self.rigidity());
-        if !m.is_finite() {
+        if !(m.is_finite() && m.length() <= MAX_AMPLITUDE) {
             return Err(PlateError::AmplitudeOverflow(load.length()));
         }
         Ok(m)
+    }
+}
+
+/// The sculpting force per unit area q: along one fixed direction (one
+/// component per axis), or along the surface normal at every point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Load {
+    /// q_x, q_y, q_z.
+    Fixed(DVec3),
+    /// q along each point's own normal (negative pushes in).
+    Normal(f64),
+}
+
+/// The amplitude m = q / (64 D) of a [`Load`]: a vector for a fixed load, a
+/// signed length along the normal otherwise.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Amplitude {
+    /// Every point moves by w m.
+    Fixed(DVec3),
+    /// Every point moves by w m along its own normal.
+    Normal(f64),
+}
+
+impl Amplitude {
+    /// The displacement direction times m at a point with unit `normal`:
+    /// what w multiplies there.
+    pub fn at(&self, normal: DVec3) -> DVec3 {
+        match *self {
+            Amplitude::Fixed(m) => m,
+            Amplitude::Normal(m) => normal * m,
+        }
+    }
+
+    /// |m|.
+    pub fn magnitude(&self) -> f64 {
+        match *self {
+            Amplitude::Fixed(m) => m.length(),
+            Amplitude::Normal(m) => m.abs(),
+        }
+    }
+}
+
+impl Material {
+    /// The amplitude of either kind of load; fails as [`Material::amplitude`].
+    pub fn amplitude_of(&self, load: Load) -> Result<Amplitude, PlateError> {
+        match load {
+            Load::Fixed(q) => self.amplitude(q).map(Amplitude::Fixed),
+            Load::Normal(q) => self
+                .amplitude(DVec3::new(0.0, 0.0, q))
+                .map(|m| Amplitude::Normal(m.z)),
+        }
     }
 }
 

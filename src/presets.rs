@@ -5,7 +5,7 @@
 //! with several local regions, applied one after the other.
 
 pub use crate::camera::CameraPose;
-use crate::plate::Material;
+use crate::plate::{Load, Material};
 use crate::scene::{Scene, SceneError};
 use crate::surfaces::BuiltinSurface;
 use glam::{DVec2, DVec3};
@@ -18,8 +18,8 @@ pub struct Step {
     pub boundary: Vec<DVec2>,
     /// E, μ, h.
     pub material: (f64, f64, f64),
-    /// The load q per axis.
-    pub load: DVec3,
+    /// The load.
+    pub load: Load,
 }
 
 /// A figure of the paper as a scene.
@@ -63,7 +63,7 @@ fn load_step(scene: &mut Scene, step: &Step) -> Result<(), SceneError> {
     let (e, nu, h) = step.material;
     scene.set_plate(Material::new(e, nu, h)?, step.load)?;
     for &p in &step.boundary {
-        scene.add_chart_point(p);
+        scene.add_chart_point(p)?;
     }
     scene.close()
 }
@@ -103,17 +103,17 @@ pub fn all() -> Vec<Preset> {
     let chest_step = Step {
         boundary: chest,
         material: bust_material,
-        load: DVec3::new(0.0, -40.0, 0.0),
+        load: Load::Fixed(DVec3::new(0.0, -40.0, 0.0)),
     };
     let shoulder_step = Step {
         boundary: shoulder,
         material: bust_material,
-        load: DVec3::new(0.0, 0.0, -30.0),
+        load: Load::Fixed(DVec3::new(0.0, 0.0, -30.0)),
     };
     let belly_step = Step {
         boundary: belly,
         material: bust_material,
-        load: DVec3::new(0.0, 30.0, 0.0),
+        load: Load::Fixed(DVec3::new(0.0, 30.0, 0.0)),
     };
     let front = CameraPose {
         yaw: -1.2,
@@ -129,7 +129,7 @@ pub fn all() -> Vec<Preset> {
         live: Some(Step {
             boundary: boundary.clone(),
             material,
-            load: q * UP,
+            load: Load::Fixed(q * UP),
         }),
         show_boundary: true,
         camera: CameraPose::default(),

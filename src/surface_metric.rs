@@ -8,7 +8,7 @@
 //! the fan triangles for any f, without triangulating the polygon.
 
 use crate::surfaces::Parametrization;
-use glam::DVec2;
+use glam::{DVec2, DVec3};
 
 /// Chords per boundary segment when measuring its length on the surface.
 const CHORDS_PER_SEGMENT: usize = 32;
@@ -32,6 +32,15 @@ pub fn area_element(surface: &dyn Parametrization, st: DVec2, step: f64) -> f64 
     let ds = surface.point(st + DVec2::new(step, 0.0)) - surface.point(st - DVec2::new(step, 0.0));
     let dt = surface.point(st + DVec2::new(0.0, step)) - surface.point(st - DVec2::new(0.0, step));
     ds.cross(dt).length() / (4.0 * step * step)
+}
+
+/// The unit normal S_s × S_t at a chart point (the side a tessellation's
+/// triangles face), by central differences.
+pub fn normal(surface: &dyn Parametrization, st: DVec2) -> DVec3 {
+    let h = 1e-5;
+    let ds = surface.point(st + DVec2::new(h, 0.0)) - surface.point(st - DVec2::new(h, 0.0));
+    let dt = surface.point(st + DVec2::new(0.0, h)) - surface.point(st - DVec2::new(0.0, h));
+    ds.cross(dt).normalize_or(DVec3::Z)
 }
 
 /// The centroid, in chart coordinates, of the region inside a simple
@@ -75,7 +84,6 @@ pub fn area_centroid(surface: &dyn Parametrization, polygon: &[DVec2]) -> (DVec2
 mod tests {
     use super::*;
     use crate::surfaces::BuiltinSurface;
-    use glam::DVec3;
 
     /// A plane scaled by 3 in x only: lengths and areas differ from the chart's.
     struct Stretched;

@@ -41,7 +41,7 @@ fn cases() -> Vec<(BuiltinSurface, Vec<DVec2>)> {
 fn closed(surface: BuiltinSurface, boundary: &[DVec2]) -> Scene {
     let mut scene = Scene::new(surface, 128);
     for &p in boundary {
-        scene.add_chart_point(p);
+        scene.add_chart_point(p).unwrap();
     }
     scene.close().unwrap_or_else(|e| panic!("{surface:?}: {e}"));
     scene
@@ -85,7 +85,7 @@ fn centre_moves_by_exactly_m() {
         let o = scene.region().unwrap().map().centre();
         let q = scene.query_chart(o);
         assert_eq!(q.rho, Some(0.0), "{surface:?}");
-        assert_eq!(q.displacement, scene.amplitude(), "{surface:?}");
+        assert_eq!(q.displacement, scene.readouts().amplitude, "{surface:?}");
     }
 }
 
@@ -98,10 +98,10 @@ fn rho_is_the_ratio_of_lengths_on_the_surface() {
         for k in 0..24 {
             let dir = DVec2::from_angle(TAU * (k as f64 + 0.37) / 24.0);
             let p = boundary_point(map, o + dir);
-            let whole = arc(scene.surface(), o, p);
+            let whole = arc(scene.sculpted().unwrap(), o, p);
             for f in [0.2, 0.5, 0.8] {
                 let x = o.lerp(p, f);
-                let expected = arc(scene.surface(), o, x) / whole;
+                let expected = arc(scene.sculpted().unwrap(), o, x) / whole;
                 let rho = map.rho(x);
                 assert!(
                     (rho - expected).abs() < 2e-3,
@@ -117,9 +117,9 @@ fn boundary_stays_put_and_leaves_with_zero_slope() {
     for (surface, boundary) in cases() {
         let scene = closed(surface, &boundary);
         let map = scene.region().unwrap().map();
-        let s = scene.surface();
+        let s = scene.sculpted().unwrap();
         let o = map.centre();
-        let m = scene.amplitude();
+        let m = scene.readouts().amplitude;
         // The clicked points and the middles of the edges have ρ = 1.
         for (i, &a) in boundary.iter().enumerate() {
             let b = nearest_copy(boundary[(i + 1) % boundary.len()], a, s.periods());

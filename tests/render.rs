@@ -4,6 +4,7 @@
 
 use glam::{Vec2, Vec3};
 use plate_sculpt::camera::OrbitCamera;
+use plate_sculpt::plate::Amplitude;
 use plate_sculpt::render::{self, Gpu, Offscreen, View};
 use plate_sculpt::scene::Scene;
 use plate_sculpt::surfaces::BuiltinSurface;
@@ -25,7 +26,7 @@ fn a_deformed_region_shows_up_in_the_pixels() {
         Vec3::new(2.0, -1.5, 0.0),
         Vec3::new(0.0, 2.0, 0.0),
     ] {
-        scene.add_point_near(p);
+        scene.add_point_near(p).unwrap();
     }
     scene.close().unwrap();
     let mut target = Offscreen::new(&gpu, SIZE.0, SIZE.1);
@@ -41,9 +42,11 @@ fn a_deformed_region_shows_up_in_the_pixels() {
     let camera = OrbitCamera::framing(Vec3::new(-3.0, -3.0, 0.0), Vec3::new(3.0, 3.0, 0.0));
     let view = View::from_camera(&camera, Vec2::new(SIZE.0 as f32, SIZE.1 as f32), 1.0);
 
-    target.renderer.set_amplitude(Vec3::ZERO);
+    target
+        .renderer
+        .set_amplitude(Amplitude::Fixed(glam::DVec3::ZERO));
     let flat = target.render(&view).unwrap();
-    target.renderer.set_amplitude(scene.amplitude().as_vec3());
+    target.renderer.set_amplitude(scene.amplitude());
     let bulged = target.render(&view).unwrap();
 
     // The corners show the background, unchanged by the deformation.

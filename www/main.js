@@ -142,12 +142,17 @@ function updateReadouts() {
   show('m', plain(r.m));
   show('max', plain(r.max));
   show('region', String(r.region));
+  $('apply').disabled = !r.closed;
+  $('undo').disabled = r.undo === 0;
+  $('redo').disabled = r.redo === 0;
+  $('reset').disabled = r.undo === 0;
   $('warnings').textContent = r.warnings.join(' ');
-  status.textContent = r.closed
+  const mesh = app.meshName ? `${app.meshName}: ` : '';
+  status.textContent = mesh + (r.closed
     ? `Region closed: ${r.region} vertices move by up to ${plain(r.max)}. Drag the sliders, or click to start a new boundary.`
     : r.points === 0
       ? 'Click on the surface to place boundary points.'
-      : `${r.points} point${r.points === 1 ? '' : 's'} placed. Press Enter or click the first point to close.`;
+      : `${r.points} point${r.points === 1 ? '' : 's'} placed. Press Enter or click the first point to close.`);
   updateTeaching(r);
 }
 
@@ -199,7 +204,7 @@ function showParameters() {
     $(`${id}-value`).value = String(value);
   }
   $('axis').value = p.axis;
-  surfaceSelect.value = app.surface;
+  showSurface();
 }
 
 // Surfaces and the paper's figures.
@@ -208,7 +213,9 @@ for (const { name, label } of PlateSculpt.surfaces()) {
   surfaceSelect.append(new Option(label, name, false, name === app.surface));
 }
 surfaceSelect.addEventListener('change', () => {
+  if (!surfaceSelect.value) return;
   attempt('Cannot switch surface', () => app.setSurface(surfaceSelect.value));
+  showSurface();
   presetSelect.value = '';
   history.replaceState(null, '', location.pathname + location.search);
   boundaryEdited();
@@ -235,6 +242,64 @@ function loadFromHash() {
 }
 addEventListener('hashchange', loadFromHash);
 
+// Meshes from files: the picker and drag-and-drop.
+const MAX_FILE_BYTES = PlateSculpt.maxFileBytes();
+async function openMesh(file) {
+  if (!file) return;
+  if (file.size > MAX_FILE_BYTES) {
+    showAlert(`Cannot open ${file.name}: it is ${(file.size / 2 ** 20).toFixed(0)} MiB, more than the ${MAX_FILE_BYTES / 2 ** 20} MiB limit`);
+    return;
+  }
+  const bytes = new Uint8Array(await file.arrayBuffer());
+  const opened = attempt(`Cannot open ${file.name}`, () => { app.importMesh(bytes, file.name); return true; });
+  if (opened) {
+    presetSelect.value = '';
+    history.replaceState(null, '', location.pathname + location.search);
+    showSurface();
+  }
+  boundaryEdited();
+}
+$('mesh-file').addEventListener('change', (event) => openMesh(event.target.files[0]));
+viewport.addEventListener('dragover', (event) => { event.preventDefault(); viewport.classList.add('dropping'); });
+viewport.addEventListener('dragleave', () => viewport.classList.remove('dropping'));
+viewport.addEventListener('drop', (event) => {
+  event.preventDefault();
+  viewport.classList.remove('dropping');
+  openMesh(event.dataTransfer?.files?.[0]);
+});
+
+/** The surface menu shows the built-in surface, or the mesh file's name. */
+function showSurface() {
+  surfaceSelect.querySelector('option[value=""]')?.remove();
+  if (app.meshName) {
+    surfaceSelect.prepend(new Option(`Mesh: ${app.meshName}`, '', true, true));
+  } else {
+    surfaceSelect.value = app.surface;
+  }
+}
+
+// Sculpting: apply, undo, redo, reset.
+$('apply').addEventListener('click', () => { attempt('Cannot apply', () => app.apply()); boundaryEdited(); });
+$('undo').addEventListener('click', () => { attempt('Cannot undo', () => app.undo()); boundaryEdited(); });
+$('redo').addEventListener('click', () => { attempt('Cannot redo', () => app.redo()); boundaryEdited(); });
+$('reset').addEventListener('click', () => { attempt('Cannot reset', () => app.reset()); boundaryEdited(); });
+
+// Export as a download.
+$('export').addEventListener('click', () => {
+  const format = $('export-format').value;
+  const bytes = attempt('Cannot export', () => app.exportMesh(format));
+  if (!bytes) return;
+  const base = (app.meshName || app.surface || 'mesh').replace(/\.[^.]*$/, '');
+  const link = Object.assign(document.createElement('a'), {
+    href: URL.createObjectURL(new Blob([bytes], { type: 'application/octet-stream' })),
+    download: `${base}-sculpted.${format}`,
+  });
+  document.body.append(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(link.href), 10_000);
+});
+
 // Boundary editing.
 function closeBoundary() {
   attempt('Cannot close the boundary', () => app.close());
@@ -246,6 +311,14 @@ $('clear').addEventListener('click', () => { attempt('Cannot clear', () => app.c
 
 document.addEventListener('keydown', (event) => {
   const target = event.target;
+  if ((event.ctrlKey || event.metaKey) && (event.key === 'z' || event.key === 'Z' || event.key === 'y')) {
+    if (target instanceof HTMLInputElement && target.type === 'number') return; // the box's own undo
+    event.preventDefault();
+    const redo = event.key === 'y' || event.shiftKey;
+    attempt(redo ? 'Cannot redo' : 'Cannot undo', () => (redo ? app.redo() : app.undo()));
+    boundaryEdited();
+    return;
+  }
   if (target instanceof HTMLInputElement || target instanceof HTMLSelectElement || target instanceof HTMLTextAreaElement) return;
   if (event.key === 'Enter') {
     if (target instanceof HTMLButtonElement) return; // the button's own click follows

@@ -1,6 +1,7 @@
 // The surface, displaced in the vertex shader. Each vertex moves by w m with
-// w = (rho^2 - 1)^2 inside the region; its normal follows the deformed
-// tangents: n' = normalize(n (1 + g.m) - (m.n) g), g = grad w.
+// w = (rho^2 - 1)^2 inside the region (m along the vertex normal for a
+// normal load); its normal follows the deformed tangents:
+// n' = normalize(n (1 + g.m) - (m.n) g), g = grad w.
 
 struct Frame {
     view_projection: mat4x4<f32>,
@@ -10,6 +11,7 @@ struct Frame {
 };
 
 struct Deform {
+    // xyz: m; w: 1 for a load along each vertex's normal, with m in x
     amplitude: vec4<f32>,
     // x: region tint (0 or 1), y: displacement colour map (0 or 1)
     style: vec4<f32>,
@@ -39,7 +41,10 @@ struct VertexOut {
 
 @vertex
 fn vs_main(v: VertexIn) -> VertexOut {
-    let m = deform.amplitude.xyz;
+    let along_normal = deform.amplitude.w > 0.5;
+    // Along the normal, m varies with n; the normal formula below then
+    // reduces to n - m g, dropping the curvature term.
+    let m = select(deform.amplitude.xyz, v.normal * deform.amplitude.x, along_normal);
     let a = v.rho * v.rho - 1.0;
     let w = select(0.0, a * a, v.rho < 1.0);
     let world = v.position + w * m;

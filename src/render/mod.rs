@@ -246,18 +246,21 @@ impl Renderer {
         self.write_deform();
     }
 
-    /// Re-uploads the positions and normals of the current mesh (same
-    /// vertex count) after an apply or undo moved some of them.
-    pub fn update_mesh(&mut self, mesh: &Mesh) {
-        if let Some(gpu_mesh) = &self.mesh {
-            if gpu_mesh.vertex_count == mesh.vertex_count() {
-                self.queue.write_buffer(
-                    &gpu_mesh.vertices,
-                    0,
-                    bytemuck::cast_slice(&mesh_vertices(mesh)),
-                );
-            }
+    /// Re-uploads the positions and normals of vertices `range` of the
+    /// current mesh (same vertex count) after an apply or undo moved them.
+    pub fn update_mesh(&mut self, mesh: &Mesh, range: std::ops::RangeInclusive<u32>) {
+        let Some(gpu_mesh) = &self.mesh else {
+            return;
+        };
+        let (lo, hi) = (*range.start() as usize, *range.end() as usize);
+        if gpu_mesh.vertex_count != mesh.vertex_count() || hi >= mesh.vertex_count() || lo > hi {
+            return;
         }
+        let chart = mesh.chart();
+        let vertices: Vec<MeshVertex> = (lo..=hi).map(|i| mesh_vertex(mesh, chart, i)).collect();
+        let offset = (lo * size_of::<MeshVertex>()) as u64;
+        self.queue
+            .write_buffer(&gpu_mesh.vertices, offset, bytemuck::cast_slice(&vertices));
     }
 
     /// Uploads everything a scene shows: mesh, weights, amplitude, overlay.
@@ -266,7 +269,7 @@ impl Renderer {
         if let Some(region) = scene.region() {
             self.set_weights(region.weights().samples());
         }
-        self.set_amplitude(scene.amplitude().as_vec3());
+        self.set_amplitude(scene.amplitude());
         self.set_overlay(overlay.instances());
     }
 
@@ -290,9 +293,13 @@ impl Renderer {
         }
     }
 
-    /// Sets the amplitude m: one 32-byte uniform write.
-    pub fn set_amplitude(&mut self, m: Vec3) {
-        let amplitude = m.extend(0.0).to_array();
+    /// Sets the amplitude m: one 48-byte uniform write.
+    pub fn set_amplitude(&mut self, m: crate::plate::Amplitude) {
+        // xyz: m; w: 1 for a load along the normal, with m in x.
+        let amplitude = match m {
+            crate::plate::Amplitude::Fixed(v) => v.as_vec3().extend(0.0).to_array(),
+            crate::plate::Amplitude::Normal(s) => [s as f32, 0.0, 0.0, 1.0],
+        };
         if self.deform.amplitude != amplitude {
             self.deform.amplitude = amplitude;
             self.write_deform();
@@ -424,21 +431,28 @@ impl Renderer {
     }
 }
 
+fn mesh_vertex(mesh: &Mesh, chart: Option<&[glam::Vec2]>, i: usize) -> MeshVertex {
+    MeshVertex {
+        position: mesh.positions()[i].to_array(),
+        normal: mesh.normals()[i].to_array(),
+        chart: chart.map_or([0.0; 2], |c| c[i].to_array()),
+    }
+}
+
 fn mesh_vertices(mesh: &Mesh) -> Vec<MeshVertex> {
     let chart = mesh.chart();
     (0..mesh.vertex_count())
-        .map(|i| MeshVertex {
-            position: mesh.positions()[i].to_array(),
-            normal: mesh.normals()[i].to_array(),
-            chart: chart.map_or([0.0; 2], |c| c[i].to_array()),
-        })
+        .map(|i| mesh_vertex(mesh, chart, i))
         .collect()
 }
 
-/// About twelve grid lines across each chart coordinate of a built-in surface.
+/// About twelve grid lines across each chart coordinate of a built-in
+/// surface; none on an imported mesh, which has no chart.
 pub fn grid_spacing(scene: &crate::scene::Scene) -> glam::Vec2 {
-    let (lo, hi) = scene.base_surface().domain();
-    ((hi - lo) / 12.0).as_vec2()
+    scene.base_surface().map_or(glam::Vec2::ZERO, |s| {
+        let (lo, hi) = s.domain();
+        ((hi - lo) / 12.0).as_vec2()
+    })
 }
 
 fn mesh_pipeline(

@@ -20,6 +20,9 @@ pub struct OverlayInstance {
     pub follow: f32,
     /// Linear RGBA.
     pub color: [f32; 4],
+    /// The surface normal at `a` (xyz): a marker that follows a load along
+    /// the normal moves along it.
+    pub normal: [f32; 4],
 }
 
 /// Collects overlay instances.
@@ -38,19 +41,29 @@ impl OverlayBuilder {
                 b: pair[1].to_array(),
                 follow: 0.0,
                 color,
+                normal: [0.0; 4],
             });
         }
         self
     }
 
-    /// A round marker of `diameter` pixels; `follow` = 1 moves it with m.
-    pub fn marker(&mut self, at: Vec3, diameter: f32, color: [f32; 4], follow: f32) -> &mut Self {
+    /// A round marker of `diameter` pixels; `follow` = 1 moves it with m
+    /// (along `normal` for a load along the normal).
+    pub fn marker(
+        &mut self,
+        at: Vec3,
+        diameter: f32,
+        color: [f32; 4],
+        follow: f32,
+        normal: Vec3,
+    ) -> &mut Self {
         self.instances.push(OverlayInstance {
             a: at.to_array(),
             width: diameter,
             b: at.to_array(),
             follow,
             color,
+            normal: normal.extend(0.0).to_array(),
         });
         self
     }
@@ -81,7 +94,8 @@ pub(super) fn pipeline(
         label: Some("overlay.wgsl"),
         source: wgpu::ShaderSource::Wgsl(include_str!("overlay.wgsl").into()),
     });
-    let attributes = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Float32x4];
+    let attributes =
+        wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Float32x4, 3 => Float32x4];
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some("overlay"),
         layout: Some(layout),
@@ -177,13 +191,19 @@ pub fn scene_overlay(scene: &crate::scene::Scene, options: OverlayOptions) -> Ov
     };
     for (i, p) in scene.points().iter().enumerate().take(markers) {
         if i == 0 && scene.region().is_none() {
-            overlay.marker(p.position, 13.0, FIRST_POINT, 0.0);
+            overlay.marker(p.position, 13.0, FIRST_POINT, 0.0, Vec3::Z);
         } else {
-            overlay.marker(p.position, 9.0, POINT, 0.0);
+            overlay.marker(p.position, 9.0, POINT, 0.0, Vec3::Z);
         }
     }
     if let Some(region) = scene.region() {
-        overlay.marker(region.centre().as_vec3(), 9.0, CENTRE, 1.0);
+        overlay.marker(
+            region.centre().as_vec3(),
+            9.0,
+            CENTRE,
+            1.0,
+            region.centre_normal().as_vec3(),
+        );
     }
     overlay
 }

@@ -21,6 +21,8 @@ struct Instance {
     // xyz: end, w: how much of m to follow
     @location(1) b: vec4<f32>,
     @location(2) color: vec4<f32>,
+    // xyz: the surface normal at a
+    @location(3) normal: vec4<f32>,
 };
 
 struct VertexOut {
@@ -47,7 +49,8 @@ fn vs_main(@builtin(vertex_index) index: u32, instance: Instance) -> VertexOut {
         vec2<f32>(0.0, 1.0), vec2<f32>(1.0, -1.0), vec2<f32>(1.0, 1.0),
     );
     let corner = corners[index];
-    let follow = deform.amplitude.xyz * instance.b.w;
+    let m = select(deform.amplitude.xyz, instance.normal.xyz * deform.amplitude.x, deform.amplitude.w > 0.5);
+    let follow = m * instance.b.w;
     let is_marker = all(instance.a.xyz == instance.b.xyz);
     let a = lifted_clip(instance.a.xyz + follow);
     let b = lifted_clip(instance.b.xyz + follow);

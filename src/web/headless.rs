@@ -2,7 +2,7 @@
 //! and for pages that want the numbers without the picture.
 
 use super::{check_resolution, error, js, surface_named};
-use crate::plate::Material;
+use crate::plate::{Load, Material};
 use crate::scene::Scene;
 use glam::DVec3;
 use js_sys::Object;
@@ -39,8 +39,7 @@ impl SculptCore {
                 "the point has a coordinate that is not a finite number",
             ));
         }
-        self.scene.add_point_near(p);
-        Ok(())
+        self.scene.add_point_near(p).map_err(error)
     }
 
     /// Closes the boundary and computes the weights; returns the number of
@@ -63,12 +62,13 @@ impl SculptCore {
     ) -> Result<(), JsError> {
         let material = Material::new(e, nu, h).map_err(error)?;
         self.scene
-            .set_plate(material, DVec3::new(qx, qy, qz))
+            .set_plate(material, Load::Fixed(DVec3::new(qx, qy, qz)))
             .map_err(error)
     }
 
     /// The readouts, as `PlateSculpt.readouts()` with m along z.
     pub fn readouts(&self) -> Object {
-        js::readouts(&self.scene.readouts(), DVec3::Z)
+        let r = self.scene.readouts();
+        js::readouts(&r, r.amplitude.z)
     }
 }

@@ -28,12 +28,12 @@ fn pairs(points: &[DVec2]) -> Array {
     points.iter().map(|p| JsValue::from(pair(*p))).collect()
 }
 
-/// `{ D, m, amplitude, max, region, closed, centre, warnings }`, with m the
-/// signed amplitude along `axis`.
-pub fn readouts(r: &Readouts, axis: DVec3) -> Object {
+/// `{ D, m, amplitude, max, region, closed, centre, warnings }`, with `m`
+/// the signed amplitude along the force's direction.
+pub fn readouts(r: &Readouts, m: f64) -> Object {
     let out = Object::new();
     set(&out, "D", r.rigidity);
-    set(&out, "m", r.amplitude.dot(axis));
+    set(&out, "m", m);
     set(&out, "amplitude", vector(r.amplitude));
     set(&out, "max", r.max_displacement);
     set(&out, "region", r.region_vertices as u32);

@@ -11,10 +11,12 @@ mod js;
 pub use headless::SculptCore;
 
 use crate::camera::OrbitCamera;
+use crate::io::MeshFormat;
+use crate::plate::Load;
 use crate::plate::Material;
 use crate::presets::{self, CameraPose};
 use crate::render::{self, OverlayOptions, SurfaceError, View};
-use crate::scene::Scene;
+use crate::scene::{Readouts, Scene, Source};
 use crate::surfaces::BuiltinSurface;
 use crate::teaching::{self, MappingView, Profile};
 use glam::{DVec3, Vec2};
@@ -53,8 +55,9 @@ pub struct PlateSculpt {
     viewport: Viewport,
     canvas: HtmlCanvasElement,
     graphics: Graphics,
-    /// The force's direction; its magnitude lives in the scene's load.
-    axis: DVec3,
+    /// The force's direction as the sliders show it; its magnitude lives in
+    /// the scene's load.
+    direction: Direction,
     overlay: OverlayOptions,
     force_webgl2: bool,
     /// Names this session in the device-lost event.
@@ -125,7 +128,7 @@ impl PlateSculpt {
             viewport,
             canvas,
             graphics,
-            axis: DVec3::Z,
+            direction: Direction::Z,
             overlay: OverlayOptions::default(),
             force_webgl2,
             id,
@@ -212,12 +215,8 @@ impl PlateSculpt {
     pub fn load_preset(&mut self, id: &str) -> Result<(), JsError> {
         let preset = presets::find(id).ok_or_else(|| error(format!("unknown preset \"{id}\"")))?;
         let scene = preset.scene().map_err(error)?;
-        let load = scene.load();
-        // The sliders show one axis: the one the preset's force acts along.
-        self.axis = [DVec3::X, DVec3::Y, DVec3::Z]
-            .into_iter()
-            .find(|a| load.dot(*a) != 0.0)
-            .unwrap_or(DVec3::Z);
+        // The sliders show one direction: the one the preset's force acts along.
+        self.direction = Direction::of(scene.load());
         self.replace_scene(scene, preset.camera);
         self.overlay = OverlayOptions {
             boundary: preset.show_boundary,
@@ -230,7 +229,10 @@ impl PlateSculpt {
     /// The built-in surface the scene is on (its `name`).
     #[wasm_bindgen(getter)]
     pub fn surface(&self) -> String {
-        self.scene.base_surface().name().to_string()
+        self.scene
+            .base_surface()
+            .map_or("", |s| s.name())
+            .to_string()
     }
 
     /// The plate parameters as the sliders show them: `{ E, nu, h, q, axis }`.
@@ -240,8 +242,8 @@ impl PlateSculpt {
         js::set(&out, "E", m.youngs_modulus());
         js::set(&out, "nu", m.poisson_ratio());
         js::set(&out, "h", m.thickness());
-        js::set(&out, "q", self.scene.load().dot(self.axis));
-        js::set(&out, "axis", axis_name(self.axis));
+        js::set(&out, "q", self.direction.magnitude(self.scene.load()));
+        js::set(&out, "axis", self.direction.name());
         out
     }
 
@@ -266,10 +268,11 @@ impl PlateSculpt {
         let ray = self.camera.ray_through(pixel, self.viewport.css);
         match crate::pick::raycast(self.scene.mesh(), &ray) {
             Some(hit) => {
-                if self.scene.region().is_some() {
+                let was_closed = self.scene.region().is_some();
+                self.scene.add_point(hit).map_err(error)?;
+                if was_closed {
                     self.graphics.renderer.clear_weights();
                 }
-                self.scene.add_point(hit);
                 self.boundary_changed();
                 Ok("added".into())
             }
@@ -324,34 +327,117 @@ impl PlateSculpt {
     }
 
     /// Sets the force: magnitude q (per unit area, may be negative) along
-    /// axis "x", "y" or "z".
+    /// axis "x", "y" or "z", or "normal" for each point's own normal.
     #[wasm_bindgen(js_name = setForce)]
     pub fn set_force(&mut self, q: f64, axis: &str) -> Result<(), JsError> {
-        let direction = match axis {
-            "x" => DVec3::X,
-            "y" => DVec3::Y,
-            "z" => DVec3::Z,
-            other => {
-                return Err(error(format!(
-                    "unknown force direction \"{other}\"; use x, y or z"
-                )));
-            }
-        };
+        let direction = Direction::named(axis).ok_or_else(|| {
+            error(format!(
+                "unknown force direction \"{axis}\"; use x, y, z or normal"
+            ))
+        })?;
         self.scene
-            .set_plate(self.scene.material(), q * direction)
+            .set_plate(self.scene.material(), direction.load(q))
             .map_err(error)?;
-        self.axis = direction;
+        self.direction = direction;
         self.upload_amplitude();
         Ok(())
     }
 
     /// The readouts: `{ D, m, amplitude: [x, y, z], max, region, points,
-    /// closed, centre: [x, y, z] | null, warnings: [string] }`, where m is
-    /// the signed amplitude along the force direction.
+    /// closed, centre: [x, y, z] | null, warnings: [string], undo, redo }`,
+    /// where m is the signed amplitude along the force direction and undo,
+    /// redo count the steps available.
     pub fn readouts(&self) -> Object {
-        let out = js::readouts(&self.scene.readouts(), self.axis);
+        let r = self.scene.readouts();
+        let out = js::readouts(&r, self.direction.signed_m(&r));
         js::set(&out, "points", self.scene.points().len() as u32);
+        js::set(&out, "undo", self.scene.undo_depth() as u32);
+        js::set(&out, "redo", self.scene.redo_depth() as u32);
         out
+    }
+
+    /// Replaces the surface with a mesh file (OBJ, STL, PLY or GLB; its
+    /// name picks the format): welded, centred and scaled into view, its own
+    /// units kept for export. The parameters stay. On a bad file this
+    /// throws with the file's problem and the current mesh stays.
+    #[wasm_bindgen(js_name = importMesh)]
+    pub fn import_mesh(&mut self, bytes: &[u8], file_name: &str) -> Result<(), JsError> {
+        let imported = crate::io::import(bytes, file_name).map_err(error)?;
+        let mut scene = Scene::imported(imported, file_name);
+        scene
+            .set_plate(self.scene.material(), self.scene.load())
+            .map_err(error)?;
+        self.replace_scene(scene, CameraPose::default());
+        self.overlay = OverlayOptions::default();
+        self.upload_all();
+        Ok(())
+    }
+
+    /// The largest mesh file `importMesh` reads, in bytes (check before
+    /// reading a file into memory).
+    #[wasm_bindgen(js_name = maxFileBytes)]
+    pub fn max_file_bytes() -> f64 {
+        crate::io::MAX_FILE_BYTES as f64
+    }
+
+    /// The name of the mesh file the scene is on, or "" for a built-in surface.
+    #[wasm_bindgen(getter, js_name = meshName)]
+    pub fn mesh_name(&self) -> String {
+        match self.scene.source() {
+            Source::Imported { name, .. } => name.clone(),
+            Source::Builtin(_) => String::new(),
+        }
+    }
+
+    /// The current mesh with its deformation, as a file in `format` ("obj",
+    /// "stl", "ply" or "glb"), in the units it was loaded in.
+    #[wasm_bindgen(js_name = exportMesh)]
+    pub fn export_mesh(&self, format: &str) -> Result<Vec<u8>, JsError> {
+        let format = MeshFormat::from_file_name(&format!("x.{format}")).ok_or_else(|| {
+            error(format!(
+                "unknown format \"{format}\"; use obj, stl, ply or glb"
+            ))
+        })?;
+        let mesh = self.scene.export_mesh().map_err(error)?;
+        Ok(crate::io::export(&mesh, format))
+    }
+
+    /// Bakes the current deformation into the mesh so that a new region can
+    /// be drawn on the result.
+    pub fn apply(&mut self) -> Result<(), JsError> {
+        self.scene.apply().map_err(error)?;
+        self.mesh_changed();
+        Ok(())
+    }
+
+    /// Takes back the last apply; false if there is none.
+    pub fn undo(&mut self) -> bool {
+        let undone = self.scene.undo();
+        if undone {
+            self.mesh_changed();
+        }
+        undone
+    }
+
+    /// Applies again the last undone deformation; false if there is none.
+    pub fn redo(&mut self) -> bool {
+        let redone = self.scene.redo();
+        if redone {
+            self.mesh_changed();
+        }
+        redone
+    }
+
+    /// Undoes every apply: back to the surface as loaded. Returns how many.
+    pub fn reset(&mut self) -> u32 {
+        let count = self.scene.reset() as u32;
+        if count > 0 {
+            // Many steps: upload the whole mesh once.
+            let overlay = render::scene_overlay(&self.scene, self.overlay);
+            self.graphics.renderer.load_scene(&self.scene, &overlay);
+            self.teaching = None;
+        }
+        count
     }
 
     /// Colours the surface by displacement magnitude (0 to |m|) instead of
@@ -456,9 +542,16 @@ impl PlateSculpt {
     }
 
     fn upload_amplitude(&mut self) {
-        self.graphics
-            .renderer
-            .set_amplitude(self.scene.amplitude().as_vec3());
+        self.graphics.renderer.set_amplitude(self.scene.amplitude());
+    }
+
+    /// An apply, undo or redo moved vertices: upload those, drop the region.
+    fn mesh_changed(&mut self) {
+        if let Some(range) = self.scene.changed_vertices() {
+            self.graphics.renderer.update_mesh(self.scene.mesh(), range);
+        }
+        self.graphics.renderer.clear_weights();
+        self.boundary_changed();
     }
 
     /// The boundary moved: redraw the overlay, forget the teaching views.
@@ -473,22 +566,83 @@ impl PlateSculpt {
     fn teaching(&mut self) -> &Teaching {
         let scene = &self.scene;
         self.teaching.get_or_insert_with(|| {
-            let map = scene.tentative_map().map_err(|e| e.to_string())?;
+            let region = scene.tentative_region().map_err(|e| e.to_string())?;
+            let surface = scene.chart_surface(&region);
             Ok((
-                teaching::mapping_view(&map),
-                teaching::profile(&map, scene.surface()),
+                teaching::mapping_view(&region.map),
+                teaching::profile(&region.map, &surface),
             ))
         })
     }
 }
 
-fn axis_name(axis: DVec3) -> &'static str {
-    if axis == DVec3::X {
-        "x"
-    } else if axis == DVec3::Y {
-        "y"
-    } else {
-        "z"
+/// Where the force acts, as the page's direction menu offers it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Direction {
+    X,
+    Y,
+    Z,
+    Normal,
+}
+
+impl Direction {
+    fn named(name: &str) -> Option<Self> {
+        Some(match name {
+            "x" => Direction::X,
+            "y" => Direction::Y,
+            "z" => Direction::Z,
+            "normal" => Direction::Normal,
+            _ => return None,
+        })
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Direction::X => "x",
+            Direction::Y => "y",
+            Direction::Z => "z",
+            Direction::Normal => "normal",
+        }
+    }
+
+    fn axis(self) -> DVec3 {
+        match self {
+            Direction::X => DVec3::X,
+            Direction::Y => DVec3::Y,
+            Direction::Z | Direction::Normal => DVec3::Z,
+        }
+    }
+
+    /// The direction a load acts along: its first non-zero axis.
+    fn of(load: Load) -> Self {
+        match load {
+            Load::Normal(_) => Direction::Normal,
+            Load::Fixed(q) => [Direction::X, Direction::Y, Direction::Z]
+                .into_iter()
+                .find(|d| q.dot(d.axis()) != 0.0)
+                .unwrap_or(Direction::Z),
+        }
+    }
+
+    fn load(self, q: f64) -> Load {
+        match self {
+            Direction::Normal => Load::Normal(q),
+            axis => Load::Fixed(q * axis.axis()),
+        }
+    }
+
+    /// The signed q of a load along this direction.
+    fn magnitude(self, load: Load) -> f64 {
+        match load {
+            Load::Normal(q) => q,
+            Load::Fixed(q) => q.dot(self.axis()),
+        }
+    }
+
+    /// The signed m the readouts show.
+    fn signed_m(self, r: &Readouts) -> f64 {
+        r.normal_amplitude
+            .unwrap_or_else(|| r.amplitude.dot(self.axis()))
     }
 }
 

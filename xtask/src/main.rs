@@ -68,10 +68,28 @@ fn main() -> ExitCode {
 
 fn test() -> Result<(), String> {
     let root = root();
+    let browser_tests = root.join("tests/browser");
+    // The npm packages come first: the Rust tests read the bunny they hold.
+    tools::ensure_npm_packages(&browser_tests)?;
+    let bunny = root.join("target/test-data/bunny.obj");
+    tools::run(
+        std::process::Command::new("node")
+            .arg("bunny-obj.mjs")
+            .arg(&bunny)
+            .current_dir(&browser_tests),
+    )?;
     tools::step("Rust tests");
     tools::run(
         tools::cargo()
             .args(["test", "--workspace", "--all-targets"])
+            .env("PLATE_SCULPT_BUNNY", &bunny)
+            .current_dir(&root),
+    )?;
+    // The bunny tests are ignored in a plain `cargo test`, which has no bunny.
+    tools::run(
+        tools::cargo()
+            .args(["test", "--test", "bunny", "--", "--include-ignored"])
+            .env("PLATE_SCULPT_BUNNY", &bunny)
             .current_dir(&root),
     )?;
     tools::run(
@@ -80,9 +98,7 @@ fn test() -> Result<(), String> {
             .current_dir(&root),
     )?;
     wasm::build()?;
-    let browser_tests = root.join("tests/browser");
     let chromium = tools::ensure_chromium()?;
-    tools::ensure_npm_packages(&browser_tests)?;
     tools::step("Browser tests (headless Chromium: WebGPU and WebGL2)");
     tools::run(
         std::process::Command::new("node")

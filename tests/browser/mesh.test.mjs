@@ -1,0 +1,198 @@
+// Sculpting a real mesh in the page, on WebGPU and on WebGL2: the Stanford
+// bunny (converted from the npm package at setup) through the file picker
+// and by drag-and-drop; a region, apply, undo, redo (buttons and keys);
+// export as a download that parses; broken files refused with the old mesh
+// kept; and the force along the surface normal.
+import { describe, it, before, after, afterEach } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs/promises';
+import os from 'node:os';
+import path from 'node:path';
+import {
+  BACKENDS, launch, serve, openPage, afterFrame, readouts, readoutTexts,
+  clickCanvas, canvasPixels, changedFraction, setInput,
+} from './harness.mjs';
+import { bunnyObj } from './bunny-obj.mjs';
+
+const BACKGROUND = [231, 235, 240];
+
+/** The centre of what is drawn (pixels unlike the background), as canvas fractions. */
+function silhouetteCentre(shot) {
+  let [sx, sy, n] = [0, 0, 0];
+  for (let y = 10; y < shot.height - 10; y += 3) {
+    for (let x = 10; x < shot.width - 10; x += 3) {
+      const p = shot.at(x, y);
+      if (Math.abs(p[0] - BACKGROUND[0]) + Math.abs(p[1] - BACKGROUND[1]) + Math.abs(p[2] - BACKGROUND[2]) > 30) {
+        sx += x;
+        sy += y;
+        n++;
+      }
+    }
+  }
+  return [sx / n / shot.width, sy / n / shot.height];
+}
+
+for (const backend of BACKENDS) {
+  describe(`meshes on ${backend.name}`, () => {
+    let browser;
+    let server;
+    let dir;
+    let bunny;
+    let opened = [];
+
+    before(async () => {
+      dir = await fs.mkdtemp(path.join(os.tmpdir(), 'plate-sculpt-mesh-'));
+      bunny = path.join(dir, 'bunny.obj');
+      await fs.writeFile(bunny, bunnyObj());
+      server = await serve();
+      browser = await launch(backend);
+    });
+    after(async () => {
+      await browser?.close();
+      await server?.close();
+      if (dir) await fs.rm(dir, { recursive: true, force: true });
+    });
+    afterEach(async () => {
+      const pages = opened;
+      opened = [];
+      for (const { page } of pages) await page.close();
+      for (const { problems } of pages) assert.deepEqual(problems, [], 'no console errors or page errors');
+    });
+
+    async function open() {
+      const handle = await openPage(browser, `${server.url}index.html`, { width: 1100, height: 800 });
+      opened.push(handle);
+      return handle.page;
+    }
+
+    async function openBunny(page) {
+      await afterFrame(page, () => page.setInputFiles('#mesh-file', bunny));
+      assert.match(await page.locator('#status').textContent(), /^bunny\.obj: /);
+    }
+
+    async function regionOnTheBunny(page) {
+      const [cx, cy] = silhouetteCentre(await canvasPixels(page));
+      for (const [dx, dy] of [[-0.035, -0.035], [0.035, -0.035], [0.035, 0.035], [-0.035, 0.035]]) {
+        await clickCanvas(page, cx + dx, cy + dy);
+      }
+      await afterFrame(page, () => page.keyboard.press('Enter'));
+      const r = await readouts(page);
+      assert.equal(await page.locator('[role=alert]').isVisible(), false, await page.locator('[role=alert]').textContent());
+      assert.ok(r.region > 5, `region of ${r.region} vertices`);
+      assert.equal(r.m, 1.70625);
+      assert.ok(r.max > 0.5 * r.m && r.max <= r.m, JSON.stringify(r));
+    }
+
+    it('the bunny opens, takes a region, applies, undoes and redoes exactly', async () => {
+      const page = await open();
+      const plane = await canvasPixels(page);
+      await openBunny(page);
+      assert.equal(await page.getByLabel('Surface', { exact: true }).inputValue(), '');
+      assert.match(await page.getByLabel('Surface', { exact: true }).locator('option:checked').textContent(), /Mesh: bunny\.obj/);
+      const loaded = await canvasPixels(page);
+      assert.ok(changedFraction(plane, loaded) > 0.1, 'the bunny is drawn');
+      await regionOnTheBunny(page);
+      const bulged = await canvasPixels(page);
+      assert.ok(changedFraction(loaded, bulged) > 0.003, 'the region bulges');
+
+      await afterFrame(page, () => page.getByRole('button', { name: 'Apply', exact: true }).click());
+      const button = (name) => page.getByRole('button', { name, exact: true });
+      const states = async () => Promise.all(['Apply', 'Undo', 'Redo', 'Reset'].map((n) => button(n).isEnabled()));
+      assert.equal((await readouts(page)).region, 0, 'the boundary is cleared');
+      assert.deepEqual(await states(), [false, true, false, true], 'Apply, Undo, Redo, Reset enabled?');
+      const applied = await canvasPixels(page);
+      assert.ok(changedFraction(loaded, applied) > 0.003, 'the bulge stays once applied');
+      await afterFrame(page, () => page.getByRole('button', { name: 'Undo' }).click());
+      assert.ok(changedFraction(loaded, await canvasPixels(page)) < 0.001, 'undo gives the loaded bunny back');
+      await afterFrame(page, () => page.getByRole('button', { name: 'Redo' }).click());
+      assert.ok(changedFraction(applied, await canvasPixels(page)) < 0.001, 'redo gives the applied bunny back');
+      await afterFrame(page, () => page.keyboard.press('Control+z'));
+      assert.ok(changedFraction(loaded, await canvasPixels(page)) < 0.001, 'Ctrl+Z undoes');
+      await afterFrame(page, () => page.keyboard.press('Control+Shift+Z'));
+      assert.ok(changedFraction(applied, await canvasPixels(page)) < 0.001, 'Ctrl+Shift+Z redoes');
+      assert.deepEqual(await states(), [false, true, false, true]);
+      await afterFrame(page, () => page.getByRole('button', { name: 'Reset' }).click());
+      assert.ok(changedFraction(loaded, await canvasPixels(page)) < 0.001, 'reset gives the loaded bunny back');
+      assert.deepEqual(await states(), [false, false, true, false]);
+    });
+
+    it('the sculpted bunny downloads as OBJ and STL in its own units', async () => {
+      const page = await open();
+      await openBunny(page);
+      await regionOnTheBunny(page);
+      await page.getByRole('button', { name: 'Apply' }).click();
+      const original = (await fs.readFile(bunny, 'utf8')).split('\n').filter((l) => l.startsWith('v ')).map((l) => l.slice(2).split(' ').map(Number));
+      await page.getByLabel('Export format').selectOption('obj');
+      const [obj] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download the mesh' }).click()]);
+      assert.equal(obj.suggestedFilename(), 'bunny-sculpted.obj');
+      const text = await fs.readFile(await obj.path(), 'utf8');
+      const vertices = text.split('\n').filter((l) => l.startsWith('v ')).map((l) => l.slice(2).trim().split(/\s+/).map(Number));
+      assert.equal(vertices.length, original.length);
+      assert.equal(text.split('\n').filter((l) => l.startsWith('f ')).length, 3674);
+      let moved = 0;
+      vertices.forEach((v, i) => {
+        const d = Math.hypot(v[0] - original[i][0], v[1] - original[i][1], v[2] - original[i][2]);
+        if (d > 1e-4) moved++;
+        else assert.ok(d < 2e-5, `vertex ${i} is the file's own: off by ${d}`);
+      });
+      assert.ok(moved > 5, `${moved} vertices sculpted`);
+      await page.getByLabel('Export format').selectOption('stl');
+      const [stl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download the mesh' }).click()]);
+      const bytes = await fs.readFile(await stl.path());
+      assert.equal(bytes.readUInt32LE(80), 3674, 'binary STL: the triangle count');
+      assert.equal(bytes.length, 84 + 50 * 3674);
+    });
+
+    it('broken files are refused with the problem named, and the mesh stays', async () => {
+      const page = await open();
+      await openBunny(page);
+      const shot = await canvasPixels(page);
+      const cases = [
+        ['garbage.ply', Buffer.from(Array.from({ length: 4000 }, (_, i) => (i * 7919) % 256)), /garbage\.ply/],
+        ['short.stl', Buffer.concat([Buffer.alloc(80), Buffer.from([100, 0, 0, 0]), Buffer.alloc(50)]), /short\.stl ends early/],
+        ['nan.obj', Buffer.from('v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n'), /nan\.obj: vertex 2 has a coordinate that is not a finite number/],
+        ['index.obj', Buffer.from('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n'), /index\.obj: face 1 refers to vertex 9/],
+        ['empty.obj', Buffer.from('# nothing\n'), /empty\.obj/],
+        ['model.dae', Buffer.from('<COLLADA/>'), /model\.dae/],
+      ];
+      for (const [name, buffer, message] of cases) {
+        await page.setInputFiles('#mesh-file', { name, mimeType: 'application/octet-stream', buffer });
+        await page.waitForFunction(() => !document.querySelector('[role=alert]').hidden);
+        assert.match(await page.locator('[role=alert]').textContent(), message);
+        assert.match(await page.locator('#status').textContent(), /^bunny\.obj: /, `${name}: the bunny stays`);
+      }
+      await afterFrame(page, () => setInput(page, 'Force q', 100));
+      assert.ok(changedFraction(shot, await canvasPixels(page)) < 0.001, 'the picture is the bunny still');
+    });
+
+    it('a file dropped on the view opens', async () => {
+      const page = await open();
+      const text = bunnyObj();
+      await afterFrame(page, async () => {
+        const transfer = await page.evaluateHandle((content) => {
+          const data = new DataTransfer();
+          data.items.add(new File([content], 'dropped-bunny.obj'));
+          return data;
+        }, text);
+        await page.dispatchEvent('.viewport', 'drop', { dataTransfer: transfer });
+      });
+      assert.match(await page.locator('#status').textContent(), /^dropped-bunny\.obj: /);
+    });
+
+    it('the force along the normal pushes a cap on the sphere outwards', async () => {
+      const page = await open();
+      await afterFrame(page, () => page.getByLabel('Surface', { exact: true }).selectOption('sphere'));
+      for (const [fx, fy] of [[0.44, 0.44], [0.56, 0.44], [0.56, 0.56], [0.44, 0.56]]) await clickCanvas(page, fx, fy);
+      await afterFrame(page, () => page.keyboard.press('Enter'));
+      const up = await canvasPixels(page);
+      await afterFrame(page, () => page.getByLabel('Force direction').selectOption('normal'));
+      const r = await readoutTexts(page);
+      assert.equal(r.m, '1.70625');
+      assert.ok(changedFraction(up, await canvasPixels(page)) > 0.005, 'along the normal is not along z');
+      const normal = await canvasPixels(page);
+      await afterFrame(page, () => setInput(page, 'Force q value', -100));
+      assert.equal((await readoutTexts(page)).m, '-1.70625');
+      assert.ok(changedFraction(normal, await canvasPixels(page)) > 0.005, 'pushing in differs from pulling out');
+    });
+  });
+}

@@ -1,0 +1,183 @@
+//! A real scanned mesh: the Stanford bunny of the npm package `bunny`, which
+//! `cargo xtask test` converts to OBJ before running these (no copy is
+//! committed) and names in PLATE_SCULPT_BUNNY. Run by hand with
+//! `node tests/browser/bunny-obj.mjs FILE` and
+//! `PLATE_SCULPT_BUNNY=FILE cargo test --test bunny -- --include-ignored`.
+
+#![cfg(not(target_arch = "wasm32"))]
+
+use glam::{DVec3, Vec3};
+use plate_sculpt::io::{self, MeshFormat};
+use plate_sculpt::plate::{Load, Material};
+use plate_sculpt::scene::{Scene, Source};
+
+const NEEDS: &str = "needs the bunny as OBJ in PLATE_SCULPT_BUNNY (cargo xtask test provides it)";
+
+fn bunny() -> (Scene, Vec<u8>) {
+    let path = std::env::var("PLATE_SCULPT_BUNNY").expect(NEEDS);
+    let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("cannot read {path}: {e}"));
+    let imported = io::import(&bytes, "bunny.obj").unwrap();
+    (Scene::imported(imported, "bunny.obj"), bytes)
+}
+
+/// The top of the bunny's back, in the package's coordinates (y is up, the
+/// head is towards −x), and a spot lower on its flank.
+const BACK: Vec3 = Vec3::new(2.0, 6.1, 1.2);
+const FLANK: Vec3 = Vec3::new(1.0, 4.0, 3.2);
+
+/// A ring of points round the top of the bunny's back, in world units.
+fn on_its_back(scene: &Scene) -> Vec<Vec3> {
+    ring(scene, BACK)
+}
+
+fn ring(scene: &Scene, centre: Vec3) -> Vec<Vec3> {
+    let Source::Imported { placement, .. } = scene.source() else {
+        unreachable!()
+    };
+    let top = centre;
+    (0..7)
+        .map(|k| {
+            let a = std::f32::consts::TAU * k as f32 / 7.0;
+            placement.to_world(top + 1.1 * Vec3::new(a.cos(), 0.0, a.sin()))
+        })
+        .collect()
+}
+
+#[test]
+#[ignore = "needs the bunny as OBJ in PLATE_SCULPT_BUNNY (cargo xtask test provides it)"]
+fn a_region_on_its_back_bulges_and_nothing_else_moves() {
+    let (mut scene, _) = bunny();
+    let (vertices, triangles) = (scene.mesh().vertex_count(), scene.mesh().triangle_count());
+    assert!(
+        vertices > 1500 && triangles > 3000,
+        "{vertices} vertices, {triangles} triangles"
+    );
+    for p in on_its_back(&scene) {
+        scene.add_point_near(p).unwrap();
+    }
+    scene.close().unwrap();
+    let r = scene.readouts();
+    assert!(
+        r.region_vertices >= 20,
+        "{} vertices in the region",
+        r.region_vertices
+    );
+    let m = r.amplitude.length();
+    assert!((m - 1.70625).abs() < 1e-12);
+    // The largest displacement is |m| up to the mesh's sampling of O.
+    assert!(
+        r.max_displacement <= m && r.max_displacement > 0.8 * m,
+        "max {} of {m}",
+        r.max_displacement
+    );
+    let before = scene.mesh().positions().to_vec();
+    let after = scene.deformed_positions();
+    let samples = scene.region().unwrap().weights().samples();
+    let mut moved = 0;
+    for ((p, q), s) in before.iter().zip(&after).zip(samples) {
+        if s.is_inside() {
+            moved += 1;
+            // Near the boundary the plate leaves flat: vertices there hardly move.
+            if s.rho > 0.95 {
+                assert!((*q - *p).length() < 0.01 * m as f32);
+            }
+        } else {
+            assert_eq!(p, q, "a vertex outside the region moved");
+        }
+    }
+    assert_eq!(moved, r.region_vertices);
+    // The boundary's own points stay put.
+    for point in scene.points() {
+        let v = point.vertex.unwrap() as usize;
+        assert!((after[v] - before[v]).length() < 0.05 * m as f32);
+    }
+    let exported = scene.export_mesh().unwrap();
+    assert_eq!(
+        (exported.vertex_count(), exported.triangle_count()),
+        (vertices, triangles)
+    );
+}
+
+#[test]
+#[ignore = "needs the bunny as OBJ in PLATE_SCULPT_BUNNY (cargo xtask test provides it)"]
+fn apply_undo_redo_give_back_the_exact_positions() {
+    let (mut scene, _) = bunny();
+    let loaded = scene.mesh().positions().to_vec();
+    for (load, spot) in [
+        (Load::Fixed(DVec3::new(0.0, 0.0, 60.0)), BACK),
+        (Load::Normal(-40.0), FLANK),
+    ] {
+        scene.set_plate(Material::PAPER_BASE, load).unwrap();
+        for p in ring(&scene, spot) {
+            scene.add_point_near(p).unwrap();
+        }
+        scene.close().unwrap();
+        let bulged = scene.deformed_positions();
+        scene.apply().unwrap();
+        assert_eq!(scene.mesh().positions(), &bulged[..]);
+    }
+    let twice = scene.mesh().positions().to_vec();
+    assert!(scene.undo() && scene.undo());
+    assert_eq!(scene.mesh().positions(), &loaded[..]);
+    assert!(scene.redo() && scene.redo());
+    assert_eq!(scene.mesh().positions(), &twice[..]);
+    assert_eq!(scene.reset(), 2);
+    assert_eq!(scene.mesh().positions(), &loaded[..]);
+}
+
+#[test]
+#[ignore = "needs the bunny as OBJ in PLATE_SCULPT_BUNNY (cargo xtask test provides it)"]
+fn exports_load_back_in_the_files_own_units() {
+    let (mut scene, bytes) = bunny();
+    let original = io::import(&bytes, "bunny.obj").unwrap().mesh;
+    for p in on_its_back(&scene) {
+        scene.add_point_near(p).unwrap();
+    }
+    scene.close().unwrap();
+    scene.apply().unwrap();
+    let sculpted = scene.export_mesh().unwrap();
+    for format in MeshFormat::ALL {
+        let file = io::export(&sculpted, format);
+        let back = io::import(&file, &format!("bunny.{}", format.extension()))
+            .unwrap()
+            .mesh;
+        assert_eq!(back.vertex_count(), original.vertex_count(), "{format}");
+        assert_eq!(back.triangle_count(), original.triangle_count(), "{format}");
+        // Formats number vertices their own way (STL has no shared ones):
+        // compare the triangles' corners.
+        let mut changed = 0;
+        for (t, (a, b)) in back
+            .triangles()
+            .iter()
+            .zip(sculpted.triangles())
+            .enumerate()
+        {
+            for k in 0..3 {
+                let (p, q) = (
+                    back.positions()[a[k] as usize],
+                    sculpted.positions()[b[k] as usize],
+                );
+                assert!(
+                    (p - q).length() <= 1e-6 * q.length().max(1.0),
+                    "{format}: triangle {t}: {p} vs {q}"
+                );
+                if (q - original.positions()[b[k] as usize]).length() > 1e-4 {
+                    changed += 1;
+                }
+            }
+        }
+        assert!(
+            changed >= 20,
+            "{format}: the sculpted corners are in the file ({changed})"
+        );
+    }
+    // Unsculpted vertices are the file's own, to float precision of the placement.
+    for (p, o) in sculpted
+        .positions()
+        .iter()
+        .zip(original.positions())
+        .take(200)
+    {
+        assert!((*p - *o).length() <= 2e-6 * o.length().max(1.0) || (*p - *o).length() > 1e-4);
+    }
+}
