@@ -81,7 +81,7 @@ fn slider(c: &mut Criterion) {
         let mut q = 0.0;
         group.bench_function(label, |b| {
             b.iter(|| {
-                q += 1.0;
+                q = (q + 1.0) % 300.0;
                 scene
                     .set_plate(material, Load::Fixed(DVec3::new(0.0, 0.0, q)))
                     .unwrap();

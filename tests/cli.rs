@@ -392,3 +392,119 @@ fn one_figure_at_a_time_and_bad_sizes_refused() {
     );
     std::fs::remove_dir_all(dir).ok();
 }
+
+#[test]
+fn meshes_from_files_and_to_any_format() {
+    let dir = std::env::temp_dir().join(format!("plate-sculpt-cli-mesh-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // A mesh file without parameters: the dome written as STL by the CLI itself.
+    let dome = dir.join("dome.stl");
+    let out = run(&[
+        "deform",
+        "--surface",
+        "dome",
+        "--resolution",
+        "40",
+        "--boundary",
+        TRIANGLE,
+        "--force",
+        "0,0,0",
+        "--out",
+        dome.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let bytes = std::fs::read(&dome).unwrap();
+    assert_eq!(bytes.len(), 84 + 50 * 2 * 40 * 40);
+    let sculpted = dir.join("sculpted.glb");
+    let out = run(&[
+        "deform",
+        "--input",
+        dome.to_str().unwrap(),
+        "--boundary",
+        "-1,-1,2;1,-1,2;1,1,2;-1,1,2",
+        "--normal-force",
+        "-80",
+        "--out",
+        sculpted.to_str().unwrap(),
+        "--stats",
+        "-",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stats: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(stats["surface"], "imported");
+    assert_eq!(
+        stats["vertices"],
+        41 * 41,
+        "STL corners welded back into the grid"
+    );
+    assert_eq!(stats["normal_force"], -80.0);
+    assert!(stats["force"].is_null());
+    assert!((stats["m_normal"].as_f64().unwrap() + 80.0 / 64.0 / (250.0 / 273.0)).abs() < 1e-12);
+    assert!(stats["region_vertices"].as_u64().unwrap() > 50);
+    // Pushed in along the normal near the dome's top: O moves down.
+    assert!(stats["m"][2].as_f64().unwrap() < -1.0);
+    let glb = std::fs::read(&sculpted).unwrap();
+    assert_eq!(&glb[..4], b"glTF");
+    // Back in the file's own units: the dome spans [-3, 3] in x.
+    let back = plate_sculpt::io::import(&glb, "sculpted.glb").unwrap().mesh;
+    let (lo, hi) = back.bounds();
+    assert!(
+        (lo.x + 3.0).abs() < 1e-5 && (hi.x - 3.0).abs() < 1e-5,
+        "{lo} {hi}"
+    );
+    assert_refused(
+        &[
+            "deform",
+            "--input",
+            dome.to_str().unwrap(),
+            "--boundary",
+            TRIANGLE,
+            "--out",
+            "x.dae",
+        ],
+        "unknown extension",
+    );
+    assert_refused(
+        &[
+            "deform",
+            "--input",
+            "/nonexistent/bunny.obj",
+            "--boundary",
+            TRIANGLE,
+        ],
+        "cannot read",
+    );
+    let broken = dir.join("broken.stl");
+    std::fs::write(&broken, &bytes[..1000]).unwrap();
+    assert_refused(
+        &[
+            "deform",
+            "--input",
+            broken.to_str().unwrap(),
+            "--boundary",
+            TRIANGLE,
+        ],
+        "broken.stl ends early",
+    );
+    assert_refused(
+        &[
+            "deform",
+            "--input",
+            dome.to_str().unwrap(),
+            "--surface",
+            "plane",
+            "--boundary",
+            TRIANGLE,
+        ],
+        "cannot be used with",
+    );
+    std::fs::remove_dir_all(dir).ok();
+}

@@ -1,7 +1,10 @@
 // In-browser measurements with performance.now(): the boundary → weights
-// step on planes of 65k and 1M vertices, and the cost of one slider change
-// (setForce + readouts) on 1k- and 1M-vertex meshes. Results go to #results
-// as JSON; `cargo xtask bench` reads them.
+// step on planes of 65k and 1M vertices; mesh files imported (the bunny,
+// handed in by the runner as window.benchBunny, and a million-vertex mesh
+// in each format) and a region's weights on them; undo of a deformation of
+// about 100k vertices; and a slider change (setForce + readouts) on 1k- and
+// 1M-vertex meshes. Results go to #results as JSON; `cargo xtask bench`
+// reads them.
 import init, { PlateSculpt, SculptCore } from './pkg/plate_sculpt.js';
 
 const TRIANGLE = [[-2, -1.5, 0], [2, -1.5, 0], [0, 2, 0]];
@@ -15,20 +18,69 @@ function median(values) {
   return sorted[Math.floor(sorted.length / 2)];
 }
 
-function weights(quads, boundary, repeats) {
-  const core = new SculptCore('plane', quads);
-  for (const [x, y, z] of boundary) core.addPoint(x, y, z);
-  core.close(); // warm up: the first close also allocates the buffers
+/**
+ * Median milliseconds per run of `action` over `repeats` samples, after one
+ * warm-up. A sample runs `action` enough times to last 20 ms or more, since
+ * the browser's clock ticks in 0.1 ms steps.
+ */
+function time(action, repeats) {
+  const first = performance.now();
+  action();
+  const batch = Math.max(1, Math.ceil(20 / Math.max(performance.now() - first, 0.05)));
   const times = [];
   for (let i = 0; i < repeats; i++) {
     const start = performance.now();
-    core.close();
-    times.push(performance.now() - start);
+    for (let k = 0; k < batch; k++) action();
+    times.push((performance.now() - start) / batch);
   }
-  const ms = median(times);
+  return median(times);
+}
+
+function weights(quads, boundary, repeats) {
+  const core = new SculptCore('plane', quads);
+  for (const [x, y, z] of boundary) core.addPoint(x, y, z);
+  const ms = time(() => core.close(), repeats);
   const vertices = core.vertexCount;
   core.free();
   return { vertices, ms, nsPerVertex: (ms * 1e6) / vertices };
+}
+
+function ring(core, centre, radius, axis) {
+  for (let k = 0; k < 8; k++) {
+    const a = (2 * Math.PI * k) / 8;
+    const p = [...centre];
+    p[(axis + 1) % 3] += radius * Math.cos(a);
+    p[(axis + 2) % 3] += radius * Math.sin(a);
+    core.addPoint(...p);
+  }
+}
+
+function meshes(bunny) {
+  const out = { import: {}, weights: {} };
+  const bunnyBytes = new TextEncoder().encode(bunny);
+  out.import['bunny-obj'] = time(() => SculptCore.fromMesh(bunnyBytes, 'bunny.obj').free(), 5);
+  const wave = new SculptCore('wave', 999);
+  for (const format of ['obj', 'stl', 'ply', 'glb']) {
+    const bytes = wave.exportMesh(format);
+    out.import[`1M-${format}`] = time(() => SculptCore.fromMesh(bytes, `wave.${format}`).free(), 3);
+  }
+  const b = SculptCore.fromMesh(bunnyBytes, 'bunny.obj');
+  ring(b, [0.76, 0.48, 0.44], 0.35, 1);
+  out.weights.bunny = time(() => b.close(), 7);
+  b.free();
+  const m = SculptCore.fromMesh(wave.exportMesh('stl'), 'wave.stl');
+  ring(m, [0, 0, 0], 1.2, 2);
+  out.weights['1M'] = time(() => m.close(), 3);
+  m.free();
+  wave.free();
+  // Undo and redo of about 100k moved vertices on the million-vertex plane.
+  const plane = new SculptCore('plane', 999);
+  for (const [x, y] of [[-1, -1], [1, -1], [1, 1], [-1, 1]]) plane.addPoint(x, y, 0);
+  plane.close();
+  plane.apply();
+  out.undoRedo100k = time(() => { plane.undo(); plane.redo(); }, 5);
+  plane.free();
+  return out;
 }
 
 function slider(app, quads) {
@@ -55,12 +107,13 @@ try {
   const results = {
     userAgent: navigator.userAgent,
     weights: {
-      'triangle/65k': weights(255, TRIANGLE, 15),
-      'ellipse64/65k': weights(255, ELLIPSE, 15),
+      'triangle/65k': weights(255, TRIANGLE, 31),
+      'ellipse64/65k': weights(255, ELLIPSE, 31),
       'triangle/1M': weights(999, TRIANGLE, 7),
       'ellipse64/1M': weights(999, ELLIPSE, 7),
     },
   };
+  if (window.benchBunny) results.meshes = meshes(window.benchBunny);
   const app = await PlateSculpt.create(canvas, 'plane');
   results.backend = app.backend;
   results.slider = { '1k': slider(app, 31), '1M': slider(app, 999) };

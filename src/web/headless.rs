@@ -24,6 +24,45 @@ impl SculptCore {
         })
     }
 
+    /// A scene on a mesh file (see `PlateSculpt.importMesh`).
+    #[wasm_bindgen(js_name = fromMesh)]
+    pub fn from_mesh(bytes: &[u8], file_name: &str) -> Result<SculptCore, JsError> {
+        let imported = crate::io::import(bytes, file_name).map_err(error)?;
+        Ok(SculptCore {
+            scene: Scene::imported(imported, file_name),
+        })
+    }
+
+    /// The deformed mesh as a file: "obj", "stl", "ply" or "glb".
+    #[wasm_bindgen(js_name = exportMesh)]
+    pub fn export_mesh(&self, format: &str) -> Result<Vec<u8>, JsError> {
+        let format =
+            crate::io::MeshFormat::from_file_name(&format!("x.{format}")).ok_or_else(|| {
+                error(format!(
+                    "unknown format \"{format}\"; use obj, stl, ply or glb"
+                ))
+            })?;
+        Ok(crate::io::export(
+            &self.scene.export_mesh().map_err(error)?,
+            format,
+        ))
+    }
+
+    /// Bakes the current deformation in (see `PlateSculpt.apply`).
+    pub fn apply(&mut self) -> Result<(), JsError> {
+        self.scene.apply().map_err(error)
+    }
+
+    /// Takes back the last apply; false if there is none.
+    pub fn undo(&mut self) -> bool {
+        self.scene.undo()
+    }
+
+    /// Applies again the last undone deformation; false if there is none.
+    pub fn redo(&mut self) -> bool {
+        self.scene.redo()
+    }
+
     /// Number of mesh vertices.
     #[wasm_bindgen(getter, js_name = vertexCount)]
     pub fn vertex_count(&self) -> u32 {

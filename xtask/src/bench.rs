@@ -15,10 +15,20 @@ const WEIGHTS: [(&str, f64); 4] = [
 
 pub fn run() -> Result<(), String> {
     let root = crate::root();
+    let browser_tests = root.join("tests/browser");
+    tools::ensure_npm_packages(&browser_tests)?;
+    let bunny = root.join("target/test-data/bunny.obj");
+    tools::run(
+        std::process::Command::new("node")
+            .arg("bunny-obj.mjs")
+            .arg(&bunny)
+            .current_dir(&browser_tests),
+    )?;
     tools::step("Native benchmarks (criterion)");
     tools::run(
         tools::cargo()
-            .args(["bench", "--bench", "weights"])
+            .args(["bench", "--bench", "weights", "--bench", "mesh"])
+            .env("PLATE_SCULPT_BUNNY", &bunny)
             .current_dir(&root),
     )?;
     let criterion = root.join("target/criterion");
@@ -44,10 +54,21 @@ pub fn run() -> Result<(), String> {
         let ns = median_ns(&criterion.join("slider").join(name))?;
         println!("  {name:<14} {ns:>8.1} ns per change");
     }
+    println!("mesh files (native, median):");
+    for name in ["bunny-obj", "1M/obj", "1M/stl", "1M/ply", "1M/glb"] {
+        let ns = median_ns(&criterion.join("import").join(name))?;
+        println!("  import {name:<10} {:>8.1} ms", ns / 1e6);
+    }
+    for name in ["bunny", "1M"] {
+        let ns = median_ns(&criterion.join("mesh-weights").join(name))?;
+        println!("  region weights {name:<6} {:>8.2} ms", ns / 1e6);
+    }
+    for name in ["100k-of-1M", "1k-of-1M", "copy-1M-positions"] {
+        let ns = median_ns(&criterion.join("undo").join(name))?;
+        println!("  undo {name:<18} {:>8.2} ms", ns / 1e6);
+    }
     crate::wasm::build()?;
     let chromium = tools::ensure_chromium()?;
-    let browser_tests = root.join("tests/browser");
-    tools::ensure_npm_packages(&browser_tests)?;
     tools::step("Browser benchmarks (www/bench.html, headless Chromium)");
     tools::run(
         std::process::Command::new("node")
