@@ -26,6 +26,7 @@ pub mod region;
 pub mod render;
 pub mod scene;
 pub mod sculpted;
+pub mod share;
 pub mod surface_metric;
 pub mod surfaces;
 pub mod teaching;

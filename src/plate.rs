@@ -181,6 +181,76 @@ pub enum Load {
     Normal(f64),
 }
 
+/// Where a force acts, as the page's menu and links name it: along one
+/// axis, or along the surface normal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ForceDirection {
+    /// Along x.
+    X,
+    /// Along y.
+    Y,
+    /// Along z.
+    Z,
+    /// Along each point's own normal.
+    Normal,
+}
+
+impl ForceDirection {
+    /// Every direction, in menu order.
+    pub const ALL: [ForceDirection; 4] = [Self::Z, Self::X, Self::Y, Self::Normal];
+
+    /// "x", "y", "z" or "normal".
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::X => "x",
+            Self::Y => "y",
+            Self::Z => "z",
+            Self::Normal => "normal",
+        }
+    }
+
+    /// The direction with this [`ForceDirection::name`].
+    pub fn named(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|d| d.name() == name)
+    }
+
+    /// The unit axis (z for the normal, whose own direction varies).
+    pub fn axis(self) -> DVec3 {
+        match self {
+            Self::X => DVec3::X,
+            Self::Y => DVec3::Y,
+            Self::Z | Self::Normal => DVec3::Z,
+        }
+    }
+
+    /// The load of magnitude q in this direction.
+    pub fn load(self, q: f64) -> Load {
+        match self {
+            Self::Normal => Load::Normal(q),
+            axis => Load::Fixed(q * axis.axis()),
+        }
+    }
+
+    /// The direction a load acts along: the normal, or its first non-zero axis.
+    pub fn of(load: Load) -> Self {
+        match load {
+            Load::Normal(_) => Self::Normal,
+            Load::Fixed(q) => [Self::X, Self::Y, Self::Z]
+                .into_iter()
+                .find(|d| q.dot(d.axis()) != 0.0)
+                .unwrap_or(Self::Z),
+        }
+    }
+
+    /// The signed q of a load along this direction.
+    pub fn magnitude(self, load: Load) -> f64 {
+        match load {
+            Load::Normal(q) => q,
+            Load::Fixed(q) => q.dot(self.axis()),
+        }
+    }
+}
+
 /// The amplitude m = q / (64 D) of a [`Load`]: a vector for a fixed load, a
 /// signed length along the normal otherwise.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -12,14 +12,15 @@ pub use headless::SculptCore;
 
 use crate::camera::OrbitCamera;
 use crate::io::MeshFormat;
-use crate::plate::Load;
+use crate::plate::ForceDirection;
 use crate::plate::Material;
 use crate::presets::{self, CameraPose};
 use crate::render::{self, OverlayOptions, SurfaceError, View};
 use crate::scene::{Readouts, Scene, Source};
+use crate::share::{self, SharedScene};
 use crate::surfaces::BuiltinSurface;
 use crate::teaching::{self, MappingView, Profile};
-use glam::{DVec3, Vec2};
+use glam::Vec2;
 use graphics::{Graphics, announce_device_lost};
 use js_sys::{Array, Object};
 use wasm_bindgen::prelude::*;
@@ -57,13 +58,15 @@ pub struct PlateSculpt {
     graphics: Graphics,
     /// The force's direction as the sliders show it; its magnitude lives in
     /// the scene's load.
-    direction: Direction,
+    direction: ForceDirection,
     overlay: OverlayOptions,
     force_webgl2: bool,
     /// Names this session in the device-lost event.
     id: u32,
     /// Computed on demand once per boundary; dropped when the boundary changes.
     teaching: Option<Teaching>,
+    /// The figure the scene was loaded from, for links.
+    preset: Option<String>,
 }
 
 /// Session ids, so that a page with several sessions knows whose device went.
@@ -128,11 +131,12 @@ impl PlateSculpt {
             viewport,
             canvas,
             graphics,
-            direction: Direction::Z,
+            direction: ForceDirection::Z,
             overlay: OverlayOptions::default(),
             force_webgl2,
             id,
             teaching: None,
+            preset: None,
         };
         app.upload_all();
         Ok(app)
@@ -157,6 +161,63 @@ impl PlateSculpt {
             .gpu
             .destroy("destroyed by simulateDeviceLoss()");
         announce_device_lost(self.id);
+    }
+
+    /// Frees the GPU device now (the session is unusable afterwards; call
+    /// `free()` next). For pages that remove a view.
+    pub fn destroy(&self) {
+        self.graphics.gpu.destroy("destroyed by destroy()");
+    }
+
+    /// Where a world point appears on the canvas, in CSS pixels from its
+    /// top-left corner: `[x, y]`, or null behind the eye.
+    pub fn project(&self, x: f32, y: f32, z: f32) -> JsValue {
+        match self
+            .camera
+            .project(glam::Vec3::new(x, y, z), self.viewport.css)
+        {
+            Some(p) if p.is_finite() => [p.x, p.y]
+                .iter()
+                .map(|&c| JsValue::from_f64(c as f64))
+                .collect::<Array>()
+                .into(),
+            _ => JsValue::NULL,
+        }
+    }
+
+    /// A sentence describing the scene, for the canvas's text alternative.
+    pub fn describe(&self) -> String {
+        let surface = match self.scene.source() {
+            Source::Imported { name, .. } => format!("the mesh {name}"),
+            Source::Builtin(_) => self
+                .scene
+                .base_surface()
+                .map_or("a surface", |s| s.label())
+                .to_lowercase(),
+        };
+        let r = self.scene.readouts();
+        let m = signed_m(self.direction, &r);
+        let along = match self.direction {
+            ForceDirection::Normal => "along its normals".to_string(),
+            d => format!("along {}", d.name()),
+        };
+        let region = if r.centre.is_some() {
+            format!(
+                "a closed region of {} vertices is displaced {along} by up to {:.4} (m = {:.6})",
+                r.region_vertices, r.max_displacement, m
+            )
+        } else {
+            match self.scene.points().len() {
+                0 => "no boundary is drawn".to_string(),
+                1 => "one boundary point is placed".to_string(),
+                n => format!("{n} boundary points are placed, not yet closed"),
+            }
+        };
+        let applied = match self.scene.undo_depth() {
+            0 => String::new(),
+            n => format!("; {n} deformation{} applied", if n == 1 { "" } else { "s" }),
+        };
+        format!("3D view of {surface}: {region}{applied}.")
     }
 
     /// This session's id, as carried by the `plate-sculpt-device-lost`
@@ -216,8 +277,9 @@ impl PlateSculpt {
         let preset = presets::find(id).ok_or_else(|| error(format!("unknown preset \"{id}\"")))?;
         let scene = preset.scene().map_err(error)?;
         // The sliders show one direction: the one the preset's force acts along.
-        self.direction = Direction::of(scene.load());
+        self.direction = ForceDirection::of(scene.load());
         self.replace_scene(scene, preset.camera);
+        self.preset = Some(preset.id.to_string());
         self.overlay = OverlayOptions {
             boundary: preset.show_boundary,
             applied: preset.show_boundary,
@@ -233,6 +295,126 @@ impl PlateSculpt {
             .base_surface()
             .map_or("", |s| s.name())
             .to_string()
+    }
+
+    /// The scene as a link's hash (without `#`): figure or surface,
+    /// boundary, parameters, camera, and the teaching views named in
+    /// `views` (comma-separated). A scene on an imported mesh links its
+    /// parameters and camera only (a link cannot carry the file).
+    #[wasm_bindgen(js_name = shareState)]
+    pub fn share_state(&self, views: &str) -> String {
+        let builtin = self.scene.base_surface();
+        let m = self.scene.material();
+        let (lo, hi) = self.scene.mesh().bounds();
+        let framed = OrbitCamera::framing(lo, hi).distance;
+        let shared = SharedScene {
+            preset: self.preset.clone(),
+            surface: builtin
+                .filter(|_| self.preset.is_none())
+                .map(|s| s.name().to_string()),
+            resolution: None,
+            points: if builtin.is_some() {
+                self.scene.points().iter().filter_map(|p| p.chart).collect()
+            } else {
+                Vec::new()
+            },
+            closed: builtin.is_some() && self.scene.region().is_some(),
+            material: [
+                Some(m.youngs_modulus()),
+                Some(m.poisson_ratio()),
+                Some(m.thickness()),
+            ],
+            q: Some(self.direction.magnitude(self.scene.load())),
+            direction: Some(self.direction),
+            camera: Some([
+                self.camera.yaw as f64,
+                self.camera.pitch as f64,
+                (self.camera.distance / framed) as f64,
+            ]),
+            views: Some(
+                share::VIEWS
+                    .into_iter()
+                    .filter(|v| views.split(',').any(|w| w == *v))
+                    .collect(),
+            ),
+        };
+        shared.format()
+    }
+
+    /// Loads a scene from a link's hash (see `shareState`). Returns `{
+    /// warnings: [string], views: [string] | null }`; throws with the reason
+    /// when the link cannot be used, and the session stays as it was.
+    #[wasm_bindgen(js_name = loadState)]
+    pub fn load_state(&mut self, hash: &str) -> Result<Object, JsError> {
+        let (shared, warnings) = SharedScene::parse(hash).map_err(error)?;
+        let (mut scene, pose, overlay) = match (&shared.preset, &shared.surface) {
+            (Some(id), _) => {
+                let preset = presets::find(id)
+                    .ok_or_else(|| error(format!("the link names an unknown figure \"{id}\"")))?;
+                let overlay = OverlayOptions {
+                    boundary: preset.show_boundary,
+                    applied: preset.show_boundary,
+                };
+                (preset.scene().map_err(error)?, preset.camera, overlay)
+            }
+            (None, surface) => {
+                let surface = surface_named(surface.as_deref().unwrap_or("plane"))?;
+                let resolution = shared.resolution.unwrap_or(DEFAULT_RESOLUTION);
+                (
+                    Scene::new(surface, resolution),
+                    CameraPose::default(),
+                    OverlayOptions::default(),
+                )
+            }
+        };
+        let current = scene.material();
+        let [e, nu, h] = shared.material;
+        let material = Material::new(
+            e.unwrap_or(current.youngs_modulus()),
+            nu.unwrap_or(current.poisson_ratio()),
+            h.unwrap_or(current.thickness()),
+        )
+        .map_err(|e| error(format!("the link's plate: {e}")))?;
+        let direction = shared.direction.unwrap_or(ForceDirection::of(scene.load()));
+        let q = shared.q.unwrap_or(direction.magnitude(scene.load()));
+        scene
+            .set_plate(material, direction.load(q))
+            .map_err(|e| error(format!("the link's force: {e}")))?;
+        if !shared.points.is_empty() {
+            scene.clear();
+            for &p in &shared.points {
+                scene.add_chart_point(p).map_err(error)?;
+            }
+            if shared.closed {
+                scene
+                    .close()
+                    .map_err(|e| error(format!("the link's boundary: {e}")))?;
+            }
+        }
+        let pose = shared.camera.map_or(pose, |[yaw, pitch, zoom]| CameraPose {
+            yaw: yaw as f32,
+            pitch: pitch as f32,
+            zoom: zoom as f32,
+        });
+        self.replace_scene(scene, pose);
+        self.preset = shared.preset.clone();
+        self.direction = direction;
+        self.overlay = OverlayOptions {
+            boundary: overlay.boundary || !shared.points.is_empty(),
+            ..overlay
+        };
+        self.upload_all();
+        let out = Object::new();
+        let warnings: Array = warnings.iter().map(|w| JsValue::from_str(w)).collect();
+        js::set(&out, "warnings", warnings);
+        let views = shared.views.map_or(JsValue::NULL, |v| {
+            v.iter()
+                .map(|w| JsValue::from_str(w))
+                .collect::<Array>()
+                .into()
+        });
+        js::set(&out, "views", views);
+        Ok(out)
     }
 
     /// The plate parameters as the sliders show them: `{ E, nu, h, q, axis }`.
@@ -330,7 +512,7 @@ impl PlateSculpt {
     /// axis "x", "y" or "z", or "normal" for each point's own normal.
     #[wasm_bindgen(js_name = setForce)]
     pub fn set_force(&mut self, q: f64, axis: &str) -> Result<(), JsError> {
-        let direction = Direction::named(axis).ok_or_else(|| {
+        let direction = ForceDirection::named(axis).ok_or_else(|| {
             error(format!(
                 "unknown force direction \"{axis}\"; use x, y, z or normal"
             ))
@@ -349,7 +531,7 @@ impl PlateSculpt {
     /// redo count the steps available.
     pub fn readouts(&self) -> Object {
         let r = self.scene.readouts();
-        let out = js::readouts(&r, self.direction.signed_m(&r));
+        let out = js::readouts(&r, signed_m(self.direction, &r));
         js::set(&out, "points", self.scene.points().len() as u32);
         js::set(&out, "undo", self.scene.undo_depth() as u32);
         js::set(&out, "redo", self.scene.redo_depth() as u32);
@@ -533,6 +715,7 @@ impl PlateSculpt {
         let (lo, hi) = self.scene.mesh().bounds();
         self.camera = OrbitCamera::posed(lo, hi, pose);
         self.teaching = None;
+        self.preset = None;
     }
 
     /// Uploads everything the renderer shows: mesh, weights, m, overlay.
@@ -576,74 +759,10 @@ impl PlateSculpt {
     }
 }
 
-/// Where the force acts, as the page's direction menu offers it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Direction {
-    X,
-    Y,
-    Z,
-    Normal,
-}
-
-impl Direction {
-    fn named(name: &str) -> Option<Self> {
-        Some(match name {
-            "x" => Direction::X,
-            "y" => Direction::Y,
-            "z" => Direction::Z,
-            "normal" => Direction::Normal,
-            _ => return None,
-        })
-    }
-
-    fn name(self) -> &'static str {
-        match self {
-            Direction::X => "x",
-            Direction::Y => "y",
-            Direction::Z => "z",
-            Direction::Normal => "normal",
-        }
-    }
-
-    fn axis(self) -> DVec3 {
-        match self {
-            Direction::X => DVec3::X,
-            Direction::Y => DVec3::Y,
-            Direction::Z | Direction::Normal => DVec3::Z,
-        }
-    }
-
-    /// The direction a load acts along: its first non-zero axis.
-    fn of(load: Load) -> Self {
-        match load {
-            Load::Normal(_) => Direction::Normal,
-            Load::Fixed(q) => [Direction::X, Direction::Y, Direction::Z]
-                .into_iter()
-                .find(|d| q.dot(d.axis()) != 0.0)
-                .unwrap_or(Direction::Z),
-        }
-    }
-
-    fn load(self, q: f64) -> Load {
-        match self {
-            Direction::Normal => Load::Normal(q),
-            axis => Load::Fixed(q * axis.axis()),
-        }
-    }
-
-    /// The signed q of a load along this direction.
-    fn magnitude(self, load: Load) -> f64 {
-        match load {
-            Load::Normal(q) => q,
-            Load::Fixed(q) => q.dot(self.axis()),
-        }
-    }
-
-    /// The signed m the readouts show.
-    fn signed_m(self, r: &Readouts) -> f64 {
-        r.normal_amplitude
-            .unwrap_or_else(|| r.amplitude.dot(self.axis()))
-    }
+/// The signed m the readouts show for a force in `direction`.
+fn signed_m(direction: ForceDirection, r: &Readouts) -> f64 {
+    r.normal_amplitude
+        .unwrap_or_else(|| r.amplitude.dot(direction.axis()))
 }
 
 #[wasm_bindgen]

@@ -45,7 +45,7 @@ for (const backend of BACKENDS) {
       const b = await canvasPixels(page);
       await afterFrame(page, () => menu.selectOption('fig5c'));
       assert.equal((await readoutTexts(page)).m, '1.1375');
-      assert.equal(new URL(page.url()).hash, '#preset=fig5c');
+      await page.waitForFunction(() => location.hash.startsWith('#preset=fig5c&'));
       const c = await canvasPixels(page);
       assert.ok(changedFraction(b, c) > 0.02, 'the strong pull changes the picture');
       await afterFrame(page, () => menu.selectOption('fig5d'));
@@ -68,7 +68,7 @@ for (const backend of BACKENDS) {
       const undeformed = await open('#preset=fig5a');
       assert.deepEqual(await readouts(undeformed).then(({ m, max }) => ({ m, max })), { m: 0, max: 0 });
       const bad = await open('#preset=fig99');
-      assert.match(await bad.locator('[role=alert]').textContent(), /unknown preset "fig99"/);
+      assert.match(await bad.locator('[role=alert]').textContent(), /cannot be shown, so here is the default one: the link names an unknown figure "fig99"/);
       assert.equal((await readouts(bad)).region, 0, 'the default scene stays');
     });
 

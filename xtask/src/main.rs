@@ -4,6 +4,7 @@
 
 mod bench;
 mod serve;
+mod size;
 mod tools;
 mod wasm;
 
@@ -37,6 +38,9 @@ enum Command {
     /// Measure: the native benchmarks (criterion) and the same steps in
     /// headless Chromium; prints ns/vertex for both.
     Bench,
+    /// Write dist/: an optimised static folder to copy to any web server;
+    /// prints every file's size, raw and gzipped.
+    Dist,
 }
 
 /// The workspace root (the parent of this crate's directory).
@@ -56,6 +60,7 @@ fn main() -> ExitCode {
         }
         Command::Test => test(),
         Command::Bench => bench::run(),
+        Command::Dist => wasm::dist().and_then(|dir| size::report(&dir).map(|_| ())),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

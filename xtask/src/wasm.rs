@@ -1,39 +1,110 @@
-//! Building the WebAssembly module and its JavaScript glue into www/pkg.
+//! Building the WebAssembly module and its JavaScript glue, for serving
+//! (www/pkg) and for shipping (dist/, optimised).
 
 use crate::tools;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-/// Builds the wasm module with the `wasm` profile and runs wasm-bindgen;
-/// returns the path of the .wasm file written.
+/// Builds the wasm module with the `wasm` profile and runs wasm-bindgen
+/// into www/pkg; returns the path of the .wasm file written.
+///
+/// The library is built as a cdylib alone (`cargo rustc --crate-type
+/// cdylib`): with both crate types, as Cargo.toml lists them for the tests,
+/// link-time optimisation does not apply, and it is worth a fifth of the
+/// module's size.
 pub fn build() -> Result<PathBuf, String> {
     let root = crate::root();
+    let module = compile(&root)?;
+    bindgen(&root, &module, &root.join("www/pkg"), false)
+}
+
+fn compile(root: &Path) -> Result<PathBuf, String> {
     tools::ensure_wasm_target()?;
-    let wasm_bindgen = tools::ensure_wasm_bindgen(&root)?;
     tools::step("Building the WebAssembly module");
     tools::run(
         tools::cargo()
             .args([
-                "build",
+                "rustc",
                 "--lib",
                 "--package",
                 "plate-sculpt",
-                "--target",
-                "wasm32-unknown-unknown",
-                "--profile",
-                "wasm",
+                "--crate-type",
+                "cdylib",
             ])
-            .current_dir(&root),
+            .args(["--target", "wasm32-unknown-unknown", "--profile", "wasm"])
+            .current_dir(root),
     )?;
-    let module = root.join("target/wasm32-unknown-unknown/wasm/plate_sculpt.wasm");
-    let out_dir = root.join("www/pkg");
-    tools::run(
-        std::process::Command::new(&wasm_bindgen)
-            .args(["--target", "web", "--no-typescript", "--out-dir"])
-            .arg(&out_dir)
-            .arg(&module),
-    )?;
+    Ok(root.join("target/wasm32-unknown-unknown/wasm/plate_sculpt.wasm"))
+}
+
+fn bindgen(root: &Path, module: &Path, out_dir: &Path, strip: bool) -> Result<PathBuf, String> {
+    let wasm_bindgen = tools::ensure_wasm_bindgen(root)?;
+    let mut command = std::process::Command::new(&wasm_bindgen);
+    command.args(["--target", "web", "--no-typescript"]);
+    if strip {
+        command.args(["--remove-name-section", "--remove-producers-section"]);
+    }
+    tools::run(command.arg("--out-dir").arg(out_dir).arg(module))?;
     let built = out_dir.join("plate_sculpt_bg.wasm");
     let size = std::fs::metadata(&built).map(|m| m.len()).unwrap_or(0);
     eprintln!("wrote {} ({:.2} MB)", built.display(), size as f64 / 1e6);
     Ok(built)
+}
+
+/// The files of www/ that make the product (the benchmark page, the gallery
+/// and the README's screenshot stay behind).
+const SHIPPED: [&str; 9] = [
+    "index.html",
+    "embed.html",
+    "embed.js",
+    "main.js",
+    "teaching.js",
+    "plate-sculpt.js",
+    "style.css",
+    "plate-sculpt.css",
+    "favicon.svg",
+];
+
+/// Writes dist/: the page, its scripts and styles, and the wasm module
+/// optimised with binaryen's wasm-opt (the npm package; Debian's wasm-opt
+/// breaks the module). Returns dist/'s path.
+pub fn dist() -> Result<PathBuf, String> {
+    let root = crate::root();
+    let module = compile(&root)?;
+    let dist = root.join("dist");
+    if dist.exists() {
+        std::fs::remove_dir_all(&dist)
+            .map_err(|e| format!("cannot clear {}: {e}", dist.display()))?;
+    }
+    let pkg = dist.join("pkg");
+    std::fs::create_dir_all(&pkg).map_err(|e| format!("cannot create {}: {e}", pkg.display()))?;
+    let bound = bindgen(&root, &module, &pkg, true)?;
+    let tools_dir = root.join("xtask");
+    tools::ensure_npm_packages(&tools_dir)?;
+    tools::step("Optimising the module (wasm-opt -Oz)");
+    let optimised = pkg.join("plate_sculpt_bg.opt.wasm");
+    tools::run(
+        std::process::Command::new(tools_dir.join("node_modules/binaryen/bin/wasm-opt"))
+            .args([
+                "-Oz",
+                "--enable-bulk-memory",
+                "--enable-nontrapping-float-to-int",
+                "--enable-sign-ext",
+            ])
+            .args([
+                "--enable-mutable-globals",
+                "--enable-reference-types",
+                "--enable-multivalue",
+            ])
+            .arg(&bound)
+            .arg("-o")
+            .arg(&optimised),
+    )?;
+    std::fs::rename(&optimised, &bound)
+        .map_err(|e| format!("cannot move the optimised module: {e}"))?;
+    for name in SHIPPED {
+        let from = root.join("www").join(name);
+        std::fs::copy(&from, dist.join(name))
+            .map_err(|e| format!("cannot copy {}: {e}", from.display()))?;
+    }
+    Ok(dist)
 }

@@ -1,0 +1,376 @@
+//! A scene in a link: what the URL's hash holds, parsed strictly.
+//!
+//! The hash is `key=value` pairs joined by `&`, in plain ASCII:
+//!
+//! | key | value |
+//! |---|---|
+//! | `preset` | a figure id (`fig5c`); its surface, regions and parameters come first |
+//! | `surface` | a built-in surface name |
+//! | `res` | quads per side, 1 to 1024 |
+//! | `pts` | boundary points in the surface's chart: `s,t;s,t;…` (at most 256) |
+//! | `closed` | `1` when the boundary is closed |
+//! | `E`, `nu`, `h` | the material |
+//! | `q`, `dir` | the force and its direction (`x`, `y`, `z`, `normal`) |
+//! | `cam` | `yaw,pitch,zoom` (zoom: times the framing distance) |
+//! | `views` | teaching views shown: `mapping,profile,formulas,colours` |
+//!
+//! Unknown keys and unknown view names are ignored with a warning; any
+//! other problem (a bad number, a repeated key, a stray character, a link
+//! over 4096 characters) refuses the whole link with a message, so that the
+//! page can load its default scene instead of half of one.
+
+pub use crate::plate::ForceDirection as Direction;
+use glam::DVec2;
+use std::fmt::Write;
+
+/// The longest hash accepted.
+pub const MAX_LENGTH: usize = 4096;
+/// The most boundary points a link carries.
+pub const MAX_POINTS: usize = 256;
+/// The teaching views a link can name.
+pub const VIEWS: [&str; 4] = ["mapping", "profile", "formulas", "colours"];
+
+/// Why a link was refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ShareError {
+    /// Longer than [`MAX_LENGTH`].
+    #[error("the link's scene is too long ({0} characters; at most 4096)")]
+    TooLong(usize),
+    /// A character outside the format's alphabet.
+    #[error("the link's scene has an unexpected character at position {0}")]
+    BadCharacter(usize),
+    /// A pair without `=`.
+    #[error("the link's scene has \"{0}\" where a key=value pair belongs")]
+    NotAPair(String),
+    /// The same key twice.
+    #[error("the link's scene gives \"{0}\" twice")]
+    Repeated(String),
+    /// A value that does not parse.
+    #[error("the link's scene has a bad {key}: {why}")]
+    BadValue {
+        /// The key.
+        key: &'static str,
+        /// What is wrong with its value.
+        why: String,
+    },
+}
+
+/// Everything a link can say about a scene; absent parts keep the defaults.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SharedScene {
+    /// A figure to start from.
+    pub preset: Option<String>,
+    /// A built-in surface, by name.
+    pub surface: Option<String>,
+    /// Quads per side.
+    pub resolution: Option<u32>,
+    /// Boundary points in the chart.
+    pub points: Vec<DVec2>,
+    /// Whether the boundary is closed.
+    pub closed: bool,
+    /// E, μ, h.
+    pub material: [Option<f64>; 3],
+    /// The force's magnitude.
+    pub q: Option<f64>,
+    /// The force's direction.
+    pub direction: Option<Direction>,
+    /// yaw, pitch, zoom.
+    pub camera: Option<[f64; 3]>,
+    /// Teaching views shown (names from [`VIEWS`]).
+    pub views: Option<Vec<&'static str>>,
+}
+
+impl SharedScene {
+    /// Parses a hash (without its leading `#`); returns the scene and the
+    /// warnings about what was ignored.
+    pub fn parse(hash: &str) -> Result<(SharedScene, Vec<String>), ShareError> {
+        if hash.len() > MAX_LENGTH {
+            return Err(ShareError::TooLong(hash.len()));
+        }
+        if let Some(at) = hash
+            .bytes()
+            .position(|b| !(b.is_ascii_alphanumeric() || b"=&,;.-_".contains(&b)))
+        {
+            return Err(ShareError::BadCharacter(at + 1));
+        }
+        let mut scene = SharedScene::default();
+        let mut warnings = Vec::new();
+        let mut seen: Vec<&str> = Vec::new();
+        for pair in hash.split('&').filter(|p| !p.is_empty()) {
+            let (key, value) = pair
+                .split_once('=')
+                .ok_or_else(|| ShareError::NotAPair(clip(pair)))?;
+            if seen.contains(&key) {
+                return Err(ShareError::Repeated(clip(key)));
+            }
+            seen.push(key);
+            match key {
+                "preset" => scene.preset = Some(word("preset", value)?),
+                "surface" => scene.surface = Some(word("surface", value)?),
+                "res" => {
+                    let n: u32 = value.parse().map_err(|_| {
+                        bad("res", format!("\"{}\" is not a whole number", clip(value)))
+                    })?;
+                    if !(1..=1024).contains(&n) {
+                        return Err(bad("res", format!("{n} is outside 1 to 1024")));
+                    }
+                    scene.resolution = Some(n);
+                }
+                "pts" => scene.points = points(value)?,
+                "closed" => {
+                    scene.closed = match value {
+                        "1" => true,
+                        "0" => false,
+                        _ => return Err(bad("closed", "it must be 0 or 1".into())),
+                    }
+                }
+                "E" => scene.material[0] = Some(number("E", value)?),
+                "nu" => scene.material[1] = Some(number("nu", value)?),
+                "h" => scene.material[2] = Some(number("h", value)?),
+                "q" => scene.q = Some(number("q", value)?),
+                "dir" => {
+                    scene.direction = Some(
+                        Direction::named(value)
+                            .ok_or_else(|| bad("dir", "it must be x, y, z or normal".into()))?,
+                    )
+                }
+                "cam" => {
+                    let parts: Vec<f64> = value
+                        .split(',')
+                        .map(|v| number("cam", v))
+                        .collect::<Result<_, _>>()?;
+                    match parts[..] {
+                        [yaw, pitch, zoom] if zoom > 0.0 => scene.camera = Some([yaw, pitch, zoom]),
+                        [_, _, _] => return Err(bad("cam", "its zoom must be positive".into())),
+                        _ => return Err(bad("cam", "it needs yaw,pitch,zoom".into())),
+                    }
+                }
+                "views" => {
+                    let mut views = Vec::new();
+                    for name in value.split(',').filter(|v| !v.is_empty()) {
+                        match VIEWS.iter().find(|v| **v == name) {
+                            Some(v) if !views.contains(v) => views.push(*v),
+                            Some(_) => {}
+                            None => warnings.push(format!(
+                                "ignored the unknown view \"{}\" in the link",
+                                clip(name)
+                            )),
+                        }
+                    }
+                    scene.views = Some(views);
+                }
+                other => warnings.push(format!(
+                    "ignored the unknown key \"{}\" in the link",
+                    clip(other)
+                )),
+            }
+        }
+        if scene.closed && scene.points.len() < 3 {
+            return Err(bad(
+                "closed",
+                "a closed boundary needs at least 3 points".into(),
+            ));
+        }
+        Ok((scene, warnings))
+    }
+
+    /// The hash for this scene (without `#`), numbers rounded to what the
+    /// page shows; [`SharedScene::parse`] reads it back.
+    pub fn format(&self) -> String {
+        let mut out = String::new();
+        let mut put = |key: &str, value: &str| {
+            if !out.is_empty() {
+                out.push('&');
+            }
+            let _ = write!(out, "{key}={value}");
+        };
+        if let Some(p) = &self.preset {
+            put("preset", p);
+        }
+        if let Some(s) = &self.surface {
+            put("surface", s);
+        }
+        if let Some(r) = self.resolution {
+            put("res", &r.to_string());
+        }
+        if !self.points.is_empty() {
+            let pts: Vec<String> = self
+                .points
+                .iter()
+                .take(MAX_POINTS)
+                .map(|p| format!("{},{}", short(p.x), short(p.y)))
+                .collect();
+            put("pts", &pts.join(";"));
+        }
+        if self.closed {
+            put("closed", "1");
+        }
+        for (key, value) in ["E", "nu", "h"].iter().zip(self.material) {
+            if let Some(v) = value {
+                put(key, &short(v));
+            }
+        }
+        if let Some(q) = self.q {
+            put("q", &short(q));
+        }
+        if let Some(d) = self.direction {
+            put("dir", d.name());
+        }
+        if let Some([yaw, pitch, zoom]) = self.camera {
+            put(
+                "cam",
+                &format!("{},{},{}", short(yaw), short(pitch), short(zoom)),
+            );
+        }
+        if let Some(views) = &self.views {
+            put("views", &views.join(","));
+        }
+        out
+    }
+}
+
+/// A number in at most 7 significant digits, without exponent or trailing zeros.
+fn short(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return "0".into();
+    }
+    let digits = (6 - v.abs().log10().floor() as i32).clamp(0, 12) as usize;
+    let text = format!("{v:.digits$}");
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        &text
+    };
+    if text == "-0" {
+        "0".into()
+    } else {
+        text.to_string()
+    }
+}
+
+fn bad(key: &'static str, why: String) -> ShareError {
+    ShareError::BadValue { key, why }
+}
+
+/// A value as the user might see it in a message: at most 24 characters.
+fn clip(text: &str) -> String {
+    let mut out: String = text.chars().take(24).collect();
+    if text.chars().count() > 24 {
+        out.push('…');
+    }
+    out
+}
+
+fn word(key: &'static str, value: &str) -> Result<String, ShareError> {
+    if value.is_empty()
+        || value.len() > 32
+        || !value
+            .bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b == b'-')
+    {
+        return Err(bad(key, format!("\"{}\" is not a name", clip(value))));
+    }
+    Ok(value.to_string())
+}
+
+fn number(key: &'static str, value: &str) -> Result<f64, ShareError> {
+    // Rust's parser also takes "inf" and "NaN"; a link's numbers are plain.
+    let plain = !value.is_empty()
+        && value
+            .bytes()
+            .all(|b| b.is_ascii_digit() || b"-.".contains(&b));
+    match value.parse::<f64>() {
+        Ok(v) if plain && v.is_finite() => Ok(v),
+        _ => Err(bad(key, format!("\"{}\" is not a number", clip(value)))),
+    }
+}
+
+fn points(value: &str) -> Result<Vec<DVec2>, ShareError> {
+    let items: Vec<&str> = value.split(';').filter(|p| !p.is_empty()).collect();
+    if items.len() > MAX_POINTS {
+        return Err(bad(
+            "pts",
+            format!("{} points; at most {MAX_POINTS}", items.len()),
+        ));
+    }
+    items
+        .iter()
+        .map(|item| match item.split(',').collect::<Vec<_>>()[..] {
+            [s, t] => Ok(DVec2::new(number("pts", s)?, number("pts", t)?)),
+            _ => Err(bad("pts", format!("\"{}\" is not s,t", clip(item)))),
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_scene_round_trips() {
+        let scene = SharedScene {
+            preset: None,
+            surface: Some("dome".into()),
+            resolution: Some(96),
+            points: vec![
+                DVec2::new(0.25, 0.3),
+                DVec2::new(0.75, -1.5e-3),
+                DVec2::new(0.5, 0.8),
+            ],
+            closed: true,
+            material: [Some(20000.0), Some(0.6), Some(0.15)],
+            q: Some(-120.0),
+            direction: Some(Direction::Normal),
+            camera: Some([-0.5, 0.62, 1.25]),
+            views: Some(vec!["mapping", "colours"]),
+        };
+        let hash = scene.format();
+        assert_eq!(
+            hash,
+            "surface=dome&res=96&pts=0.25,0.3;0.75,-0.0015;0.5,0.8&closed=1&E=20000&nu=0.6&h=0.15&q=-120&dir=normal&cam=-0.5,0.62,1.25&views=mapping,colours"
+        );
+        assert_eq!(SharedScene::parse(&hash), Ok((scene, vec![])));
+    }
+
+    #[test]
+    fn unknown_keys_and_views_are_ignored_with_a_warning() {
+        let (scene, warnings) =
+            SharedScene::parse("q=50&colour=red&views=mapping,sparkles").unwrap();
+        assert_eq!(scene.q, Some(50.0));
+        assert_eq!(scene.views, Some(vec!["mapping"]));
+        assert_eq!(warnings.len(), 2);
+        assert!(warnings[0].contains("\"colour\"") && warnings[1].contains("\"sparkles\""));
+    }
+
+    #[test]
+    fn bad_links_are_refused_whole() {
+        let refused = |hash: &str, says: &str| {
+            let err = SharedScene::parse(hash).unwrap_err();
+            assert!(err.to_string().contains(says), "{hash}: {err}");
+        };
+        refused("E=abc", "bad E");
+        refused("E=NaN", "bad E");
+        refused("nu=inf", "bad nu");
+        refused("E=1&E=2", "twice");
+        refused("q=1&pts=1,2,3", "is not s,t");
+        refused("closed=1&pts=0,0;1,0", "at least 3 points");
+        refused("res=5000", "outside 1 to 1024");
+        refused("cam=0,0,-1", "zoom must be positive");
+        refused("dir=sideways", "x, y, z or normal");
+        refused("surface=<script>", "unexpected character");
+        refused("preset", "key=value");
+        refused(&"q=1&".repeat(2000), "too long");
+        let many: Vec<String> = (0..300).map(|i| format!("{i},0")).collect();
+        refused(&format!("pts={}", many.join(";")), "at most 256");
+    }
+
+    #[test]
+    fn numbers_are_short_and_exact_enough() {
+        assert_eq!(short(10000.0), "10000");
+        assert_eq!(short(0.3), "0.3");
+        assert_eq!(short(1.70625), "1.70625");
+        assert_eq!(short(-0.000123456789), "-0.0001234568");
+        assert_eq!(short(-0.0), "0");
+        assert_eq!(short(std::f64::consts::PI), "3.141593");
+    }
+}
