@@ -19,14 +19,21 @@ function median(values) {
 }
 
 /**
- * Median milliseconds per run of `action` over `repeats` samples, after one
- * warm-up. A sample runs `action` enough times to last 20 ms or more, since
- * the browser's clock ticks in 0.1 ms steps.
+ * Median milliseconds per run of `action` over `repeats` samples. First it
+ * runs for half a second, so that V8 has moved the hot code from its
+ * baseline compiler to the optimising one (the steady state is what is
+ * measured); a sample then runs `action` enough times to last 20 ms or
+ * more, since the browser's clock ticks in 0.1 ms steps.
  */
 function time(action, repeats) {
-  const first = performance.now();
-  action();
-  const batch = Math.max(1, Math.ceil(20 / Math.max(performance.now() - first, 0.05)));
+  const warm = performance.now();
+  let runs = 0;
+  while (performance.now() - warm < 500 || runs < 2) {
+    action();
+    runs++;
+  }
+  const each = (performance.now() - warm) / runs;
+  const batch = Math.max(1, Math.ceil(20 / Math.max(each, 0.05)));
   const times = [];
   for (let i = 0; i < repeats; i++) {
     const start = performance.now();

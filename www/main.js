@@ -133,9 +133,11 @@ view.addEventListener('change', (event) => {
   updateReadouts(event.detail);
   updateLink();
 });
+view.addEventListener('camera', updateLink);
 for (const box of Object.values(views)) {
   box.addEventListener('change', () => {
     attempt('Cannot show the colours', () => view.setColourMap(views.colours.checked));
+    updateLink();
   });
 }
 

@@ -24,8 +24,10 @@ const plain = (x) => String(Number(x.toPrecision(6)));
 
 /**
  * A sculpting session on a canvas. Events: `change` (after every edit;
- * `detail` is the readouts), `error` (a refused input; `detail.message`),
- * `missed` (a click beside the surface), `frame` (after each drawn frame).
+ * `detail` is the readouts), `error` (a refused input; `detail.message` and
+ * `detail.doing`), `missed` (a click beside the surface), `frame` (after each
+ * drawn frame), `restoring` and `restored` (a lost GPU device replaced),
+ * `camera` (after an orbit or zoom).
  * Methods that edit throw an Error whose message is meant for the visitor,
  * and leave the session as it was.
  */
@@ -134,6 +136,11 @@ export class PlateSculptView extends EventTarget {
     this.requestRender();
   }
 
+  #moved() {
+    this.dispatchEvent(new CustomEvent('camera'));
+    this.requestRender();
+  }
+
   #fail(error, doing = 'That did not work') {
     this.dispatchEvent(new CustomEvent('error', { detail: { message: error?.message ?? String(error), doing } }));
   }
@@ -224,7 +231,12 @@ export class PlateSculptView extends EventTarget {
 
   #pointerDown(event) {
     if (this.#restoring) return;
-    this.#canvas.setPointerCapture?.(event.pointerId);
+    try {
+      // Keep getting moves when the pointer leaves the canvas mid-drag.
+      this.#canvas.setPointerCapture(event.pointerId);
+    } catch {
+      // A pointer the browser no longer tracks (a synthetic one) cannot be captured; carry on.
+    }
     this.#pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
     if (this.#pointers.size === 1) {
       this.#press = { id: event.pointerId, x: event.clientX, y: event.clientY, moved: false, done: false };
@@ -251,7 +263,7 @@ export class PlateSculptView extends EventTarget {
       const after = Math.hypot(event.clientX - other.x, event.clientY - other.y);
       if (before > 0 && after > 0) {
         this.#session.zoom(before / after);
-        this.requestRender();
+        this.#moved();
       }
     } else if (this.#press) {
       const press = this.#press;
@@ -261,7 +273,7 @@ export class PlateSculptView extends EventTarget {
       }
       if (press.moved) {
         this.#session.orbit(event.clientX - last.x, event.clientY - last.y);
-        this.requestRender();
+        this.#moved();
       }
     }
     this.#pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
@@ -293,7 +305,7 @@ export class PlateSculptView extends EventTarget {
     event.preventDefault();
     if (this.#restoring) return;
     this.#session.zoom(Math.exp(event.deltaY * 0.0015));
-    this.requestRender();
+    this.#moved();
   }
 
   /** Keys on the focused canvas; returns true when the key was used. */
@@ -311,10 +323,10 @@ export class PlateSculptView extends EventTarget {
       this.#input('Cannot clear', (s) => s.clearBoundary());
     } else if (camera[event.key] && !this.#restoring) {
       this.#session.orbit(...camera[event.key]);
-      this.requestRender();
+      this.#moved();
     } else if ((event.key === '+' || event.key === '=' || event.key === '-') && !this.#restoring) {
       this.#session.zoom(event.key === '-' ? KEY_ZOOM : 1 / KEY_ZOOM);
-      this.requestRender();
+      this.#moved();
     } else {
       return false;
     }

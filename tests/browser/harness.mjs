@@ -22,11 +22,18 @@ const TYPES = {
   '.json': 'application/json',
 };
 
-/** Serves `root` on a free port; `headers` are added to every response. */
-export async function serve(root = WWW, headers = {}) {
+/**
+ * Serves `root` on a free port under the URL path `prefix` (a sub-path,
+ * as on a documentation site); `headers` are added to every response.
+ */
+export async function serve(root = WWW, headers = {}, prefix = '/') {
   const server = http.createServer(async (request, response) => {
     const url = new URL(request.url, 'http://localhost');
-    let file = path.join(root, decodeURIComponent(url.pathname));
+    if (!url.pathname.startsWith(prefix)) {
+      response.writeHead(404).end('not found');
+      return;
+    }
+    let file = path.join(root, decodeURIComponent(url.pathname.slice(prefix.length - 1)));
     if (!file.startsWith(root)) {
       response.writeHead(403).end();
       return;
@@ -42,7 +49,7 @@ export async function serve(root = WWW, headers = {}) {
   });
   await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
   return {
-    url: `http://127.0.0.1:${server.address().port}/`,
+    url: `http://127.0.0.1:${server.address().port}${prefix}`,
     close: () => new Promise((resolve) => server.close(resolve)),
   };
 }
@@ -66,7 +73,7 @@ export async function launch(backend) {
  * Opens the page and waits until it has drawn a frame. Console errors and
  * uncaught exceptions are collected in `problems` (tests assert it stays empty).
  */
-export async function openPage(browser, url, { width = 1000, height = 720 } = {}) {
+export async function openPage(browser, url, { width = 1000, height = 720, ready = '#canvas[data-frames]' } = {}) {
   const page = await browser.newPage({ viewport: { width, height } });
   const problems = [];
   page.on('console', (message) => {
@@ -75,7 +82,8 @@ export async function openPage(browser, url, { width = 1000, height = 720 } = {}
   });
   page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
   await page.goto(url);
-  await page.waitForSelector('#canvas[data-frames]', { timeout: 30_000 });
+  if (typeof ready === 'function') await page.waitForFunction(ready, null, { timeout: 30_000 });
+  else await page.waitForSelector(ready, { timeout: 30_000 });
   return { page, problems };
 }
 
@@ -106,6 +114,7 @@ export async function readoutTexts(page) {
 
 /** Clicks the canvas at fractions (fx, fy) of its size. */
 export async function clickCanvas(page, fx, fy) {
+  await page.locator('#canvas').scrollIntoViewIfNeeded();
   const box = await page.locator('#canvas').boundingBox();
   await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
 }

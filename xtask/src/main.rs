@@ -103,15 +103,34 @@ fn test() -> Result<(), String> {
             .current_dir(&root),
     )?;
     wasm::build()?;
+    let dist = wasm::dist()?;
+    tools::step("Size of what the page transfers (dist/)");
+    let total = size::report(&dist)?;
+    if total > size::BUDGET_GZIP_BYTES {
+        return Err(format!(
+            "the page transfers {total} bytes gzipped, over the budget of {}",
+            size::BUDGET_GZIP_BYTES
+        ));
+    }
     let chromium = tools::ensure_chromium()?;
-    tools::step("Browser tests (headless Chromium: WebGPU and WebGL2)");
-    tools::run(
-        std::process::Command::new("node")
-            .args(["--test", "--test-concurrency=1", "--test-reporter=spec"])
+    let node = |args: &[&str]| {
+        let mut command = std::process::Command::new("node");
+        command
+            .args(args)
             .env("CHROMIUM", &chromium)
             .env("PLATE_SCULPT_WWW", root.join("www"))
-            .current_dir(&browser_tests),
-    )?;
+            .env("PLATE_SCULPT_DIST", &dist)
+            .current_dir(&browser_tests);
+        command
+    };
+    tools::step("Browser tests (headless Chromium: WebGPU and WebGL2)");
+    tools::run(&mut node(&[
+        "--test",
+        "--test-concurrency=1",
+        "--test-reporter=spec",
+    ]))?;
+    tools::step("First frame (dist/; printed, not asserted)");
+    tools::run(&mut node(&["first-frame.mjs"]))?;
     tools::step("All tests passed");
     Ok(())
 }

@@ -6,8 +6,20 @@ use std::path::Path;
 /// The budget for everything the page transfers, gzipped.
 pub const BUDGET_GZIP_BYTES: u64 = 900 * 1000;
 
+/// What the demo page (index.html) loads.
+const PAGE: [&str; 8] = [
+    "index.html",
+    "style.css",
+    "main.js",
+    "plate-sculpt.js",
+    "teaching.js",
+    "favicon.svg",
+    "pkg/plate_sculpt.js",
+    "pkg/plate_sculpt_bg.wasm",
+];
+
 /// Prints each file's size and gzipped size; returns the gzipped total of
-/// what the demo page loads (every file but embed.html).
+/// what the demo page loads.
 pub fn report(dir: &Path) -> Result<u64, String> {
     let mut files = Vec::new();
     collect(dir, dir, &mut files)?;
@@ -19,7 +31,7 @@ pub fn report(dir: &Path) -> Result<u64, String> {
             .map_err(|e| format!("cannot read {relative}: {e}"))?;
         let gzipped = gzip_size(&bytes)?;
         println!("{relative:<32} {:>10} {:>10}", bytes.len(), gzipped);
-        if relative != "embed.html" {
+        if PAGE.contains(&relative.as_str()) {
             raw_total += bytes.len() as u64;
             gzip_total += gzipped;
         }

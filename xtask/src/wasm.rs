@@ -20,6 +20,40 @@ pub fn build() -> Result<PathBuf, String> {
 fn compile(root: &Path) -> Result<PathBuf, String> {
     tools::ensure_wasm_target()?;
     tools::step("Building the WebAssembly module");
+    // Panic locations name source files: shorten the paths to the crate's
+    // name and the registry's crate folders, which also keeps this
+    // machine's folders out of the shipped module.
+    let registry = std::env::var_os("CARGO_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cargo")))
+        .map(|home| home.join("registry/src"));
+    let mut flags = vec![format!(
+        "--remap-path-prefix={}=plate-sculpt",
+        root.display()
+    )];
+    for index in registry
+        .and_then(|r| std::fs::read_dir(r).ok())
+        .into_iter()
+        .flatten()
+        .flatten()
+    {
+        flags.push(format!(
+            "--remap-path-prefix={}=crates",
+            index.path().display()
+        ));
+    }
+    if let Some(rustup) = std::env::var_os("RUSTUP_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".rustup")))
+    {
+        flags.push(format!("--remap-path-prefix={}=rustup", rustup.display()));
+    }
+    // For every crate of the module, not just ours: the encoded form of
+    // RUSTFLAGS, keeping whatever the caller set.
+    let mut all: Vec<String> = std::env::var("RUSTFLAGS")
+        .map(|f| f.split_whitespace().map(String::from).collect())
+        .unwrap_or_default();
+    all.extend(flags);
     tools::run(
         tools::cargo()
             .args([
@@ -31,6 +65,8 @@ fn compile(root: &Path) -> Result<PathBuf, String> {
                 "cdylib",
             ])
             .args(["--target", "wasm32-unknown-unknown", "--profile", "wasm"])
+            .env_remove("RUSTFLAGS")
+            .env("CARGO_ENCODED_RUSTFLAGS", all.join("\u{1f}"))
             .current_dir(root),
     )?;
     Ok(root.join("target/wasm32-unknown-unknown/wasm/plate_sculpt.wasm"))
@@ -105,6 +141,20 @@ pub fn dist() -> Result<PathBuf, String> {
         let from = root.join("www").join(name);
         std::fs::copy(&from, dist.join(name))
             .map_err(|e| format!("cannot copy {}: {e}", from.display()))?;
+    }
+    tools::step("Minifying the scripts (terser)");
+    let scripts = SHIPPED
+        .iter()
+        .filter(|n| n.ends_with(".js"))
+        .map(|n| dist.join(n))
+        .chain([pkg.join("plate_sculpt.js")]);
+    for script in scripts {
+        tools::run(
+            std::process::Command::new(tools_dir.join("node_modules/.bin/terser"))
+                .arg(&script)
+                .args(["--module", "--compress", "--mangle", "--output"])
+                .arg(&script),
+        )?;
     }
     Ok(dist)
 }
