@@ -82,6 +82,17 @@ export class PlateSculptView extends EventTarget {
     this.#listen(window, 'plate-sculpt-device-lost', (event) => {
       if (event.detail === id) this.requestRender();
     });
+    // The canvas follows the page's light or dark scheme, as its CSS does.
+    const dark = matchMedia('(prefers-color-scheme: dark)');
+    const followScheme = () => {
+      if (this.#destroyed) return;
+      // The session cannot be called while a new device is being made.
+      if (this.#restoring) return this.addEventListener('restored', followScheme, { once: true });
+      this.#session.setDarkBackground(dark.matches);
+      this.requestRender();
+    };
+    followScheme();
+    this.#listen(dark, 'change', followScheme);
     const resize = new ResizeObserver(() => {
       if (this.#restoring || this.#destroyed) return;
       this.#session.resize(canvas.clientWidth, canvas.clientHeight, devicePixelRatio);

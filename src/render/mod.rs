@@ -33,11 +33,21 @@ use wgpu::util::DeviceExt;
 /// Depth buffer format, the same on WebGPU and WebGL2.
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
-/// Background colour, linear RGB.
-const CLEAR: wgpu::Color = wgpu::Color {
+/// Background colour on a light page, linear RGB (sRGB #e7ebf0).
+const LIGHT_BACKGROUND: wgpu::Color = wgpu::Color {
     r: 0.80,
     g: 0.83,
     b: 0.87,
+    a: 1.0,
+};
+
+/// Background colour on a dark page, linear RGB (sRGB #20262f): a light
+/// canvas in a dark page would glare, and the shaded surface stays readable
+/// on either.
+const DARK_BACKGROUND: wgpu::Color = wgpu::Color {
+    r: 0.0144,
+    g: 0.0185,
+    b: 0.0284,
     a: 1.0,
 };
 
@@ -108,6 +118,7 @@ pub struct Renderer {
     overlay_capacity: usize,
     overlay_count: u32,
     targets: Option<Targets>,
+    background: wgpu::Color,
 }
 
 impl Renderer {
@@ -198,6 +209,7 @@ impl Renderer {
             overlay_capacity,
             overlay_count: 0,
             targets: None,
+            background: LIGHT_BACKGROUND,
         }
     }
 
@@ -319,6 +331,15 @@ impl Renderer {
         self.write_deform();
     }
 
+    /// Draws on the dark background (for a page in dark mode) or the light one.
+    pub fn set_dark_background(&mut self, dark: bool) {
+        self.background = if dark {
+            DARK_BACKGROUND
+        } else {
+            LIGHT_BACKGROUND
+        };
+    }
+
     fn write_deform(&self) {
         self.queue
             .write_buffer(&self.deform_uniform, 0, bytemuck::bytes_of(&self.deform));
@@ -385,7 +406,7 @@ impl Renderer {
                     depth_slice: None,
                     resolve_target: resolve,
                     ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(CLEAR),
+                        load: wgpu::LoadOp::Clear(self.background),
                         store: wgpu::StoreOp::Store,
                     },
                 })],

@@ -67,6 +67,16 @@ pub struct PlateSculpt {
     teaching: Option<Teaching>,
     /// The figure the scene was loaded from, for links.
     preset: Option<String>,
+    /// How the page asked the surface to be drawn; kept here, not only on the
+    /// GPU, so that a replaced device draws the same.
+    look: Look,
+}
+
+/// Drawing choices that are not part of the scene.
+#[derive(Debug, Clone, Copy, Default)]
+struct Look {
+    colour_map: bool,
+    dark_background: bool,
 }
 
 /// Session ids, so that a page with several sessions knows whose device went.
@@ -137,6 +147,7 @@ impl PlateSculpt {
             id,
             teaching: None,
             preset: None,
+            look: Look::default(),
         };
         app.upload_all();
         Ok(app)
@@ -626,7 +637,15 @@ impl PlateSculpt {
     /// tinting the region.
     #[wasm_bindgen(js_name = setColourMap)]
     pub fn set_colour_map(&mut self, on: bool) {
+        self.look.colour_map = on;
         self.graphics.renderer.set_colour_map(on);
+    }
+
+    /// Draws on a dark background (for a page in dark mode) or the light one.
+    #[wasm_bindgen(js_name = setDarkBackground)]
+    pub fn set_dark_background(&mut self, on: bool) {
+        self.look.dark_background = on;
+        self.graphics.renderer.set_dark_background(on);
     }
 
     /// The mapping inset's data for the current boundary (closed, or the
@@ -722,6 +741,10 @@ impl PlateSculpt {
     fn upload_all(&mut self) {
         let overlay = render::scene_overlay(&self.scene, self.overlay);
         self.graphics.renderer.load_scene(&self.scene, &overlay);
+        self.graphics.renderer.set_colour_map(self.look.colour_map);
+        self.graphics
+            .renderer
+            .set_dark_background(self.look.dark_background);
     }
 
     fn upload_amplitude(&mut self) {

@@ -170,6 +170,26 @@ for (const backend of BACKENDS) {
       assert.ok(canvas.width >= 280, 'the view keeps the width');
     });
 
+    it('follows a dark or light colour scheme, and keeps its look on a new GPU device', async () => {
+      const page = await open('#preset=fig3');
+      const background = () => page.evaluate(() => getComputedStyle(document.documentElement).backgroundColor);
+      const near = (pixel, want) => pixel.every((v, i) => Math.abs(v - want[i]) <= 2);
+      assert.equal(await background(), 'rgb(244, 245, 247)');
+      assert.deepEqual((await canvasPixels(page)).at(12, 12), [231, 235, 240]);
+      await afterFrame(page, () => page.emulateMedia({ colorScheme: 'dark' }));
+      assert.equal(await background(), 'rgb(21, 26, 34)');
+      const dark = (await canvasPixels(page)).at(12, 12);
+      assert.ok(near(dark, [32, 37, 47]), `a dark canvas background: ${dark}`);
+      await afterFrame(page, () => page.getByLabel('Colour by displacement').check());
+      const shot = await canvasPixels(page);
+      await page.evaluate(() => window.plateSculpt.simulateDeviceLoss());
+      await page.waitForFunction(() => /has been restored/.test(document.querySelector('[role=alert]').textContent), null, { timeout: 20_000 });
+      await afterFrame(page, () => setInput(page, 'Force q', 100));
+      assert.ok(changedFraction(shot, await canvasPixels(page)) < 0.001, 'dark and coloured by displacement on the new device too');
+      await afterFrame(page, () => page.emulateMedia({ colorScheme: 'light' }));
+      assert.deepEqual((await canvasPixels(page)).at(12, 12), [231, 235, 240]);
+    });
+
     it('embed.html shows both elements, and destroying one leaves the other running', async () => {
       const handle = await openPage(browser, `${server.url}embed.html`, {
         ready: () => ['first', 'second'].every((id) => document.getElementById(id).view && document.getElementById(id).dataset.backend),
