@@ -3,24 +3,7 @@
 // normal load); its normal follows the deformed tangents:
 // n' = normalize(n (1 + g.m) - (m.n) g), g = grad w.
 
-struct Frame {
-    view_projection: mat4x4<f32>,
-    eye: vec4<f32>,
-    // width, height (device pixels), device pixels per CSS pixel, unused
-    viewport: vec4<f32>,
-};
-
-struct Deform {
-    // xyz: m; w: 1 for a load along each vertex's normal, with m in x
-    amplitude: vec4<f32>,
-    // x: region tint (0 or 1), y: displacement colour map (0 or 1)
-    style: vec4<f32>,
-    // xy: chart grid spacing in s and t (0: no lines)
-    grid: vec4<f32>,
-};
-
-@group(0) @binding(0) var<uniform> frame: Frame;
-@group(0) @binding(1) var<uniform> deform: Deform;
+// Frame, Deform and their bindings: uniforms.wgsl.
 
 struct VertexIn {
     @location(0) position: vec3<f32>,

@@ -484,7 +484,9 @@ fn mesh_pipeline(
 ) -> wgpu::RenderPipeline {
     let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("mesh.wgsl"),
-        source: wgpu::ShaderSource::Wgsl(include_str!("mesh.wgsl").into()),
+        source: wgpu::ShaderSource::Wgsl(
+            concat!(include_str!("uniforms.wgsl"), include_str!("mesh.wgsl")).into(),
+        ),
     });
     let mesh_attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2];
     let weight_attributes = wgpu::vertex_attr_array![3 => Float32, 4 => Float32x3];

@@ -92,7 +92,9 @@ pub(super) fn pipeline(
 ) -> wgpu::RenderPipeline {
     let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("overlay.wgsl"),
-        source: wgpu::ShaderSource::Wgsl(include_str!("overlay.wgsl").into()),
+        source: wgpu::ShaderSource::Wgsl(
+            concat!(include_str!("uniforms.wgsl"), include_str!("overlay.wgsl")).into(),
+        ),
     });
     let attributes =
         wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Float32x4, 3 => Float32x4];

@@ -1,19 +1,7 @@
 // Boundary lines and round markers, expanded to screen-space quads so that
 // their width is in pixels on every backend (WebGPU has no wide lines).
 
-struct Frame {
-    view_projection: mat4x4<f32>,
-    eye: vec4<f32>,
-    viewport: vec4<f32>,
-};
-
-struct Deform {
-    amplitude: vec4<f32>,
-    style: vec4<f32>,
-};
-
-@group(0) @binding(0) var<uniform> frame: Frame;
-@group(0) @binding(1) var<uniform> deform: Deform;
+// Frame, Deform and their bindings: uniforms.wgsl.
 
 struct Instance {
     // xyz: start (or marker centre), w: width in CSS pixels

@@ -271,14 +271,7 @@ impl PlateSculpt {
     pub fn set_surface(&mut self, name: &str, resolution: Option<u32>) -> Result<(), JsError> {
         let surface = surface_named(name)?;
         let resolution = check_resolution(resolution.unwrap_or(DEFAULT_RESOLUTION))?;
-        let mut scene = Scene::new(surface, resolution);
-        scene
-            .set_plate(self.scene.material(), self.scene.load())
-            .map_err(error)?;
-        self.replace_scene(scene, CameraPose::default());
-        self.overlay = OverlayOptions::default();
-        self.upload_all();
-        Ok(())
+        self.start_fresh(Scene::new(surface, resolution))
     }
 
     /// Loads one of the paper's figures (see `presets()`): its surface,
@@ -289,13 +282,12 @@ impl PlateSculpt {
         let scene = preset.scene().map_err(error)?;
         // The sliders show one direction: the one the preset's force acts along.
         self.direction = ForceDirection::of(scene.load());
-        self.replace_scene(scene, preset.camera);
-        self.preset = Some(preset.id.to_string());
-        self.overlay = OverlayOptions {
+        let overlay = OverlayOptions {
             boundary: preset.show_boundary,
             applied: preset.show_boundary,
         };
-        self.upload_all();
+        self.replace_scene(scene, preset.camera, overlay);
+        self.preset = Some(preset.id.to_string());
         Ok(())
     }
 
@@ -407,14 +399,13 @@ impl PlateSculpt {
             pitch: pitch as f32,
             zoom: zoom as f32,
         });
-        self.replace_scene(scene, pose);
-        self.preset = shared.preset.clone();
         self.direction = direction;
-        self.overlay = OverlayOptions {
+        let overlay = OverlayOptions {
             boundary: overlay.boundary || !shared.points.is_empty(),
             ..overlay
         };
-        self.upload_all();
+        self.replace_scene(scene, pose, overlay);
+        self.preset = shared.preset.clone();
         let out = Object::new();
         let warnings: Array = warnings.iter().map(|w| JsValue::from_str(w)).collect();
         js::set(&out, "warnings", warnings);
@@ -556,14 +547,7 @@ impl PlateSculpt {
     #[wasm_bindgen(js_name = importMesh)]
     pub fn import_mesh(&mut self, bytes: &[u8], file_name: &str) -> Result<(), JsError> {
         let imported = crate::io::import(bytes, file_name).map_err(error)?;
-        let mut scene = Scene::imported(imported, file_name);
-        scene
-            .set_plate(self.scene.material(), self.scene.load())
-            .map_err(error)?;
-        self.replace_scene(scene, CameraPose::default());
-        self.overlay = OverlayOptions::default();
-        self.upload_all();
-        Ok(())
+        self.start_fresh(Scene::imported(imported, file_name))
     }
 
     /// The largest mesh file `importMesh` reads, in bytes (check before
@@ -729,12 +713,26 @@ impl PlateSculpt {
 }
 
 impl PlateSculpt {
-    fn replace_scene(&mut self, scene: Scene, pose: CameraPose) {
+    /// Shows `scene` instead of the current one, from `pose`, with `overlay`,
+    /// and uploads all of it.
+    fn replace_scene(&mut self, scene: Scene, pose: CameraPose, overlay: OverlayOptions) {
         self.scene = scene;
         let (lo, hi) = self.scene.mesh().bounds();
         self.camera = OrbitCamera::posed(lo, hi, pose);
         self.teaching = None;
         self.preset = None;
+        self.overlay = overlay;
+        self.upload_all();
+    }
+
+    /// A new surface or mesh, with nothing drawn on it yet: the sliders'
+    /// parameters carry over, the camera frames it afresh.
+    fn start_fresh(&mut self, mut scene: Scene) -> Result<(), JsError> {
+        scene
+            .set_plate(self.scene.material(), self.scene.load())
+            .map_err(error)?;
+        self.replace_scene(scene, CameraPose::default(), OverlayOptions::default());
+        Ok(())
     }
 
     /// Uploads everything the renderer shows: mesh, weights, m, overlay.

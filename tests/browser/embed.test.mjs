@@ -4,11 +4,11 @@
 // use, touch, a narrow screen, and a browser with no GPU API at all. Where
 // the test runner names a dist/ folder (PLATE_SCULPT_DIST), the built
 // product is what is served.
-import { describe, it, before, after, afterEach } from 'node:test';
+import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { chromium } from 'playwright-core';
 import {
-  BACKENDS, WWW, launch, serve, openPage, afterFrame, readouts, readoutTexts,
+  BACKENDS, WWW, pageSuite, serve, afterFrame, readouts, readoutTexts,
   clickCanvas, canvasPixels, changedFraction, setInput,
 } from './harness.mjs';
 
@@ -18,30 +18,9 @@ const TRIANGLE = [[0.4, 0.65], [0.62, 0.65], [0.5, 0.35]];
 
 for (const backend of BACKENDS) {
   describe(`sharing and embedding on ${backend.name}`, () => {
-    let browser;
-    let server;
-    let opened = [];
+    const suite = pageSuite(backend, ROOT);
 
-    before(async () => {
-      server = await serve(ROOT);
-      browser = await launch(backend);
-    });
-    after(async () => {
-      await browser?.close();
-      await server?.close();
-    });
-    afterEach(async () => {
-      const pages = opened;
-      opened = [];
-      for (const { page } of pages) await page.close();
-      for (const { problems } of pages) assert.deepEqual(problems, [], 'no console errors or page errors');
-    });
-
-    async function open(suffix = '', size) {
-      const handle = await openPage(browser, `${server.url}index.html${suffix}`, size);
-      opened.push(handle);
-      return handle.page;
-    }
+    const open = (suffix = '', size) => suite.open(`index.html${suffix}`, size);
 
     async function settledHash(page) {
       // The page writes the link 200 ms after the last change.
@@ -80,10 +59,10 @@ for (const backend of BACKENDS) {
     });
 
     it('Copy link puts a link on the clipboard that opens the same scene', async () => {
-      const context = await browser.newContext({ viewport: { width: 1000, height: 720 } });
-      await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: server.url });
+      const context = await suite.browser.newContext({ viewport: { width: 1000, height: 720 } });
+      await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: suite.server.url });
       const page = await context.newPage();
-      await page.goto(`${server.url}index.html#preset=fig5d`);
+      await page.goto(`${suite.server.url}index.html#preset=fig5d`);
       await page.waitForSelector('#canvas[data-frames]');
       await setInput(page, 'Thickness h value', 0.12);
       await page.getByRole('button', { name: 'Copy link' }).click();
@@ -191,11 +170,9 @@ for (const backend of BACKENDS) {
     });
 
     it('embed.html shows both elements, and destroying one leaves the other running', async () => {
-      const handle = await openPage(browser, `${server.url}embed.html`, {
+      const page = await suite.open('embed.html', {
         ready: () => ['first', 'second'].every((id) => document.getElementById(id).view && document.getElementById(id).dataset.backend),
       });
-      opened.push(handle);
-      const { page } = handle;
       const frames = (id) => page.evaluate((i) => Number(document.getElementById(i).shadowRoot.querySelector('canvas').dataset.frames ?? 0), id);
       assert.equal(await page.getAttribute('#first', 'data-backend'), backend.name);
       const m = () => page.evaluate(() => document.getElementById('first').shadowRoot.querySelector('output.m').textContent);
@@ -221,7 +198,7 @@ for (const backend of BACKENDS) {
       const strict = await serve(ROOT, { 'content-security-policy': CSP }, '/course/notes/demo/');
       try {
         for (const file of ['index.html#preset=fig4c', 'embed.html']) {
-          const page = await browser.newPage();
+          const page = await suite.browser.newPage();
           const problems = [];
           page.on('console', (msg) => {
             if (msg.type() === 'error' || /Content Security Policy/i.test(msg.text())) problems.push(msg.text());

@@ -1,39 +1,18 @@
 // The paper's figures and the teaching views in the page, on WebGPU and on
 // the WebGL2 fallback: presets from the menu and from the URL, the mapping
 // inset, the deflection profile, the formulas and the colour map.
-import { describe, it, before, after, afterEach } from 'node:test';
+import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  BACKENDS, launch, serve, openPage, afterFrame, readouts, readoutTexts,
+  BACKENDS, pageSuite, afterFrame, readouts, readoutTexts,
   clickCanvas, canvasPixels, changedFraction, setInput, canvas2d, changed2d, saveArtifact,
 } from './harness.mjs';
 
 for (const backend of BACKENDS) {
   describe(`figures on ${backend.name}`, () => {
-    let browser;
-    let server;
-    let opened = [];
+    const suite = pageSuite(backend);
 
-    before(async () => {
-      server = await serve();
-      browser = await launch(backend);
-    });
-    after(async () => {
-      await browser?.close();
-      await server?.close();
-    });
-    afterEach(async () => {
-      const pages = opened;
-      opened = [];
-      for (const { page } of pages) await page.close();
-      for (const { problems } of pages) assert.deepEqual(problems, [], 'no console errors or page errors');
-    });
-
-    async function open(suffix = '', size) {
-      const handle = await openPage(browser, `${server.url}index.html${suffix}`, size);
-      opened.push(handle);
-      return handle.page;
-    }
+    const open = (suffix = '', size) => suite.open(`index.html${suffix}`, size);
 
     it('a figure chosen from the menu shows the table\'s numbers, and 5b and 5c look different', async () => {
       const page = await open();

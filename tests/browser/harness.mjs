@@ -1,6 +1,8 @@
 // Shared setup for the browser tests: a static server for www/, headless
 // Chromium with WebGPU (SwiftShader) or without it (WebGL2), and helpers
 // that read real pixels and readouts.
+import { before, after, afterEach } from 'node:test';
+import assert from 'node:assert/strict';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 import http from 'node:http';
@@ -85,6 +87,42 @@ export async function openPage(browser, url, { width = 1000, height = 720, ready
   if (typeof ready === 'function') await page.waitForFunction(ready, null, { timeout: 30_000 });
   else await page.waitForSelector(ready, { timeout: 30_000 });
   return { page, problems };
+}
+
+/**
+ * Sets up the current `describe` block: a server for `root` and a browser on
+ * `backend`, started before its tests and closed after them, and a check
+ * after every test that the pages it opened logged no errors. Returns
+ * `{ browser, server, open(file, options) }`; `browser` and `server` are set
+ * once the block has started, and `open` is `openPage` on
+ * `server.url + file`, closed and checked after the test.
+ */
+export function pageSuite(backend, root = WWW) {
+  let opened = [];
+  const suite = {
+    browser: null,
+    server: null,
+    async open(file, options) {
+      const handle = await openPage(suite.browser, `${suite.server.url}${file}`, options);
+      opened.push(handle);
+      return handle.page;
+    },
+  };
+  before(async () => {
+    suite.server = await serve(root);
+    suite.browser = await launch(backend);
+  });
+  after(async () => {
+    await suite.browser?.close();
+    await suite.server?.close();
+  });
+  afterEach(async () => {
+    const pages = opened;
+    opened = [];
+    for (const { page } of pages) await page.close();
+    for (const { problems } of pages) assert.deepEqual(problems, [], 'no console errors or page errors');
+  });
+  return suite;
 }
 
 /** The number of frames the page has drawn so far. */

@@ -3,13 +3,13 @@
 // and by drag-and-drop; a region, apply, undo, redo (buttons and keys);
 // export as a download that parses; broken files refused with the old mesh
 // kept; and the force along the surface normal.
-import { describe, it, before, after, afterEach } from 'node:test';
+import { describe, it, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs/promises';
 import os from 'node:os';
 import path from 'node:path';
 import {
-  BACKENDS, launch, serve, openPage, afterFrame, readouts, readoutTexts,
+  BACKENDS, pageSuite, afterFrame, readouts, readoutTexts,
   clickCanvas, canvasPixels, changedFraction, setInput,
 } from './harness.mjs';
 import { bunnyObj } from './bunny-obj.mjs';
@@ -34,36 +34,20 @@ function silhouetteCentre(shot) {
 
 for (const backend of BACKENDS) {
   describe(`meshes on ${backend.name}`, () => {
-    let browser;
-    let server;
+    const suite = pageSuite(backend);
     let dir;
     let bunny;
-    let opened = [];
 
     before(async () => {
       dir = await fs.mkdtemp(path.join(os.tmpdir(), 'plate-sculpt-mesh-'));
       bunny = path.join(dir, 'bunny.obj');
       await fs.writeFile(bunny, bunnyObj());
-      server = await serve();
-      browser = await launch(backend);
     });
     after(async () => {
-      await browser?.close();
-      await server?.close();
       if (dir) await fs.rm(dir, { recursive: true, force: true });
     });
-    afterEach(async () => {
-      const pages = opened;
-      opened = [];
-      for (const { page } of pages) await page.close();
-      for (const { problems } of pages) assert.deepEqual(problems, [], 'no console errors or page errors');
-    });
 
-    async function open() {
-      const handle = await openPage(browser, `${server.url}index.html`, { width: 1100, height: 800 });
-      opened.push(handle);
-      return handle.page;
-    }
+    const open = () => suite.open('index.html', { width: 1100, height: 800 });
 
     async function openBunny(page) {
       await afterFrame(page, () => page.setInputFiles('#mesh-file', bunny));

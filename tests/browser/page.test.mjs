@@ -1,9 +1,9 @@
 // The demo page in headless Chromium, once with WebGPU and once with the
 // WebGL2 fallback: real clicks, real pixels, real readouts.
-import { describe, it, before, after, afterEach } from 'node:test';
+import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  BACKENDS, launch, serve, openPage, afterFrame, readouts, readoutTexts,
+  BACKENDS, pageSuite, afterFrame, readouts, readoutTexts,
   clickCanvas, canvasPixels, difference, changedFraction, setInput, saveArtifact,
 } from './harness.mjs';
 
@@ -17,30 +17,9 @@ async function clickTriangle(page) {
 
 for (const backend of BACKENDS) {
   describe(`page on ${backend.name}`, () => {
-    let browser;
-    let server;
-    let opened = [];
+    const suite = pageSuite(backend);
 
-    before(async () => {
-      server = await serve();
-      browser = await launch(backend);
-    });
-    after(async () => {
-      await browser?.close();
-      await server?.close();
-    });
-    afterEach(async () => {
-      const pages = opened;
-      opened = [];
-      for (const { page } of pages) await page.close();
-      for (const { problems } of pages) assert.deepEqual(problems, [], 'no console errors or page errors');
-    });
-
-    async function open(query = '') {
-      const handle = await openPage(browser, `${server.url}index.html${query}`);
-      opened.push(handle);
-      return handle.page;
-    }
+    const open = (query = '') => suite.open(`index.html${query}`);
 
     it(`renders the plane with ${backend.name}`, async () => {
       const page = await open();

@@ -16,14 +16,7 @@ const WEIGHTS: [(&str, f64); 4] = [
 pub fn run() -> Result<(), String> {
     let root = crate::root();
     let browser_tests = root.join("tests/browser");
-    tools::ensure_npm_packages(&browser_tests)?;
-    let bunny = root.join("target/test-data/bunny.obj");
-    tools::run(
-        std::process::Command::new("node")
-            .arg("bunny-obj.mjs")
-            .arg(&bunny)
-            .current_dir(&browser_tests),
-    )?;
+    let bunny = tools::bunny_obj(&root)?;
     tools::step("Native benchmarks (criterion)");
     tools::run(
         tools::cargo()

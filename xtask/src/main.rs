@@ -75,14 +75,7 @@ fn test() -> Result<(), String> {
     let root = root();
     let browser_tests = root.join("tests/browser");
     // The npm packages come first: the Rust tests read the bunny they hold.
-    tools::ensure_npm_packages(&browser_tests)?;
-    let bunny = root.join("target/test-data/bunny.obj");
-    tools::run(
-        std::process::Command::new("node")
-            .arg("bunny-obj.mjs")
-            .arg(&bunny)
-            .current_dir(&browser_tests),
-    )?;
+    let bunny = tools::bunny_obj(&root)?;
     tools::step("Rust tests");
     tools::run(
         tools::cargo()

@@ -156,3 +156,17 @@ fn packages_section(lock: &[u8]) -> Vec<u8> {
         None => Vec::new(),
     }
 }
+
+/// Installs the browser tests' npm packages and converts the Stanford bunny
+/// they hold (the npm package `bunny`) to OBJ under target/test-data, for the
+/// Rust tests and benchmarks; returns the OBJ's path.
+pub fn bunny_obj(root: &Path) -> Result<PathBuf, String> {
+    let browser_tests = root.join("tests/browser");
+    ensure_npm_packages(&browser_tests)?;
+    let bunny = root.join("target/test-data/bunny.obj");
+    run(Command::new("node")
+        .arg("bunny-obj.mjs")
+        .arg(&bunny)
+        .current_dir(&browser_tests))?;
+    Ok(bunny)
+}
