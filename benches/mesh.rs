@@ -7,9 +7,9 @@
 
 use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
 use glam::Vec3;
+use plate_sculpt::geometry::surfaces::BuiltinSurface;
 use plate_sculpt::io::{self, MeshFormat};
 use plate_sculpt::scene::Scene;
-use plate_sculpt::surfaces::BuiltinSurface;
 use std::hint::black_box;
 
 /// A million-vertex mesh file: the wave at 999 quads per side.

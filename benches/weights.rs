@@ -4,9 +4,9 @@
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use glam::{DVec2, DVec3, Vec3};
+use plate_sculpt::geometry::surfaces::BuiltinSurface;
 use plate_sculpt::plate::{Load, Material};
 use plate_sculpt::scene::Scene;
-use plate_sculpt::surfaces::BuiltinSurface;
 use std::hint::black_box;
 
 /// The paper's Figure 3 setting: a triangle covering a fifth of the plane.

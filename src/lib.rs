@@ -6,29 +6,34 @@
 //! `m (ρ² − 1)²` with `m = q / (64 D)` and `D = E h³ / (12 (1 − μ²))`. Every
 //! vertex of the region moves by that amount.
 //!
-//! The math ([`plate`], [`region`], [`disk_map`], [`deform`]) knows nothing of
-//! GPUs or browsers; [`scene`] is the editable state both shells drive;
-//! [`render`] owns wgpu; `web` (wasm32 only) is the browser's thin shell.
+//! The modules are layers; each may use the ones above it in this list and
+//! none below (every module's doc says so again):
+//!
+//! | layer | module | what it holds |
+//! |---|---|---|
+//! | 0 | [`names`] | the one "unknown name; choose one of …" error |
+//! | 1 | [`plate`] | material, rigidity D, load, amplitude m, the disk's closed form |
+//! | 2 | [`geometry`] | meshes, built-in surfaces, sculpted surfaces, surface metric, picking, camera |
+//! | 3 | [`map`] | regions in a chart, the radial disk map, weights, regions on meshes, outlines |
+//! | 3 | [`io`] | mesh files: OBJ, STL, PLY, GLB, read and written from bytes |
+//! | 4 | [`scene`] | what a visitor edits: scene, history, queries, readouts, figures, links, `SceneSpec` |
+//! | 4 | [`render`] | wgpu: meshes, per-vertex samples, one amplitude, overlay instances |
+//! | 5 | [`session`] | a scene with its camera and shown choices; what the renderer draws of it |
+//! | 6 | `web` | the browser's `#[wasm_bindgen]` shell (wasm32 only): conversions to and from JS |
+//! |   | `bin/plate-sculpt` | the command line: arguments to a `SceneSpec`, stats, files, figures |
+//!
+//! The math (`plate`, `geometry`, `map`) names no wgpu, web or scene type;
+//! `render` names no scene; the shells hold no product rule of their own.
 
 #![warn(missing_docs)]
 
-pub mod camera;
-pub mod deform;
-pub mod disk_map;
+pub mod geometry;
 pub mod io;
-pub mod mesh;
-pub mod mesh_region;
-pub mod outline;
-pub mod pick;
+pub mod map;
+pub mod names;
 pub mod plate;
-pub mod presets;
-pub mod region;
 pub mod render;
 pub mod scene;
-pub mod sculpted;
-pub mod share;
-pub mod surface_metric;
-pub mod surfaces;
-pub mod teaching;
+pub mod session;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

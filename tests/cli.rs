@@ -324,7 +324,10 @@ fn figures_render_every_preset_at_the_asked_size() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let ids: Vec<&str> = plate_sculpt::presets::all().iter().map(|p| p.id).collect();
+    let ids: Vec<&str> = plate_sculpt::scene::presets::all()
+        .iter()
+        .map(|p| p.id)
+        .collect();
     assert_eq!(ids.len(), 16);
     let background = [231u8, 235, 240, 255];
     let mut images = std::collections::HashMap::new();

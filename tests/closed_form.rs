@@ -2,9 +2,9 @@
 //! the invariants that make it a clamped plate.
 
 use glam::{DVec2, DVec3};
-use plate_sculpt::disk_map::RadialMap;
+use plate_sculpt::map::radial::RadialMap;
+use plate_sculpt::map::region::{Boundary, Region};
 use plate_sculpt::plate::{self, Material};
-use plate_sculpt::region::{Boundary, Region};
 
 /// E, μ, h, q, D as an exact fraction, m as an exact fraction, the table's D, the table's m.
 type Row = (f64, f64, f64, f64, f64, f64, f64, f64);

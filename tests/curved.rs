@@ -4,9 +4,10 @@
 //! torus and bust cross the seams of their charts.
 
 use glam::DVec2;
-use plate_sculpt::disk_map::RadialMap;
-use plate_sculpt::scene::{Scene, nearest_copy};
-use plate_sculpt::surfaces::{BuiltinSurface, Parametrization};
+use plate_sculpt::geometry::periodic::nearest_copy;
+use plate_sculpt::geometry::surfaces::{BuiltinSurface, Parametrization};
+use plate_sculpt::map::radial::RadialMap;
+use plate_sculpt::scene::Scene;
 use std::f64::consts::TAU;
 
 fn ellipse(centre: (f64, f64), radii: (f64, f64), n: usize) -> Vec<DVec2> {

@@ -2,11 +2,11 @@
 //! each kind, welding, polygons, and a message for every kind of bad file.
 
 use glam::Vec3;
+use plate_sculpt::geometry::mesh::Mesh;
+use plate_sculpt::geometry::surfaces::BuiltinSurface;
 use plate_sculpt::io::{
     self, ImportError, MAX_FILE_BYTES, MAX_TRIANGLES, MAX_VERTICES, MeshFormat, import,
 };
-use plate_sculpt::mesh::Mesh;
-use plate_sculpt::surfaces::BuiltinSurface;
 use std::collections::HashMap;
 
 fn message(bytes: &[u8], name: &str) -> String {

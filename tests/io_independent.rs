@@ -4,9 +4,9 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use glam::Vec3;
+use plate_sculpt::geometry::mesh::Mesh;
+use plate_sculpt::geometry::surfaces::BuiltinSurface;
 use plate_sculpt::io::{self, MeshFormat};
-use plate_sculpt::mesh::Mesh;
-use plate_sculpt::surfaces::BuiltinSurface;
 
 /// A mesh with curvature and negative coordinates, in odd units.
 fn sample() -> Mesh {

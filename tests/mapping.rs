@@ -2,8 +2,8 @@
 //! area centroid as centre, the star-shape test, and bijectivity inside.
 
 use glam::DVec2;
-use plate_sculpt::disk_map::RadialMap;
-use plate_sculpt::region::{Boundary, Region, RegionError};
+use plate_sculpt::map::radial::RadialMap;
+use plate_sculpt::map::region::{Boundary, Region, RegionError};
 use std::f64::consts::TAU;
 
 fn boundary(points: &[(f64, f64)]) -> Boundary {

@@ -1,7 +1,7 @@
 //! The paper's figures: every preset's readouts equal DESIGN.md's table,
 //! the undeformed variants do not move, and every preset builds.
 
-use plate_sculpt::presets;
+use plate_sculpt::scene::presets;
 
 /// (preset, D, m) from the table in DESIGN.md §1.2.
 const TABLE: [(&str, f64, f64); 8] = [

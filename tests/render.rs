@@ -3,11 +3,12 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use glam::{Vec2, Vec3};
-use plate_sculpt::camera::OrbitCamera;
+use plate_sculpt::geometry::camera::OrbitCamera;
+use plate_sculpt::geometry::surfaces::BuiltinSurface;
 use plate_sculpt::plate::Amplitude;
-use plate_sculpt::render::{self, Gpu, Offscreen, View};
+use plate_sculpt::render::{Gpu, Offscreen, View};
 use plate_sculpt::scene::Scene;
-use plate_sculpt::surfaces::BuiltinSurface;
+use plate_sculpt::session::draw;
 
 const SIZE: (u32, u32) = (320, 240);
 
@@ -38,7 +39,7 @@ fn a_deformed_region_shows_up_in_the_pixels() {
         .set_weights(scene.region().unwrap().weights().samples());
     target
         .renderer
-        .set_overlay(render::scene_overlay(&scene, render::OverlayOptions::default()).instances());
+        .set_overlay(draw::overlay(&scene, draw::OverlayOptions::default()).instances());
     let camera = OrbitCamera::framing(Vec3::new(-3.0, -3.0, 0.0), Vec3::new(3.0, 3.0, 0.0));
     let view = View::from_camera(&camera, Vec2::new(SIZE.0 as f32, SIZE.1 as f32), 1.0);
 

@@ -1,7 +1,7 @@
 //! Why a file could not be imported, told in one line that names the file.
 
 use super::MeshFormat;
-use crate::mesh::MeshError;
+use crate::geometry::mesh::MeshError;
 
 /// Why [`import`](super::import) refused a file. Its message is one line that
 /// starts with the file's name.

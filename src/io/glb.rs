@@ -10,7 +10,7 @@ use super::MAX_TRIANGLES;
 use super::error::Problem;
 use super::json::Json;
 use super::weld::{RawMesh, check_finite};
-use crate::mesh::Mesh;
+use crate::geometry::mesh::Mesh;
 use glam::{Mat4, Quat, Vec3};
 
 const MAGIC: &[u8; 4] = b"glTF";
@@ -570,7 +570,7 @@ mod tests {
 
     #[test]
     fn writes_aligned_chunks_and_position_bounds() {
-        let mesh = crate::surfaces::BuiltinSurface::Plane.tessellate(1);
+        let mesh = crate::geometry::surfaces::BuiltinSurface::Plane.tessellate(1);
         let bytes = write(&mesh);
         assert_eq!(u32_at(&bytes, 8), Some(bytes.len() as u32));
         let json_len = u32_at(&bytes, 12).unwrap() as usize;

@@ -33,7 +33,7 @@ mod weld;
 pub use error::ImportError;
 pub use obj::write_obj;
 
-use crate::mesh::Mesh;
+use crate::geometry::mesh::Mesh;
 use error::Problem;
 
 /// The largest file [`import`] reads: 256 MiB.
@@ -90,9 +90,7 @@ impl MeshFormat {
     /// The format a file name's extension names (case-insensitive), if any.
     pub fn from_file_name(file_name: &str) -> Option<Self> {
         let (_, extension) = file_name.rsplit_once('.')?;
-        Self::ALL
-            .into_iter()
-            .find(|f| f.extension().eq_ignore_ascii_case(extension))
+        extension.to_ascii_lowercase().parse().ok()
     }
 
     /// The file name extension, without the dot.
@@ -136,6 +134,15 @@ impl MeshFormat {
         } else {
             None
         }
+    }
+}
+
+impl std::str::FromStr for MeshFormat {
+    type Err = crate::names::UnknownName;
+
+    /// The format with this [`MeshFormat::extension`] ("obj", "stl", "ply", "glb").
+    fn from_str(name: &str) -> Result<Self, Self::Err> {
+        crate::names::lookup("format", name, &Self::ALL, Self::extension)
     }
 }
 

@@ -4,7 +4,7 @@
 use super::error::Problem;
 use super::text::{Words, first_binary_byte, parse_f32, parse_i64, quote};
 use super::weld::{RawMesh, check_finite};
-use crate::mesh::Mesh;
+use crate::geometry::mesh::Mesh;
 use glam::Vec3;
 use std::borrow::Cow;
 use std::io::{self, Write};
@@ -229,7 +229,7 @@ mod tests {
 
     #[test]
     fn writes_every_vertex_normal_and_face() {
-        let mesh = crate::surfaces::BuiltinSurface::Plane.tessellate(2);
+        let mesh = crate::geometry::surfaces::BuiltinSurface::Plane.tessellate(2);
         let mut bytes = Vec::new();
         write_obj(&mesh, &mut bytes).unwrap();
         let text = String::from_utf8(bytes).unwrap();

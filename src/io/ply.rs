@@ -7,7 +7,7 @@ use super::error::Problem;
 use super::text::{Words, parse_f32, parse_i64, quote};
 use super::weld::{RawMesh, check_finite};
 use super::{MAX_TRIANGLES, MAX_VERTICES};
-use crate::mesh::Mesh;
+use crate::geometry::mesh::Mesh;
 use glam::Vec3;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -657,7 +657,7 @@ mod tests {
 
     #[test]
     fn writes_a_header_readers_expect() {
-        let mesh = crate::surfaces::BuiltinSurface::Plane.tessellate(1);
+        let mesh = crate::geometry::surfaces::BuiltinSurface::Plane.tessellate(1);
         let bytes = write(&mesh);
         let header = parse_header(&bytes).unwrap();
         assert_eq!(header.encoding, Encoding::LittleEndian);

@@ -6,7 +6,7 @@ use super::MAX_TRIANGLES;
 use super::error::Problem;
 use super::text::{Words, first_binary_byte, parse_f32, quote};
 use super::weld::{RawMesh, check_finite};
-use crate::mesh::Mesh;
+use crate::geometry::mesh::Mesh;
 use glam::Vec3;
 
 const HEADER: usize = 84;
@@ -306,7 +306,7 @@ mod tests {
 
     #[test]
     fn writes_a_header_that_does_not_look_like_ascii() {
-        let mesh = crate::surfaces::BuiltinSurface::Plane.tessellate(1);
+        let mesh = crate::geometry::surfaces::BuiltinSurface::Plane.tessellate(1);
         let bytes = write(&mesh);
         assert_eq!(bytes.len(), 84 + 2 * 50);
         assert!(!bytes.starts_with(b"solid"));

@@ -1,6 +1,6 @@
-// The surface, displaced in the vertex shader. Each vertex moves by w m with
-// w = (rho^2 - 1)^2 inside the region (m along the vertex normal for a
-// normal load); its normal follows the deformed tangents:
+// The surface, displaced in the vertex shader. Each vertex moves by w m, its
+// weight w computed on the CPU (m along the vertex normal for a normal
+// load); its normal follows the deformed tangents:
 // n' = normalize(n (1 + g.m) - (m.n) g), g = grad w.
 
 // Frame, Deform and their bindings: uniforms.wgsl.
@@ -10,7 +10,8 @@ struct VertexIn {
     @location(1) normal: vec3<f32>,
     @location(2) chart: vec2<f32>,
     @location(3) rho: f32,
-    @location(4) gradient: vec3<f32>,
+    @location(4) weight: f32,
+    @location(5) gradient: vec3<f32>,
 };
 
 struct VertexOut {
@@ -28,8 +29,7 @@ fn vs_main(v: VertexIn) -> VertexOut {
     // Along the normal, m varies with n; the normal formula below then
     // reduces to n - m g, dropping the curvature term.
     let m = select(deform.amplitude.xyz, v.normal * deform.amplitude.x, along_normal);
-    let a = v.rho * v.rho - 1.0;
-    let w = select(0.0, a * a, v.rho < 1.0);
+    let w = v.weight;
     let world = v.position + w * m;
     var out: VertexOut;
     out.clip = frame.view_projection * vec4<f32>(world, 1.0);

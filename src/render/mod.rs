@@ -1,13 +1,16 @@
-//! The wgpu renderer: the mesh displaced in the vertex shader, and an
-//! overlay of boundary lines and points.
+//! The wgpu renderer: a mesh displaced in the vertex shader by per-vertex
+//! samples times one amplitude, and an overlay of lines and round markers.
+//!
+//! May use wgpu, [`crate::geometry`] (meshes, the camera's matrices), the
+//! sample type of [`crate::map::weights`] and the amplitude of
+//! [`crate::plate`]; must not use the scene or anything of the browser. What
+//! a scene looks like in these terms is [`crate::session::draw`]'s business.
 //!
 //! Per-vertex data lives in two buffers: the mesh (position, normal, chart),
-//! uploaded when the mesh changes, and the weights (ρ, ∇w), uploaded when the
-//! boundary closes. The plate amplitude m is one uniform, so moving a slider
-//! writes 32 bytes whatever the mesh size.
+//! uploaded when the mesh changes, and the samples (ρ, w, ∇w), uploaded when
+//! a boundary closes. The amplitude m is one uniform, so moving a slider
+//! writes the 48-byte deform uniform whatever the mesh size.
 
-#[cfg(not(target_arch = "wasm32"))]
-mod figure;
 mod gpu;
 #[cfg(not(target_arch = "wasm32"))]
 mod offscreen;
@@ -15,16 +18,14 @@ mod overlay;
 mod surface;
 mod targets;
 
-#[cfg(not(target_arch = "wasm32"))]
-pub use figure::{FigureError, render_preset};
 pub use gpu::{Gpu, GpuError};
 #[cfg(not(target_arch = "wasm32"))]
 pub use offscreen::{Offscreen, ReadbackError};
-pub use overlay::{OverlayBuilder, OverlayInstance, OverlayOptions, scene_overlay};
+pub use overlay::{OverlayBuilder, OverlayInstance};
 pub use surface::{Frame, SurfaceError, SurfaceFrames};
 
-use crate::deform::WeightSample;
-use crate::mesh::Mesh;
+use crate::geometry::mesh::Mesh;
+use crate::map::weights::WeightSample;
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec3};
 use targets::Targets;
@@ -61,7 +62,8 @@ struct FrameUniform {
     viewport: [f32; 4],
 }
 
-/// The deformation and surface styling, written when a slider moves.
+/// The deformation and surface styling, written when a slider moves: 48
+/// bytes, the whole cost of a slider change on the GPU.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
 struct DeformUniform {
@@ -275,16 +277,6 @@ impl Renderer {
             .write_buffer(&gpu_mesh.vertices, offset, bytemuck::cast_slice(&vertices));
     }
 
-    /// Uploads everything a scene shows: mesh, weights, amplitude, overlay.
-    pub fn load_scene(&mut self, scene: &crate::scene::Scene, overlay: &OverlayBuilder) {
-        self.set_mesh(scene.mesh(), grid_spacing(scene));
-        if let Some(region) = scene.region() {
-            self.set_weights(region.weights().samples());
-        }
-        self.set_amplitude(scene.amplitude());
-        self.set_overlay(overlay.instances());
-    }
-
     /// Uploads the weights of a region (one sample per vertex of the current
     /// mesh); called once per closed boundary, never per slider move.
     pub fn set_weights(&mut self, samples: &[WeightSample]) {
@@ -467,15 +459,6 @@ fn mesh_vertices(mesh: &Mesh) -> Vec<MeshVertex> {
         .collect()
 }
 
-/// About twelve grid lines across each chart coordinate of a built-in
-/// surface; none on an imported mesh, which has no chart.
-pub fn grid_spacing(scene: &crate::scene::Scene) -> glam::Vec2 {
-    scene.base_surface().map_or(glam::Vec2::ZERO, |s| {
-        let (lo, hi) = s.domain();
-        ((hi - lo) / 12.0).as_vec2()
-    })
-}
-
 fn mesh_pipeline(
     device: &wgpu::Device,
     layout: &wgpu::PipelineLayout,
@@ -489,7 +472,7 @@ fn mesh_pipeline(
         ),
     });
     let mesh_attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2];
-    let weight_attributes = wgpu::vertex_attr_array![3 => Float32, 4 => Float32x3];
+    let weight_attributes = wgpu::vertex_attr_array![3 => Float32, 4 => Float32, 5 => Float32x3];
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some("mesh"),
         layout: Some(layout),
@@ -541,7 +524,7 @@ fn mesh_pipeline(
 impl View {
     /// The view of an orbit camera on a canvas of `size` CSS pixels.
     pub fn from_camera(
-        camera: &crate::camera::OrbitCamera,
+        camera: &crate::geometry::camera::OrbitCamera,
         size: glam::Vec2,
         pixel_ratio: f32,
     ) -> Self {

@@ -1,5 +1,5 @@
-//! Screen-space lines and round markers drawn over the surface: the
-//! boundary, its points and the region's centre.
+//! Screen-space lines and round markers drawn over the surface (a scene
+//! draws its boundary, its points and the region's centre with them).
 
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
@@ -136,76 +136,4 @@ pub(super) fn pipeline(
         multiview_mask: None,
         cache: None,
     })
-}
-
-/// Boundary line colour (linear RGBA).
-const BOUNDARY: [f32; 4] = [0.02, 0.06, 0.18, 0.95];
-/// Clicked points.
-const POINT: [f32; 4] = [1.0, 1.0, 1.0, 1.0];
-/// The first point, which closes the boundary when clicked.
-const FIRST_POINT: [f32; 4] = [0.1, 0.75, 0.35, 1.0];
-/// The region's centre O.
-const CENTRE: [f32; 4] = [0.85, 0.1, 0.1, 1.0];
-
-/// Above this many boundary points only the first gets a marker.
-const MAX_MARKERS: usize = 24;
-
-/// Applied regions' boundaries, fainter.
-const APPLIED_BOUNDARY: [f32; 4] = [0.02, 0.06, 0.18, 0.55];
-
-/// What the overlay shows of a scene.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct OverlayOptions {
-    /// The boundary being drawn (or closed), its points and the centre O.
-    pub boundary: bool,
-    /// The boundaries of deformations already applied.
-    pub applied: bool,
-}
-
-impl Default for OverlayOptions {
-    fn default() -> Self {
-        OverlayOptions {
-            boundary: true,
-            applied: false,
-        }
-    }
-}
-
-/// The overlay for a scene: its boundary, clicked points (the first one
-/// larger and green, as the place to click to close) and, once closed, the
-/// centre O, which rides along with the displacement.
-pub fn scene_overlay(scene: &crate::scene::Scene, options: OverlayOptions) -> OverlayBuilder {
-    let mut overlay = OverlayBuilder::default();
-    if options.applied {
-        for line in scene.applied_boundary_polylines() {
-            overlay.polyline(&line, 2.0, APPLIED_BOUNDARY);
-        }
-    }
-    if !options.boundary {
-        return overlay;
-    }
-    overlay.polyline(&scene.boundary_polyline(), 2.5, BOUNDARY);
-    // A boundary of many points (a traced ellipse) reads better as a line.
-    let markers = if scene.points().len() <= MAX_MARKERS {
-        scene.points().len()
-    } else {
-        1
-    };
-    for (i, p) in scene.points().iter().enumerate().take(markers) {
-        if i == 0 && scene.region().is_none() {
-            overlay.marker(p.position, 13.0, FIRST_POINT, 0.0, Vec3::Z);
-        } else {
-            overlay.marker(p.position, 9.0, POINT, 0.0, Vec3::Z);
-        }
-    }
-    if let Some(region) = scene.region() {
-        overlay.marker(
-            region.centre().as_vec3(),
-            9.0,
-            CENTRE,
-            1.0,
-            region.centre_normal().as_vec3(),
-        );
-    }
-    overlay
 }

@@ -1,8 +1,9 @@
 //! The GPU side of a browser session: device, canvas surface, renderer,
 //! and the event that tells the page a device was lost.
 
-use super::{Viewport, error};
+use super::error;
 use crate::render::{Gpu, Renderer, SurfaceFrames};
+use crate::session::Viewport;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 

@@ -1,8 +1,9 @@
 //! The deformation core without a canvas, for measuring it in the browser
 //! and for pages that want the numbers without the picture.
 
-use super::{check_resolution, error, js, surface_named};
-use crate::plate::{Load, Material};
+use super::{error, js};
+use crate::geometry::surfaces::BuiltinSurface;
+use crate::plate::{ForceDirection, Load, Material};
 use crate::scene::Scene;
 use glam::DVec3;
 use js_sys::Object;
@@ -19,8 +20,10 @@ impl SculptCore {
     /// A built-in surface at `resolution` quads per side (1 to 1024).
     #[wasm_bindgen(constructor)]
     pub fn new(surface: &str, resolution: u32) -> Result<SculptCore, JsError> {
+        let surface: BuiltinSurface = surface.parse().map_err(error)?;
+        let resolution = BuiltinSurface::check_resolution(resolution).map_err(error)?;
         Ok(SculptCore {
-            scene: Scene::new(surface_named(surface)?, check_resolution(resolution)?),
+            scene: Scene::new(surface, resolution),
         })
     }
 
@@ -36,16 +39,9 @@ impl SculptCore {
     /// The deformed mesh as a file: "obj", "stl", "ply" or "glb".
     #[wasm_bindgen(js_name = exportMesh)]
     pub fn export_mesh(&self, format: &str) -> Result<Vec<u8>, JsError> {
-        let format =
-            crate::io::MeshFormat::from_file_name(&format!("x.{format}")).ok_or_else(|| {
-                error(format!(
-                    "unknown format \"{format}\"; use obj, stl, ply or glb"
-                ))
-            })?;
-        Ok(crate::io::export(
-            &self.scene.export_mesh().map_err(error)?,
-            format,
-        ))
+        let format: crate::io::MeshFormat = format.parse().map_err(error)?;
+        let mesh = self.scene.export_mesh().map_err(error)?;
+        Ok(crate::io::export(&mesh, format))
     }
 
     /// Bakes the current deformation in (see `PlateSculpt.apply`).
@@ -106,8 +102,8 @@ impl SculptCore {
     }
 
     /// The readouts, as `PlateSculpt.readouts()` with m along z.
+    #[wasm_bindgen(unchecked_return_type = "Readouts")]
     pub fn readouts(&self) -> Object {
-        let r = self.scene.readouts();
-        js::readouts(&r, r.amplitude.z)
+        js::readouts(&self.scene.readouts().entries(ForceDirection::Z))
     }
 }

@@ -1,109 +1,121 @@
-//! Plain JavaScript objects built from core values, for the page.
+//! Plain JavaScript values built from the session's, and the TypeScript
+//! declarations of their shapes.
 
-use crate::presets::Preset;
-use crate::scene::Readouts;
-use crate::teaching::{self, MappingView, Profile};
+use crate::scene::Value;
+use crate::scene::teaching::{self, MappingView, Profile};
 use glam::{DVec2, DVec3};
 use js_sys::{Array, Float64Array, Object, Reflect};
 use wasm_bindgen::JsValue;
+use wasm_bindgen::prelude::wasm_bindgen;
 
-/// Sets a property on a plain object (which cannot fail).
-pub fn set(object: &Object, key: &str, value: impl Into<JsValue>) {
-    let _ = Reflect::set(object, &JsValue::from_str(key), &value.into());
+#[wasm_bindgen(typescript_custom_section)]
+const SHAPES: &'static str = r#"
+/** The readouts; `m` is signed along the force's direction. */
+export interface Readouts {
+  D: number; m: number; amplitude: [number, number, number]; max: number;
+  region: number; closed: boolean; centre: [number, number, number] | null;
+  warnings: string[]; points: number; undo: number; redo: number;
 }
-
-/// `[x, y, z]`.
-pub fn vector(v: DVec3) -> Array {
-    [v.x, v.y, v.z]
-        .iter()
-        .map(|&c| JsValue::from_f64(c))
-        .collect()
+/** The plate parameters as the sliders show them. */
+export interface Plate { E: number; nu: number; h: number; q: number; axis: 'x' | 'y' | 'z' | 'normal'; }
+/** The mapping inset's data; points are [s, t] in the chart or [u, v] in the disk. */
+export interface MappingView {
+  boundary: [number, number][]; centre: [number, number];
+  marks: { label: string; chart: [number, number]; disk: [number, number] }[];
+  rays: { chart: [number, number]; disk: [number, number] }[];
+  contours: [number, number][][]; contourValues: number[]; diskProfile: number[];
 }
+/** The deflection profile through O: the displacement is weight × m. */
+export interface Profile { distance: Float64Array; weight: Float64Array; centre: number; }
+"#;
 
-fn pair(v: DVec2) -> Array {
-    [v.x, v.y].iter().map(|&c| JsValue::from_f64(c)).collect()
-}
-
-fn pairs(points: &[DVec2]) -> Array {
-    points.iter().map(|p| JsValue::from(pair(*p))).collect()
-}
-
-/// `{ D, m, amplitude, max, region, closed, centre, warnings }`, with `m`
-/// the signed amplitude along the force's direction.
-pub fn readouts(r: &Readouts, m: f64) -> Object {
+/// A plain object with these properties.
+pub fn object(entries: &[(&str, JsValue)]) -> Object {
     let out = Object::new();
-    set(&out, "D", r.rigidity);
-    set(&out, "m", m);
-    set(&out, "amplitude", vector(r.amplitude));
-    set(&out, "max", r.max_displacement);
-    set(&out, "region", r.region_vertices as u32);
-    set(&out, "closed", r.centre.is_some());
-    set(
-        &out,
-        "centre",
-        r.centre.map_or(JsValue::NULL, |c| vector(c).into()),
-    );
-    let warnings: Array = r.warnings.iter().map(|w| JsValue::from_str(w)).collect();
-    set(&out, "warnings", warnings);
+    for (key, value) in entries {
+        // Setting a property on a plain object cannot fail.
+        let _ = Reflect::set(&out, &JsValue::from_str(key), value);
+    }
     out
 }
 
-/// `{ id, title }`.
-pub fn preset(p: &Preset) -> Object {
-    let out = Object::new();
-    set(&out, "id", p.id);
-    set(&out, "title", p.title);
-    out
+/// `[a, b, …]` of numbers.
+pub fn numbers(values: &[f64]) -> Array {
+    values.iter().map(|&v| JsValue::from_f64(v)).collect()
 }
 
-/// The mapping inset's data: `{ boundary, centre, marks: [{ label, chart,
-/// disk }], rays: [{ chart, disk }], contours, contourValues }`, points as `[s, t]`.
+/// `[s, …]` of strings.
+pub fn strings<'a>(values: impl IntoIterator<Item = &'a str>) -> Array {
+    values.into_iter().map(JsValue::from_str).collect()
+}
+
+fn vector(v: DVec3) -> JsValue {
+    numbers(&v.to_array()).into()
+}
+
+fn pair(v: DVec2) -> JsValue {
+    numbers(&v.to_array()).into()
+}
+
+fn pairs(points: &[DVec2]) -> JsValue {
+    points.iter().map(|p| pair(*p)).collect::<Array>().into()
+}
+
+/// One readout's value as JavaScript shows it.
+fn value(v: &Value) -> JsValue {
+    match v {
+        Value::Number(x) => JsValue::from_f64(*x),
+        Value::Count(n) => JsValue::from_f64(*n as f64),
+        Value::Flag(b) => JsValue::from_bool(*b),
+        Value::Vector(v) => vector(*v),
+        Value::Point(p) => p.map_or(JsValue::NULL, vector),
+        Value::Texts(t) => strings(t.iter().map(String::as_str)).into(),
+    }
+}
+
+/// The readouts object, one property per entry.
+pub fn readouts(entries: &[(&'static str, Value)]) -> Object {
+    let entries: Vec<(&str, JsValue)> = entries.iter().map(|(k, v)| (*k, value(v))).collect();
+    object(&entries)
+}
+
+/// The mapping inset's data (see [`SHAPES`]'s `MappingView`).
 pub fn mapping(view: &MappingView) -> Object {
-    let out = Object::new();
-    set(&out, "boundary", pairs(&view.boundary));
-    set(&out, "centre", pair(view.centre));
     let marks: Array = view
         .marks
         .iter()
         .map(|m| {
-            let o = Object::new();
-            set(&o, "label", m.label.to_string());
-            set(&o, "chart", pair(m.chart));
-            set(&o, "disk", pair(m.disk));
-            JsValue::from(o)
+            JsValue::from(object(&[
+                ("label", m.label.to_string().into()),
+                ("chart", pair(m.chart)),
+                ("disk", pair(m.disk)),
+            ]))
         })
         .collect();
-    set(&out, "marks", marks);
     let rays: Array = view
         .rays
         .iter()
         .map(|(chart, disk)| {
-            let o = Object::new();
-            set(&o, "chart", pair(*chart));
-            set(&o, "disk", pair(*disk));
-            JsValue::from(o)
+            JsValue::from(object(&[("chart", pair(*chart)), ("disk", pair(*disk))]))
         })
         .collect();
-    set(&out, "rays", rays);
-    let contours: Array = view
-        .contours
-        .iter()
-        .map(|c| JsValue::from(pairs(c)))
-        .collect();
-    set(&out, "contours", contours);
-    let values: Array = teaching::CONTOURS
-        .iter()
-        .map(|&v| JsValue::from_f64(v))
-        .collect();
-    set(&out, "contourValues", values);
-    out
+    let contours: Array = view.contours.iter().map(|c| pairs(c)).collect();
+    object(&[
+        ("boundary", pairs(&view.boundary)),
+        ("centre", pair(view.centre)),
+        ("marks", marks.into()),
+        ("rays", rays.into()),
+        ("contours", contours.into()),
+        ("contourValues", numbers(&teaching::CONTOURS).into()),
+        ("diskProfile", numbers(&view.disk_profile).into()),
+    ])
 }
 
 /// The profile: `{ distance: Float64Array, weight: Float64Array, centre }`.
 pub fn profile(p: &Profile) -> Object {
-    let out = Object::new();
-    set(&out, "distance", Float64Array::from(&p.distance[..]));
-    set(&out, "weight", Float64Array::from(&p.weight[..]));
-    set(&out, "centre", p.centre);
-    out
+    object(&[
+        ("distance", Float64Array::from(&p.distance[..]).into()),
+        ("weight", Float64Array::from(&p.weight[..]).into()),
+        ("centre", p.centre.into()),
+    ])
 }

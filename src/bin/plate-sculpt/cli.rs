@@ -62,7 +62,7 @@ pub fn main() -> ExitCode {
         Command::Figure(args) => crate::figure::run_one(args),
         Command::Figures(args) => crate::figure::run_all(args),
         Command::Presets => {
-            for p in plate_sculpt::presets::all() {
+            for p in plate_sculpt::scene::presets::all() {
                 println!("{:<6} {}", p.id, p.title);
             }
             Ok(())

@@ -4,15 +4,15 @@
 use crate::parse;
 use clap::Args;
 use plate_sculpt::io::{self, MeshFormat};
-use plate_sculpt::plate::{Load, Material};
-use plate_sculpt::presets;
-use plate_sculpt::scene::Scene;
-use plate_sculpt::surfaces::BuiltinSurface;
+use plate_sculpt::plate::{ForceDirection, Load};
+use plate_sculpt::scene::spec::{ForceSpec, SpecBoundary, SpecError};
+use plate_sculpt::scene::{Scene, SceneSpec};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
-/// Largest grid accepted on the command line (quads per side).
-const MAX_RESOLUTION: u32 = 2048;
+/// The grid when the command line does not say (quads per side): coarser
+/// than the page's, for quick runs.
+const DEFAULT_RESOLUTION: u32 = 128;
 
 #[derive(Args)]
 pub struct DeformArgs {
@@ -29,7 +29,7 @@ pub struct DeformArgs {
     /// --out writes the file's own units.
     #[arg(long)]
     input: Option<PathBuf>,
-    /// Quads per side of the surface's grid (default 128).
+    /// Quads per side of the surface's grid (1 to 1024; default 128).
     #[arg(long, conflicts_with = "input")]
     resolution: Option<u32>,
     /// Boundary points "x,y,z;x,y,z;...", snapped to the surface, closed from the last to the first.
@@ -167,19 +167,42 @@ pub fn run(args: DeformArgs) -> Result<(), String> {
     Ok(())
 }
 
-/// The scene the arguments describe, closed and with its parameters set.
+/// The scene the arguments describe: the arguments become a [`SceneSpec`],
+/// which the library builds (the same rules as a link's).
 fn build(args: &DeformArgs) -> Result<Scene, String> {
-    let mut scene = match (&args.preset, &args.input) {
-        (Some(id), _) => {
-            let preset = presets::find(id).ok_or_else(|| {
-                let ids: Vec<_> = presets::all().iter().map(|p| p.id).collect();
-                format!("unknown preset \"{id}\"; choose one of {}", ids.join(", "))
-            })?;
-            preset
-                .scene()
-                .map_err(|e| format!("cannot build {id}: {e}"))?
+    let force = match (&args.force, args.normal_force) {
+        (Some(text), _) => {
+            ForceSpec::Vector(parse::vector(text).map_err(|e| format!("--force: {e}"))?)
         }
-        (None, Some(path)) => {
+        (None, Some(q)) if !q.is_finite() => {
+            return Err(format!("--normal-force: \"{q}\" is not a finite number"));
+        }
+        (None, Some(q)) => ForceSpec::Along {
+            q: Some(q),
+            direction: Some(ForceDirection::Normal),
+        },
+        (None, None) => ForceSpec::default(),
+    };
+    let boundary = match &args.boundary {
+        Some(text) => parse::points(text).map_err(|e| format!("--boundary: {e}"))?,
+        None => Vec::new(),
+    };
+    let spec = SceneSpec {
+        preset: args.preset.clone(),
+        surface: args.surface.clone(),
+        resolution: match (&args.preset, &args.input) {
+            (None, None) => Some(args.resolution.unwrap_or(DEFAULT_RESOLUTION)),
+            _ => None,
+        },
+        closed: !boundary.is_empty(),
+        boundary: SpecBoundary::Near(boundary),
+        material: [args.youngs_modulus, args.poisson_ratio, args.thickness],
+        force,
+        camera: None,
+        views: None,
+    };
+    let built = match &args.input {
+        Some(path) => {
             let bytes =
                 std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
             let name = path.file_name().map_or_else(
@@ -187,52 +210,16 @@ fn build(args: &DeformArgs) -> Result<Scene, String> {
                 |n| n.to_string_lossy().into_owned(),
             );
             let imported = io::import(&bytes, &name).map_err(|e| e.to_string())?;
-            Scene::imported(imported, name)
+            spec.build_on(Scene::imported(imported, name))
         }
-        (None, None) => {
-            let name = args.surface.as_deref().unwrap_or("plane");
-            let surface = BuiltinSurface::from_name(name).ok_or_else(|| {
-                let names: Vec<_> = BuiltinSurface::ALL.iter().map(|s| s.name()).collect();
-                format!(
-                    "unknown surface \"{name}\"; choose one of {}",
-                    names.join(", ")
-                )
-            })?;
-            let resolution = args.resolution.unwrap_or(128);
-            if !(1..=MAX_RESOLUTION).contains(&resolution) {
-                return Err(format!(
-                    "--resolution {resolution} is outside 1 to {MAX_RESOLUTION}"
-                ));
-            }
-            Scene::new(surface, resolution)
-        }
+        None => spec.build(),
     };
-    let current = scene.material();
-    let material = Material::new(
-        args.youngs_modulus.unwrap_or(current.youngs_modulus()),
-        args.poisson_ratio.unwrap_or(current.poisson_ratio()),
-        args.thickness.unwrap_or(current.thickness()),
-    )
-    .map_err(|e| e.to_string())?;
-    let load = match (&args.force, args.normal_force) {
-        (Some(text), _) => Load::Fixed(parse::vector(text).map_err(|e| format!("--force: {e}"))?),
-        (None, Some(q)) if !q.is_finite() => {
-            return Err(format!("--normal-force: \"{q}\" is not a finite number"));
-        }
-        (None, Some(q)) => Load::Normal(q),
-        (None, None) => scene.load(),
-    };
-    scene.set_plate(material, load).map_err(|e| e.to_string())?;
-    if let Some(text) = &args.boundary {
-        let boundary = parse::points(text).map_err(|e| format!("--boundary: {e}"))?;
-        for (i, p) in boundary.iter().enumerate() {
-            scene
-                .add_point_near(p.as_vec3())
-                .map_err(|e| format!("--boundary point {}: {e}", i + 1))?;
-        }
-        scene.close().map_err(|e| format!("cannot deform: {e}"))?;
-    }
-    Ok(scene)
+    built.map(|b| b.scene).map_err(|e| match e {
+        SpecError::Resolution(e) => format!("--resolution: {e}"),
+        SpecError::Point { index, error } => format!("--boundary point {index}: {error}"),
+        SpecError::Close(e) => format!("cannot deform: {e}"),
+        e => e.to_string(),
+    })
 }
 
 /// Writes the deformed mesh in the format its extension names.

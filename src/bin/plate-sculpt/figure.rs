@@ -4,8 +4,9 @@
 
 use crate::parse;
 use clap::Args;
-use plate_sculpt::presets::{self, Preset};
-use plate_sculpt::render::{self, Gpu};
+use plate_sculpt::render::Gpu;
+use plate_sculpt::scene::presets::{self, Preset};
+use plate_sculpt::session::figure;
 use std::path::{Path, PathBuf};
 
 #[derive(Args)]
@@ -32,14 +33,7 @@ pub struct FiguresArgs {
 
 pub fn run_one(args: FigureArgs) -> Result<(), String> {
     let size = parse::size(&args.size).map_err(|e| format!("--size: {e}"))?;
-    let preset = presets::find(&args.preset).ok_or_else(|| {
-        let ids: Vec<_> = presets::all().iter().map(|p| p.id).collect();
-        format!(
-            "unknown preset \"{}\"; choose one of {}",
-            args.preset,
-            ids.join(", ")
-        )
-    })?;
+    let preset = presets::find(&args.preset).map_err(|e| e.to_string())?;
     let gpu = open_gpu()?;
     draw(&gpu, &preset, size, &args.out)
 }
@@ -71,7 +65,7 @@ fn draw(
     (width, height): (u32, u32),
     path: &Path,
 ) -> Result<(), String> {
-    let pixels = render::render_preset(gpu, preset, width, height)
+    let pixels = figure::render_preset(gpu, preset.id, width, height)
         .map_err(|e| format!("{}: {e}", preset.id))?;
     let file = std::fs::File::create(path)
         .map_err(|e| format!("cannot create {}: {e}", path.display()))?;

@@ -241,18 +241,21 @@ impl Mesh {
     }
 }
 
-/// Adds each seam vertex's sum into its representative's, then gives the
-/// total back to both: one surface point, one value.
-pub(crate) fn share_across_seams<T: Copy + std::ops::AddAssign>(
-    values: &mut [T],
+/// Adds each seam vertex's value into its representative's, then gives the
+/// total back to both: one surface point, one value. `field` picks the value
+/// out of an item (`|v| v` for a plain slice of values).
+pub fn share_across_seams<T, V: Copy + std::ops::AddAssign>(
+    items: &mut [T],
     seams: &[[u32; 2]],
+    field: impl Fn(&mut T) -> &mut V,
 ) {
     for &[other, rep] in seams {
-        let v = values[other as usize];
-        values[rep as usize] += v;
+        let v = *field(&mut items[other as usize]);
+        *field(&mut items[rep as usize]) += v;
     }
     for &[other, rep] in seams {
-        values[other as usize] = values[rep as usize];
+        let total = *field(&mut items[rep as usize]);
+        *field(&mut items[other as usize]) = total;
     }
 }
 
@@ -311,8 +314,8 @@ impl Mesh {
             .copied()
             .filter(|&[o, _]| marked[o as usize])
             .collect();
-        share_across_seams(&mut self.normals, &seams);
-        share_across_seams(&mut self.vertex_areas, &seams);
+        share_across_seams(&mut self.normals, &seams, |n| n);
+        share_across_seams(&mut self.vertex_areas, &seams, |a| a);
         for &v in &affected {
             let n = &mut self.normals[v as usize];
             *n = n.try_normalize().unwrap_or(Vec3::Z);
@@ -348,8 +351,8 @@ fn normals_and_areas(
     let (mut normals, mut areas): (Vec<Vec3>, Vec<f32>) = (0..positions.len())
         .map(|v| vertex_sums(positions, triangles, adjacency.around(v as u32)))
         .unzip();
-    share_across_seams(&mut normals, seams);
-    share_across_seams(&mut areas, seams);
+    share_across_seams(&mut normals, seams, |n| n);
+    share_across_seams(&mut areas, seams, |a| a);
     for n in &mut normals {
         // A vertex with only degenerate triangles keeps a usable normal.
         *n = n.try_normalize().unwrap_or(Vec3::Z);
@@ -391,7 +394,7 @@ mod tests {
 
     #[test]
     fn moving_vertices_updates_normals_like_a_rebuild() {
-        let mut mesh = crate::surfaces::BuiltinSurface::Sphere.tessellate(16);
+        let mut mesh = crate::geometry::surfaces::BuiltinSurface::Sphere.tessellate(16);
         let lifted: Vec<(u32, Vec3)> = (0..mesh.vertex_count() as u32)
             .filter(|&v| mesh.positions()[v as usize].z > 1.5)
             .map(|v| (v, mesh.positions()[v as usize] * 1.2))

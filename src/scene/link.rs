@@ -1,4 +1,4 @@
-//! A scene in a link: what the URL's hash holds, parsed strictly.
+//! A [`SceneSpec`] in a link: what the URL's hash holds, parsed strictly.
 //!
 //! The hash is `key=value` pairs joined by `&`, in plain ASCII:
 //!
@@ -19,7 +19,8 @@
 //! over 4096 characters) refuses the whole link with a message, so that the
 //! page can load its default scene instead of half of one.
 
-pub use crate::plate::ForceDirection as Direction;
+use super::spec::{ForceSpec, SceneSpec, SpecBoundary};
+use crate::plate::ForceDirection;
 use glam::DVec2;
 use std::fmt::Write;
 
@@ -30,9 +31,14 @@ pub const MAX_POINTS: usize = 256;
 /// The teaching views a link can name.
 pub const VIEWS: [&str; 4] = ["mapping", "profile", "formulas", "colours"];
 
+/// The largest chart coordinate a link's boundary point may have: the
+/// built-in charts span a few units, and beyond this a surface point would
+/// not survive the GPU's single precision.
+pub const MAX_COORDINATE: f64 = 1e6;
+
 /// Why a link was refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum ShareError {
+pub enum LinkError {
     /// Longer than [`MAX_LENGTH`].
     #[error("the link's scene is too long ({0} characters; at most 4096)")]
     TooLong(usize),
@@ -55,53 +61,29 @@ pub enum ShareError {
     },
 }
 
-/// Everything a link can say about a scene; absent parts keep the defaults.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct SharedScene {
-    /// A figure to start from.
-    pub preset: Option<String>,
-    /// A built-in surface, by name.
-    pub surface: Option<String>,
-    /// Quads per side.
-    pub resolution: Option<u32>,
-    /// Boundary points in the chart.
-    pub points: Vec<DVec2>,
-    /// Whether the boundary is closed.
-    pub closed: bool,
-    /// E, μ, h.
-    pub material: [Option<f64>; 3],
-    /// The force's magnitude.
-    pub q: Option<f64>,
-    /// The force's direction.
-    pub direction: Option<Direction>,
-    /// yaw, pitch, zoom.
-    pub camera: Option<[f64; 3]>,
-    /// Teaching views shown (names from [`VIEWS`]).
-    pub views: Option<Vec<&'static str>>,
-}
-
-impl SharedScene {
-    /// Parses a hash (without its leading `#`); returns the scene and the
-    /// warnings about what was ignored.
-    pub fn parse(hash: &str) -> Result<(SharedScene, Vec<String>), ShareError> {
+impl SceneSpec {
+    /// Parses a link's hash (without its leading `#`); returns the spec and
+    /// the warnings about what was ignored.
+    pub fn from_link(hash: &str) -> Result<(SceneSpec, Vec<String>), LinkError> {
         if hash.len() > MAX_LENGTH {
-            return Err(ShareError::TooLong(hash.len()));
+            return Err(LinkError::TooLong(hash.len()));
         }
         if let Some(at) = hash
             .bytes()
             .position(|b| !(b.is_ascii_alphanumeric() || b"=&,;.-_".contains(&b)))
         {
-            return Err(ShareError::BadCharacter(at + 1));
+            return Err(LinkError::BadCharacter(at + 1));
         }
-        let mut scene = SharedScene::default();
+        let mut scene = SceneSpec::default();
+        let (mut q, mut direction) = (None, None);
         let mut warnings = Vec::new();
         let mut seen: Vec<&str> = Vec::new();
         for pair in hash.split('&').filter(|p| !p.is_empty()) {
             let (key, value) = pair
                 .split_once('=')
-                .ok_or_else(|| ShareError::NotAPair(clip(pair)))?;
+                .ok_or_else(|| LinkError::NotAPair(clip(pair)))?;
             if seen.contains(&key) {
-                return Err(ShareError::Repeated(clip(key)));
+                return Err(LinkError::Repeated(clip(key)));
             }
             seen.push(key);
             match key {
@@ -116,7 +98,7 @@ impl SharedScene {
                     }
                     scene.resolution = Some(n);
                 }
-                "pts" => scene.points = points(value)?,
+                "pts" => scene.boundary = SpecBoundary::Chart(points(value)?),
                 "closed" => {
                     scene.closed = match value {
                         "1" => true,
@@ -127,11 +109,12 @@ impl SharedScene {
                 "E" => scene.material[0] = Some(number("E", value)?),
                 "nu" => scene.material[1] = Some(number("nu", value)?),
                 "h" => scene.material[2] = Some(number("h", value)?),
-                "q" => scene.q = Some(number("q", value)?),
+                "q" => q = Some(number("q", value)?),
                 "dir" => {
-                    scene.direction = Some(
-                        Direction::named(value)
-                            .ok_or_else(|| bad("dir", "it must be x, y, z or normal".into()))?,
+                    direction = Some(
+                        value
+                            .parse::<ForceDirection>()
+                            .map_err(|_| bad("dir", "it must be x, y, z or normal".into()))?,
                     )
                 }
                 "cam" => {
@@ -165,7 +148,8 @@ impl SharedScene {
                 )),
             }
         }
-        if scene.closed && scene.points.len() < 3 {
+        scene.force = ForceSpec::Along { q, direction };
+        if scene.closed && scene.boundary.len() < 3 {
             return Err(bad(
                 "closed",
                 "a closed boundary needs at least 3 points".into(),
@@ -174,9 +158,10 @@ impl SharedScene {
         Ok((scene, warnings))
     }
 
-    /// The hash for this scene (without `#`), numbers rounded to what the
-    /// page shows; [`SharedScene::parse`] reads it back.
-    pub fn format(&self) -> String {
+    /// The link's hash for this spec (without `#`), numbers rounded to what
+    /// the page shows; [`SceneSpec::from_link`] reads it back. Only chart
+    /// points can be linked, and only a force along one direction.
+    pub fn to_link(&self) -> String {
         let mut out = String::new();
         let mut put = |key: &str, value: &str| {
             if !out.is_empty() {
@@ -193,9 +178,10 @@ impl SharedScene {
         if let Some(r) = self.resolution {
             put("res", &r.to_string());
         }
-        if !self.points.is_empty() {
-            let pts: Vec<String> = self
-                .points
+        if let SpecBoundary::Chart(points) = &self.boundary
+            && !points.is_empty()
+        {
+            let pts: Vec<String> = points
                 .iter()
                 .take(MAX_POINTS)
                 .map(|p| format!("{},{}", short(p.x), short(p.y)))
@@ -210,11 +196,13 @@ impl SharedScene {
                 put(key, &short(v));
             }
         }
-        if let Some(q) = self.q {
-            put("q", &short(q));
-        }
-        if let Some(d) = self.direction {
-            put("dir", d.name());
+        if let ForceSpec::Along { q, direction } = self.force {
+            if let Some(q) = q {
+                put("q", &short(q));
+            }
+            if let Some(d) = direction {
+                put("dir", d.name());
+            }
         }
         if let Some([yaw, pitch, zoom]) = self.camera {
             put(
@@ -248,8 +236,8 @@ fn short(v: f64) -> String {
     }
 }
 
-fn bad(key: &'static str, why: String) -> ShareError {
-    ShareError::BadValue { key, why }
+fn bad(key: &'static str, why: String) -> LinkError {
+    LinkError::BadValue { key, why }
 }
 
 /// A value as the user might see it in a message: at most 24 characters.
@@ -261,7 +249,7 @@ fn clip(text: &str) -> String {
     out
 }
 
-fn word(key: &'static str, value: &str) -> Result<String, ShareError> {
+fn word(key: &'static str, value: &str) -> Result<String, LinkError> {
     if value.is_empty()
         || value.len() > 32
         || !value
@@ -273,19 +261,31 @@ fn word(key: &'static str, value: &str) -> Result<String, ShareError> {
     Ok(value.to_string())
 }
 
-fn number(key: &'static str, value: &str) -> Result<f64, ShareError> {
+fn number(key: &'static str, value: &str) -> Result<f64, LinkError> {
     // Rust's parser also takes "inf" and "NaN"; a link's numbers are plain.
     let plain = !value.is_empty()
         && value
             .bytes()
             .all(|b| b.is_ascii_digit() || b"-.".contains(&b));
     match value.parse::<f64>() {
-        Ok(v) if plain && v.is_finite() => Ok(v),
+        // Beyond f32's range the value would become infinite on the GPU (a
+        // camera angle of 1e39 put NaN into the eye position).
+        Ok(v) if plain && v.abs() <= f32::MAX as f64 => Ok(v),
+        Ok(v) if plain && v.is_finite() => Err(bad(key, format!("{} is too large", clip(value)))),
         _ => Err(bad(key, format!("\"{}\" is not a number", clip(value)))),
     }
 }
 
-fn points(value: &str) -> Result<Vec<DVec2>, ShareError> {
+/// A chart coordinate of a boundary point: a number within ±[`MAX_COORDINATE`].
+fn coordinate(value: &str) -> Result<f64, LinkError> {
+    let v = number("pts", value)?;
+    if v.abs() > MAX_COORDINATE {
+        return Err(bad("pts", format!("{} is out of range", clip(value))));
+    }
+    Ok(v)
+}
+
+fn points(value: &str) -> Result<Vec<DVec2>, LinkError> {
     let items: Vec<&str> = value.split(';').filter(|p| !p.is_empty()).collect();
     if items.len() > MAX_POINTS {
         return Err(bad(
@@ -296,7 +296,7 @@ fn points(value: &str) -> Result<Vec<DVec2>, ShareError> {
     items
         .iter()
         .map(|item| match item.split(',').collect::<Vec<_>>()[..] {
-            [s, t] => Ok(DVec2::new(number("pts", s)?, number("pts", t)?)),
+            [s, t] => Ok(DVec2::new(coordinate(s)?, coordinate(t)?)),
             _ => Err(bad("pts", format!("\"{}\" is not s,t", clip(item)))),
         })
         .collect()
@@ -308,35 +308,43 @@ mod tests {
 
     #[test]
     fn a_scene_round_trips() {
-        let scene = SharedScene {
+        let scene = SceneSpec {
             preset: None,
             surface: Some("dome".into()),
             resolution: Some(96),
-            points: vec![
+            boundary: SpecBoundary::Chart(vec![
                 DVec2::new(0.25, 0.3),
                 DVec2::new(0.75, -1.5e-3),
                 DVec2::new(0.5, 0.8),
-            ],
+            ]),
             closed: true,
             material: [Some(20000.0), Some(0.6), Some(0.15)],
-            q: Some(-120.0),
-            direction: Some(Direction::Normal),
+            force: ForceSpec::Along {
+                q: Some(-120.0),
+                direction: Some(ForceDirection::Normal),
+            },
             camera: Some([-0.5, 0.62, 1.25]),
             views: Some(vec!["mapping", "colours"]),
         };
-        let hash = scene.format();
+        let hash = scene.to_link();
         assert_eq!(
             hash,
             "surface=dome&res=96&pts=0.25,0.3;0.75,-0.0015;0.5,0.8&closed=1&E=20000&nu=0.6&h=0.15&q=-120&dir=normal&cam=-0.5,0.62,1.25&views=mapping,colours"
         );
-        assert_eq!(SharedScene::parse(&hash), Ok((scene, vec![])));
+        assert_eq!(SceneSpec::from_link(&hash), Ok((scene, vec![])));
     }
 
     #[test]
     fn unknown_keys_and_views_are_ignored_with_a_warning() {
         let (scene, warnings) =
-            SharedScene::parse("q=50&colour=red&views=mapping,sparkles").unwrap();
-        assert_eq!(scene.q, Some(50.0));
+            SceneSpec::from_link("q=50&colour=red&views=mapping,sparkles").unwrap();
+        assert_eq!(
+            scene.force,
+            ForceSpec::Along {
+                q: Some(50.0),
+                direction: None
+            }
+        );
         assert_eq!(scene.views, Some(vec!["mapping"]));
         assert_eq!(warnings.len(), 2);
         assert!(warnings[0].contains("\"colour\"") && warnings[1].contains("\"sparkles\""));
@@ -345,7 +353,7 @@ mod tests {
     #[test]
     fn bad_links_are_refused_whole() {
         let refused = |hash: &str, says: &str| {
-            let err = SharedScene::parse(hash).unwrap_err();
+            let err = SceneSpec::from_link(hash).unwrap_err();
             assert!(err.to_string().contains(says), "{hash}: {err}");
         };
         refused("E=abc", "bad E");
@@ -362,6 +370,24 @@ mod tests {
         refused(&"q=1&".repeat(2000), "too long");
         let many: Vec<String> = (0..300).map(|i| format!("{i},0")).collect();
         refused(&format!("pts={}", many.join(";")), "at most 256");
+        refused("pts=0,0;1e7,0;0,1", "bad pts");
+        refused("pts=0,0;10000000,0;0,1", "out of range");
+    }
+
+    #[test]
+    fn a_number_beyond_single_precision_is_refused_with_its_key() {
+        // 1 followed by 39 zeros: finite as f64, infinite as f32.
+        let yaw = format!("1{}", "0".repeat(39));
+        let err = SceneSpec::from_link(&format!("cam={yaw},0,1")).unwrap_err();
+        assert!(
+            err.to_string().contains("bad cam") && err.to_string().contains("too large"),
+            "{err}"
+        );
+        let err = SceneSpec::from_link(&format!("q={yaw}")).unwrap_err();
+        assert!(err.to_string().contains("bad q"), "{err}");
+        // A large but representable angle is accepted (and wrapped by the camera).
+        let (spec, _) = SceneSpec::from_link("cam=100000000,0.5,1").unwrap();
+        assert_eq!(spec.camera, Some([1e8, 0.5, 1.0]));
     }
 
     #[test]

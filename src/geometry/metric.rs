@@ -7,7 +7,7 @@
 //! outside zero times, so ∫ f over the polygon is the signed sum of ∫ f over
 //! the fan triangles for any f, without triangulating the polygon.
 
-use crate::surfaces::Parametrization;
+use crate::geometry::surfaces::Parametrization;
 use glam::{DVec2, DVec3};
 
 /// Chords per boundary segment when measuring its length on the surface.
@@ -83,7 +83,7 @@ pub fn area_centroid(surface: &dyn Parametrization, polygon: &[DVec2]) -> (DVec2
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::surfaces::BuiltinSurface;
+    use crate::geometry::surfaces::BuiltinSurface;
 
     /// A plane scaled by 3 in x only: lengths and areas differ from the chart's.
     struct Stretched;

@@ -1,58 +1,63 @@
 //! From a region's disk map to per-vertex weights, and from weights and the
 //! plate amplitude m to displaced positions.
 //!
-//! The weight of a vertex is w = (ρ² − 1)² inside the region and 0 outside;
-//! its displacement is w · m. Weights depend only on the boundary, m only on
-//! the sliders, so the weights are computed once per boundary and a slider
-//! change touches none of them.
+//! The weight of a vertex is w = (ρ² − 1)² inside the region
+//! ([`crate::plate::disk`]) and 0 outside; its displacement is w · m. Weights
+//! depend only on the boundary, m only on the sliders, so the weights are
+//! computed once per boundary and a slider change touches none of them.
 
-use crate::disk_map::RadialMap;
-use crate::mesh::Mesh;
-use crate::plate::Amplitude;
+use crate::geometry::mesh::{Mesh, share_across_seams};
+use crate::map::radial::RadialMap;
+use crate::plate::{self, Amplitude};
 use glam::{DVec2, Vec2, Vec3};
 
 /// ρ stored for vertices outside the region (anything ≥ 1 means outside).
 pub const RHO_OUTSIDE: f32 = 2.0;
 
-/// What one vertex needs to be displaced and shaded, laid out for the GPU.
+/// What one vertex needs to be displaced and shaded, laid out for the GPU:
+/// the renderer adds `weight` · m to the position and bends the normal by
+/// `gradient`; `rho` draws the disk map's rings.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct WeightSample {
     /// Disk radius ρ of the vertex; exact below 1, clamped to [`RHO_OUTSIDE`] beyond.
     pub rho: f32,
+    /// w: what the amplitude m is multiplied by at this vertex (0 outside).
+    pub weight: f32,
     /// Surface gradient ∇w in 3D (tangent to the surface), the area-weighted
     /// average of the gradients of w on the triangles around the vertex.
-    pub gradient: [f32; 3],
+    pub gradient: Vec3,
 }
 
 impl WeightSample {
     /// A vertex the deformation leaves alone.
     pub const OUTSIDE: WeightSample = WeightSample {
         rho: RHO_OUTSIDE,
-        gradient: [0.0; 3],
+        weight: 0.0,
+        gradient: Vec3::ZERO,
     };
 
     /// The sample of a vertex at chart point `x` (gradient still zero).
     #[inline]
     pub fn at(map: &RadialMap, x: Vec2) -> Self {
         match map.rho_in_box(DVec2::new(x.x as f64, x.y as f64)) {
+            Some(rho) if rho < 1.0 => WeightSample {
+                rho: rho as f32,
+                weight: plate::weight(rho) as f32,
+                gradient: Vec3::ZERO,
+            },
             Some(rho) => WeightSample {
                 rho: rho.min(RHO_OUTSIDE as f64) as f32,
-                gradient: [0.0; 3],
+                ..WeightSample::OUTSIDE
             },
             None => WeightSample::OUTSIDE,
         }
     }
 
-    /// w = (ρ² − 1)² inside, 0 outside (as [`crate::plate::weight`], in f32).
+    /// w: the vertex moves by w m.
     #[inline]
     pub fn weight(&self) -> f32 {
-        if self.rho < 1.0 {
-            let a = self.rho * self.rho - 1.0;
-            a * a
-        } else {
-            0.0
-        }
+        self.weight
     }
 
     /// True when the vertex lies strictly inside the region.
@@ -171,8 +176,7 @@ impl Weights {
                 );
                 let area_gradient = 0.5 * n.cross(wa * (pc - pb) + wb * (pa - pc) + wc * (pb - pa));
                 for i in corners {
-                    let g = &mut samples[i].gradient;
-                    *g = (Vec3::from_array(*g) + area_gradient).to_array();
+                    samples[i].gradient += area_gradient;
                     lo = lo.min(i);
                     hi = hi.max(i);
                 }
@@ -181,16 +185,10 @@ impl Weights {
         if lo > hi {
             return;
         }
-        // A seam vertex gets the gradient of the triangles on both sides
-        // (as `mesh::share_across_seams`, on the samples in place).
+        // A seam vertex gets the gradient of the triangles on both sides.
+        share_across_seams(samples, mesh.seams(), |s| &mut s.gradient);
         for &[other, rep] in mesh.seams() {
-            let g = Vec3::from_array(samples[other as usize].gradient);
-            let r = &mut samples[rep as usize].gradient;
-            *r = (Vec3::from_array(*r) + g).to_array();
-        }
-        for &[other, rep] in mesh.seams() {
-            samples[other as usize].gradient = samples[rep as usize].gradient;
-            if samples[other as usize].gradient != [0.0; 3] {
+            if samples[other as usize].gradient != Vec3::ZERO {
                 lo = lo.min(other.min(rep) as usize);
                 hi = hi.max(other.max(rep) as usize);
             }
@@ -198,8 +196,8 @@ impl Weights {
         let areas = &mesh.vertex_areas()[lo..=hi];
         for (sample, &area) in samples[lo..=hi].iter_mut().zip(areas) {
             // vertex_areas holds a third of the surrounding area.
-            if sample.gradient != [0.0; 3] && area > 0.0 {
-                sample.gradient = (Vec3::from_array(sample.gradient) / (3.0 * area)).to_array();
+            if sample.gradient != Vec3::ZERO && area > 0.0 {
+                sample.gradient /= 3.0 * area;
             }
         }
     }
@@ -243,9 +241,9 @@ impl Weights {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::surfaces::BuiltinSurface;
+    use crate::map::region::{Boundary, Region};
     use crate::plate;
-    use crate::region::{Boundary, Region};
-    use crate::surfaces::BuiltinSurface;
     use glam::DVec3;
 
     fn square_map(half: f64) -> RadialMap {
@@ -285,11 +283,11 @@ mod tests {
                 let rho = x.abs() / 2.0;
                 let expected = plate::weight_slope(rho) * x.signum() / 2.0;
                 assert!(
-                    (s.gradient[0] as f64 - expected).abs() < 0.02,
+                    (s.gradient.x as f64 - expected).abs() < 0.02,
                     "{p}: {:?} vs {expected}",
                     s.gradient
                 );
-                assert!(s.gradient[1].abs() < 0.02 && s.gradient[2].abs() < 1e-6);
+                assert!(s.gradient.y.abs() < 0.02 && s.gradient.z.abs() < 1e-6);
                 checked += 1;
             }
         }

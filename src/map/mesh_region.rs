@@ -3,9 +3,9 @@
 //! the side that holds the centre, and the chart is the projection onto the
 //! boundary's best-fit plane, refused where the region folds over in it.
 
-use crate::mesh::Mesh;
-use crate::pick;
-use crate::surfaces::Parametrization;
+use crate::geometry::mesh::Mesh;
+use crate::geometry::pick;
+use crate::geometry::surfaces::Parametrization;
 use glam::{DMat3, DVec2, DVec3, Vec2};
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap, HashSet};
@@ -197,8 +197,6 @@ pub fn shortest_path(mesh: &Mesh, from: u32, to: u32) -> Result<Vec<u32>, MeshRe
 /// A region cut out of a mesh by a loop of edges, with its projection chart.
 #[derive(Debug, Clone)]
 pub struct MeshRegion {
-    /// The boundary loop as mesh vertices, in order (not repeating the first).
-    pub boundary: Vec<u32>,
     /// The chart plane.
     pub plane: Plane,
     /// Per mesh vertex: its chart coordinates if it belongs to the region,
@@ -212,8 +210,6 @@ pub struct MeshRegion {
     pub centre_point: DVec3,
     /// The interpolated vertex normal at the centre.
     pub centre_normal: DVec3,
-    /// How many triangles the region has.
-    pub triangles: usize,
 }
 
 /// The region inside the closed edge loop `boundary` (consecutive vertices
@@ -290,10 +286,9 @@ pub fn region(
                 outs += 1
             }
         }
-        if ins == 0 || (ins > 1 && outs == 0) || ins + outs > 2 {
-            return Err(MeshRegionError::DoesNotSeparate);
-        }
-        if ins == 2 {
+        // One side in, one out: ins == 2 (the loop runs through the
+        // region) and ins + outs > 2 (a non-manifold edge) both fail here.
+        if ins != 1 || ins + outs > 2 {
             return Err(MeshRegionError::DoesNotSeparate);
         }
     }
@@ -353,14 +348,12 @@ pub fn region(
         })
         .ok_or(MeshRegionError::CentreOffSurface)?;
     Ok(MeshRegion {
-        boundary: boundary.to_vec(),
         plane,
         chart,
         polygon,
         centre,
         centre_point,
         centre_normal,
-        triangles: faces.len(),
     })
 }
 
@@ -396,7 +389,7 @@ fn polygon_centroid(polygon: &[DVec2]) -> DVec2 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::surfaces::BuiltinSurface;
+    use crate::geometry::surfaces::BuiltinSurface;
 
     /// The plane as a mesh without its chart: as if imported.
     fn flat() -> Mesh {

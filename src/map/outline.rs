@@ -5,16 +5,17 @@
 //! map is measured on the surface. On a mesh without parameters the points
 //! are mesh vertices, the curve between two is the shortest path along
 //! edges, and the region is the side of the loop that holds its centre,
-//! charted by projection ([`crate::mesh_region`]).
+//! charted by projection ([`crate::map::mesh_region`]).
 
-use crate::disk_map::RadialMap;
-use crate::mesh::Mesh;
-use crate::mesh_region::{self, MeshRegionError, Plane};
-use crate::pick::SurfacePoint;
-use crate::region::{Boundary, Region, RegionError};
-use crate::sculpted::SculptedSurface;
-use crate::surface_metric;
-use crate::surfaces::Parametrization;
+use crate::geometry::mesh::Mesh;
+use crate::geometry::metric;
+use crate::geometry::periodic::nearest_copy;
+use crate::geometry::pick::SurfacePoint;
+use crate::geometry::sculpted::SculptedSurface;
+use crate::geometry::surfaces::Parametrization;
+use crate::map::mesh_region::{self, MeshRegionError, Plane};
+use crate::map::radial::RadialMap;
+use crate::map::region::{Boundary, Region, RegionError};
 use glam::{DVec2, DVec3, Vec2, Vec3};
 
 /// Why a boundary cannot be drawn or closed.
@@ -227,19 +228,6 @@ impl Outline {
     }
 }
 
-/// The copy of chart point `x` nearest `near`, on a chart that wraps round
-/// with `periods` (x itself on one that does not).
-pub fn nearest_copy(x: DVec2, near: DVec2, periods: [Option<f64>; 2]) -> DVec2 {
-    let mut d = x - near;
-    if let Some(p) = periods[0] {
-        d.x -= (d.x / p).round() * p;
-    }
-    if let Some(p) = periods[1] {
-        d.y -= (d.y / p).round() * p;
-    }
-    near + d
-}
-
 /// A chart polygon (consecutive points at nearest copies) drawn on the
 /// surface, each edge sampled so that it follows the surface.
 pub fn chart_polyline(surface: &SculptedSurface, chart: &[DVec2], closed: bool) -> Vec<Vec3> {
@@ -286,11 +274,9 @@ fn chart_region(surface: &SculptedSurface, chart: &[DVec2]) -> Result<RegionChar
     } else {
         let points = boundary.points();
         let lengths = (0..points.len())
-            .map(|i| {
-                surface_metric::segment_length(surface, points[i], points[(i + 1) % points.len()])
-            })
+            .map(|i| metric::segment_length(surface, points[i], points[(i + 1) % points.len()]))
             .collect();
-        let (centre, _) = surface_metric::area_centroid(surface, points);
+        let (centre, _) = metric::area_centroid(surface, points);
         (boundary.remeasured(lengths)?, centre)
     };
     let trace = Trace::Chart(boundary.points().to_vec());
@@ -303,7 +289,7 @@ fn chart_region(surface: &SculptedSurface, chart: &[DVec2]) -> Result<RegionChar
     };
     Ok(RegionChart {
         centre: surface.point(centre),
-        centre_normal: surface_metric::normal(surface, centre),
+        centre_normal: metric::normal(surface, centre),
         map,
         vertex_chart: None,
         plane: None,

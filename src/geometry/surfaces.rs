@@ -1,7 +1,8 @@
 //! Built-in parametric surfaces S(s, t) and their tessellation into meshes
 //! that keep (s, t) per vertex as their chart.
 
-use crate::mesh::Mesh;
+use crate::geometry::mesh::Mesh;
+use crate::names::UnknownName;
 use glam::{DVec2, DVec3, Vec2};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -54,6 +55,28 @@ pub const DOME_HEIGHTS: [[f64; 4]; 4] = [
     [0.0, 0.0, 0.0, 0.0],
 ];
 
+/// The finest grid of a built-in surface, in quads per side: 1 025² ≈ 1.05
+/// million vertices, the most the page and the command line are measured at.
+pub const MAX_RESOLUTION: u32 = 1024;
+
+/// The grid a surface is tessellated at when nobody says: fine enough that a
+/// region of a tenth of the surface holds a few thousand vertices.
+pub const DEFAULT_RESOLUTION: u32 = 160;
+
+/// A grid resolution outside 1 to [`MAX_RESOLUTION`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+#[error("resolution {0} is outside 1 to {max} quads per side", max = MAX_RESOLUTION)]
+pub struct ResolutionError(pub u32);
+
+impl std::str::FromStr for BuiltinSurface {
+    type Err = UnknownName;
+
+    /// The surface with this [`BuiltinSurface::name`].
+    fn from_str(name: &str) -> Result<Self, UnknownName> {
+        crate::names::lookup("surface", name, &Self::ALL, Self::name)
+    }
+}
+
 const SPHERE_RADIUS: f64 = 2.5;
 const TORUS_RADII: (f64, f64) = (2.2, 0.9);
 
@@ -92,9 +115,14 @@ impl BuiltinSurface {
         }
     }
 
-    /// Looks a surface up by [`BuiltinSurface::name`].
-    pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|s| s.name() == name)
+    /// `resolution` if it is a grid this crate tessellates (1 to
+    /// [`MAX_RESOLUTION`] quads per side), else why not.
+    pub fn check_resolution(resolution: u32) -> Result<u32, ResolutionError> {
+        if (1..=MAX_RESOLUTION).contains(&resolution) {
+            Ok(resolution)
+        } else {
+            Err(ResolutionError(resolution))
+        }
     }
 
     /// The parameter domain: (lower (s, t), upper (s, t)).
@@ -129,7 +157,7 @@ impl BuiltinSurface {
 
     /// A grid of `resolution` × `resolution` quads, two triangles each, over
     /// the domain, with (s, t) as the chart. Resolution is clamped to
-    /// [1, 4096].
+    /// 1 to [`MAX_RESOLUTION`].
     ///
     /// Where the chart wraps round (a seam) or collapses (a pole), the grid
     /// keeps separate vertices for the two sides so that (s, t) stays
@@ -137,7 +165,7 @@ impl BuiltinSurface {
     /// and tells the mesh they are one point, so normals and gradients are
     /// shared across the seam.
     pub fn tessellate(self, resolution: u32) -> Mesh {
-        let n = resolution.clamp(1, 4096) as usize;
+        let n = resolution.clamp(1, MAX_RESOLUTION) as usize;
         let (lo, hi) = self.domain();
         let [wrap_s, wrap_t] = self.periods().map(|p| p.is_some());
         let side = n + 1;
@@ -320,9 +348,15 @@ mod tests {
     #[test]
     fn names_round_trip() {
         for s in BuiltinSurface::ALL {
-            assert_eq!(BuiltinSurface::from_name(s.name()), Some(s));
+            assert_eq!(s.name().parse::<BuiltinSurface>(), Ok(s));
         }
-        assert_eq!(BuiltinSurface::from_name("klein-bottle"), None);
+        let err = "klein-bottle".parse::<BuiltinSurface>().unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "unknown surface \"klein-bottle\"; choose one of plane, dome, wave, sphere, torus, bust"
+        );
+        assert_eq!(BuiltinSurface::check_resolution(1024), Ok(1024));
+        assert!(BuiltinSurface::check_resolution(0).is_err());
     }
 
     #[test]

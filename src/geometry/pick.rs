@@ -2,8 +2,8 @@
 //! space: both as a triangle and barycentric coordinates, so that anything
 //! stored per vertex (the chart, above all) can be read off at the hit.
 
-use crate::camera::Ray;
-use crate::mesh::Mesh;
+use crate::geometry::camera::Ray;
+use crate::geometry::mesh::Mesh;
 use glam::{Vec2, Vec3};
 
 /// A point on a mesh triangle.
@@ -145,7 +145,7 @@ fn closest_on_triangle(p: Vec3, t: [Vec3; 3]) -> Vec3 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::surfaces::BuiltinSurface;
+    use crate::geometry::surfaces::BuiltinSurface;
 
     #[test]
     fn ray_down_hits_the_plane_where_aimed() {

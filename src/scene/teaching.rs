@@ -3,9 +3,9 @@
 //! ρ-contours, and the deflection profile along a line through O. The
 //! sliders only scale the profile by m; nothing here depends on them.
 
-use crate::disk_map::RadialMap;
+use crate::geometry::surfaces::Parametrization;
+use crate::map::radial::RadialMap;
 use crate::plate;
-use crate::surfaces::Parametrization;
 use glam::DVec2;
 use std::f64::consts::TAU;
 
@@ -33,7 +33,13 @@ pub struct MappingView {
     pub rays: Vec<(DVec2, DVec2)>,
     /// The ρ-contours in the chart, for [`CONTOURS`] in order.
     pub contours: Vec<Vec<DVec2>>,
+    /// w at ρ = 0, 1/16, …, 1 along a radius of the disk, for shading it
+    /// by the plate solution.
+    pub disk_profile: Vec<f64>,
 }
+
+/// Samples of w(ρ) from the centre to the rim in [`MappingView::disk_profile`].
+const DISK_PROFILE_SAMPLES: usize = 17;
 
 /// The ρ values whose contours are drawn (circles of these radii in the disk).
 pub const CONTOURS: [f64; 3] = [0.25, 0.5, 0.75];
@@ -83,6 +89,9 @@ pub fn mapping_view(map: &RadialMap) -> MappingView {
         marks,
         rays,
         contours,
+        disk_profile: (0..DISK_PROFILE_SAMPLES)
+            .map(|k| plate::weight(k as f64 / (DISK_PROFILE_SAMPLES - 1) as f64))
+            .collect(),
     }
 }
 
@@ -151,8 +160,8 @@ pub fn profile(map: &RadialMap, surface: &dyn Parametrization) -> Profile {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::region::{Boundary, Region};
-    use crate::surfaces::BuiltinSurface;
+    use crate::geometry::surfaces::BuiltinSurface;
+    use crate::map::region::{Boundary, Region};
 
     fn square() -> RadialMap {
         let c = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)];

@@ -51,6 +51,41 @@ impl Default for CameraPose {
     }
 }
 
+impl CameraPose {
+    /// A pose from any numbers: yaw wrapped into [−π, π), pitch kept
+    /// inside ±89°, zoom as given when positive; a value that is not a
+    /// finite number (or a zoom that is not positive) keeps the default's.
+    /// So no pose, however it was written, breaks the view.
+    pub fn new(yaw: f32, pitch: f32, zoom: f32) -> Self {
+        let default = CameraPose::default();
+        CameraPose {
+            yaw: if yaw.is_finite() {
+                wrap_angle(yaw)
+            } else {
+                default.yaw
+            },
+            pitch: if pitch.is_finite() {
+                pitch.clamp(-PITCH_LIMIT, PITCH_LIMIT)
+            } else {
+                default.pitch
+            },
+            zoom: if zoom.is_finite() && zoom > 0.0 {
+                zoom
+            } else {
+                default.zoom
+            },
+        }
+    }
+}
+
+/// The angle in [−π, π) that points the same way: sin and cos of a large
+/// f32 angle lose all precision, so angles are kept small.
+fn wrap_angle(a: f32) -> f32 {
+    use std::f32::consts::{PI, TAU};
+    let wrapped = (a + PI).rem_euclid(TAU) - PI;
+    if wrapped.is_finite() { wrapped } else { 0.0 }
+}
+
 const PITCH_LIMIT: f32 = 89.0 * std::f32::consts::PI / 180.0;
 const MIN_DISTANCE: f32 = 0.5;
 const MAX_DISTANCE: f32 = 200.0;
@@ -84,6 +119,7 @@ impl OrbitCamera {
     /// A camera that frames a box in the given pose.
     pub fn posed(lower: Vec3, upper: Vec3, pose: CameraPose) -> Self {
         let framed = OrbitCamera::framing(lower, upper);
+        let pose = CameraPose::new(pose.yaw, pose.pitch, pose.zoom);
         OrbitCamera {
             yaw: pose.yaw,
             pitch: pose.pitch.clamp(-PITCH_LIMIT, PITCH_LIMIT),
@@ -118,8 +154,11 @@ impl OrbitCamera {
 
     /// Turns the camera by a drag of (dx, dy) pixels on a canvas `height` pixels tall.
     pub fn orbit(&mut self, dx: f32, dy: f32, height: f32) {
+        if !(dx.is_finite() && dy.is_finite()) {
+            return;
+        }
         let per_pixel = std::f32::consts::PI / height.max(1.0);
-        self.yaw -= dx * per_pixel;
+        self.yaw = wrap_angle(self.yaw - dx * per_pixel);
         self.pitch = (self.pitch + dy * per_pixel).clamp(-PITCH_LIMIT, PITCH_LIMIT);
     }
 
@@ -186,6 +225,27 @@ mod tests {
         let size = Vec2::new(640.0, 480.0);
         let pixel = camera.project(camera.target, size).unwrap();
         assert!((pixel - size / 2.0).length() < 1e-3);
+    }
+
+    #[test]
+    fn any_pose_gives_a_finite_eye() {
+        let (lo, hi) = (Vec3::splat(-3.0), Vec3::splat(3.0));
+        for pose in [
+            CameraPose::new(1e38, 0.3, 1.0),
+            CameraPose::new(f32::INFINITY, f32::NAN, -2.0),
+            CameraPose {
+                yaw: f32::MAX,
+                pitch: 1e30,
+                zoom: f32::INFINITY,
+            },
+        ] {
+            let camera = OrbitCamera::posed(lo, hi, pose);
+            assert!(camera.eye().is_finite(), "{pose:?}");
+            assert!(camera.yaw.abs() <= std::f32::consts::PI);
+            assert!(camera.view_projection(1.5).is_finite());
+        }
+        let pose = CameraPose::new(7.0, 0.2, 1.5);
+        assert!((pose.yaw - (7.0 - std::f32::consts::TAU)).abs() < 1e-6);
     }
 
     #[test]

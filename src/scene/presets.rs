@@ -1,13 +1,15 @@
 //! The seed paper's figures as ready-made scenes: surface, region(s),
 //! parameters and a camera pose. `fig3` is the triangle on a flat sheet;
-//! `fig4a`–`e` vary E, μ and h on a curved surface (DESIGN.md's table);
+//! `fig4a`–`e` vary E, μ and h on a curved surface (the reference table of
+//! docs/method.md);
 //! `fig5a`–`d` vary the force on an ellipse; `fig6a`–`f` sculpt a bust
 //! with several local regions, applied one after the other.
 
-pub use crate::camera::CameraPose;
+pub use crate::geometry::camera::CameraPose;
+use crate::geometry::surfaces::BuiltinSurface;
+use crate::names::UnknownName;
 use crate::plate::{Load, Material};
 use crate::scene::{Scene, SceneError};
-use crate::surfaces::BuiltinSurface;
 use glam::{DVec2, DVec3};
 use std::f64::consts::{PI, TAU};
 
@@ -280,9 +282,13 @@ pub fn all() -> Vec<Preset> {
     ]
 }
 
-/// The preset with this id.
-pub fn find(id: &str) -> Option<Preset> {
-    all().into_iter().find(|p| p.id == id)
+/// The preset with this id, or the error that lists the ids there are.
+pub fn find(id: &str) -> Result<Preset, UnknownName> {
+    let mut presets = all();
+    match presets.iter().position(|p| p.id == id) {
+        Some(i) => Ok(presets.swap_remove(i)),
+        None => Err(UnknownName::new("preset", id, presets.iter().map(|p| p.id))),
+    }
 }
 
 #[cfg(test)]

@@ -19,8 +19,9 @@
 //! fraction. That keeps ρ = 0 at O, ρ = 1 on the boundary and ρ increasing
 //! along every ray, at O(1) extra cost per point.
 
-use crate::region::Region;
-use crate::surfaces::Parametrization;
+use crate::geometry::periodic::{Periods, wrap_offset};
+use crate::geometry::surfaces::Parametrization;
+use crate::map::region::Region;
 use glam::DVec2;
 use std::f64::consts::TAU;
 
@@ -63,7 +64,7 @@ pub struct RadialMap {
     upper: DVec2,
     /// Periods of chart coordinates that wrap round (a sphere's longitude):
     /// a point is taken at its copy nearest O.
-    periods: [Option<f64>; 2],
+    periods: Periods,
     /// Surface-measured ρ as a fraction of each ray's length, if measured on a surface.
     lengths: Option<RayLengths>,
 }
@@ -131,7 +132,7 @@ impl RadialMap {
     /// The same map for a chart whose coordinates wrap round with these
     /// periods: every point is read at its copy nearest O (the region must
     /// span less than a period).
-    pub fn with_periods(mut self, periods: [Option<f64>; 2]) -> Self {
+    pub fn with_periods(mut self, periods: Periods) -> Self {
         self.periods = periods;
         self
     }
@@ -168,14 +169,7 @@ impl RadialMap {
     /// The point relative to O, at its copy nearest O on a wrapping chart.
     #[inline]
     fn offset(&self, x: DVec2) -> DVec2 {
-        let mut d = x - self.centre;
-        if let Some(p) = self.periods[0] {
-            d.x -= (d.x / p).round() * p;
-        }
-        if let Some(p) = self.periods[1] {
-            d.y -= (d.y / p).round() * p;
-        }
-        d
+        wrap_offset(x - self.centre, self.periods)
     }
 
     /// The copy of chart point `x` nearest O (itself on a chart that does not wrap).
@@ -360,7 +354,7 @@ fn pseudo_angle(d: DVec2) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::region::Boundary;
+    use crate::map::region::Boundary;
 
     fn region(coords: &[(f64, f64)]) -> Region {
         Region::new(Boundary::new(coords.iter().map(|&(x, y)| DVec2::new(x, y))).unwrap()).unwrap()

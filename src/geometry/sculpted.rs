@@ -4,8 +4,8 @@
 //! triangles. Boundaries drawn after an apply follow the deformed surface
 //! and are measured on it, whatever direction the earlier forces had.
 
-use crate::mesh::Mesh;
-use crate::surfaces::{BuiltinSurface, Parametrization};
+use crate::geometry::mesh::Mesh;
+use crate::geometry::surfaces::{BuiltinSurface, Parametrization};
 use glam::{DVec2, DVec3, Vec3};
 
 /// A built-in surface and the displacement applied to its grid.

@@ -1,25 +1,23 @@
-//! What a visitor edits, free of GPU and browser: a surface (built-in or
-//! imported), the boundary being drawn on it, the closed region's weights,
-//! the plate parameters, and the deformations already applied.
+//! The [`Scene`] and every edit on it: the surface (built-in or imported),
+//! the boundary being drawn, the closed region's weights, the plate
+//! parameters, and the deformations already applied.
 //!
-//! The browser shell and the command line drive the same `Scene`; the
-//! renderer only reads it. Every edit either succeeds or leaves the scene
-//! exactly as it was.
+//! Every edit either succeeds or leaves the scene exactly as it was.
 
-use crate::deform::Weights;
-use crate::disk_map::RadialMap;
+use super::history::{Applied, History};
+use super::placement::Placement;
+use crate::geometry::mesh::Mesh;
+use crate::geometry::pick::{self, SurfacePoint};
+use crate::geometry::sculpted::SculptedSurface;
+use crate::geometry::surfaces::{BuiltinSurface, Parametrization};
 use crate::io::Imported;
-use crate::mesh::Mesh;
-use crate::mesh_region::Plane;
-use crate::outline::{Outline, OutlineError, RegionChart, Trace};
-use crate::pick::{self, SurfacePoint};
-use crate::plate::{self, Amplitude, Load, Material, PlateError};
-use crate::region::RegionError;
-use crate::sculpted::SculptedSurface;
-use crate::surfaces::{BuiltinSurface, Parametrization};
+use crate::map::mesh_region::Plane;
+use crate::map::outline::{BoundaryPoint, Outline, OutlineError, RegionChart};
+use crate::map::radial::RadialMap;
+use crate::map::region::RegionError;
+use crate::map::weights::Weights;
+use crate::plate::{Amplitude, Load, Material, PlateError};
 use glam::{DVec2, DVec3, Vec3};
-
-pub use crate::outline::{BoundaryPoint, nearest_copy};
 
 /// Why an edit was refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -52,8 +50,8 @@ impl From<RegionError> for SceneError {
 /// A closed boundary with everything derived from it.
 #[derive(Debug, Clone)]
 pub struct ClosedRegion {
-    chart: RegionChart,
-    weights: Weights,
+    pub(super) chart: RegionChart,
+    pub(super) weights: Weights,
 }
 
 impl ClosedRegion {
@@ -78,80 +76,6 @@ impl ClosedRegion {
     }
 }
 
-/// The numbers shown beside the sliders.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Readouts {
-    /// Flexural rigidity D.
-    pub rigidity: f64,
-    /// Where O moves: m for a fixed load, m along O's normal for a normal
-    /// one (zero-length direction before a region is closed).
-    pub amplitude: DVec3,
-    /// The signed m of a load along the normal.
-    pub normal_amplitude: Option<f64>,
-    /// The largest displacement of any mesh vertex.
-    pub max_displacement: f64,
-    /// Vertices strictly inside the region (0 while the boundary is open).
-    pub region_vertices: usize,
-    /// The region's centre O on the surface, once the boundary is closed.
-    pub centre: Option<DVec3>,
-    /// Things that are allowed but worth saying (non-physical μ).
-    pub warnings: Vec<String>,
-}
-
-/// The displacement at one surface point, evaluated from the map itself.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Query {
-    /// The point snapped onto the surface.
-    pub point: DVec3,
-    /// Its disk radius, or None outside the region.
-    pub rho: Option<f64>,
-    /// m (ρ² − 1)² inside (along the normal there for a normal load), zero outside.
-    pub displacement: DVec3,
-}
-
-/// How an imported mesh was placed in view: world = (file − centre) × scale,
-/// so that every mesh arrives about as big as the built-in surfaces, and
-/// exports go back to the file's own units.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Placement {
-    /// The file's bounding-box centre.
-    pub centre: DVec3,
-    /// World units per file unit.
-    pub scale: f64,
-}
-
-impl Placement {
-    /// Half the diagonal of the view box meshes are scaled to fit.
-    const RADIUS: f64 = 3.0;
-
-    /// The placement that centres `positions` and scales them to fit.
-    pub fn fitting(positions: &[Vec3]) -> Self {
-        let (lo, hi) = positions.iter().fold(
-            (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
-            |(lo, hi), p| (lo.min(p.as_dvec3()), hi.max(p.as_dvec3())),
-        );
-        let half = (hi - lo).length() * 0.5;
-        Placement {
-            centre: (lo + hi) * 0.5,
-            scale: if half > 0.0 && half.is_finite() {
-                Self::RADIUS / half
-            } else {
-                1.0
-            },
-        }
-    }
-
-    /// File units → world.
-    pub fn to_world(&self, p: Vec3) -> Vec3 {
-        ((p.as_dvec3() - self.centre) * self.scale).as_vec3()
-    }
-
-    /// World → file units.
-    pub fn to_file(&self, p: Vec3) -> Vec3 {
-        (p.as_dvec3() / self.scale + self.centre).as_vec3()
-    }
-}
-
 /// Where the surface came from.
 #[derive(Debug, Clone)]
 pub enum Source {
@@ -166,64 +90,21 @@ pub enum Source {
     },
 }
 
-/// An applied deformation, recorded sparsely for undo and redo: the
-/// vertices it moved, where they were and their weights, the amplitude, and
-/// the boundary for drawing it again.
-#[derive(Debug, Clone)]
-struct Applied {
-    trace: Trace,
-    amplitude: Amplitude,
-    moved: Vec<u32>,
-    before: Vec<Vec3>,
-    weights: Vec<f32>,
-}
-
-impl Applied {
-    /// Where the moved vertices go, on `mesh` as it was when this was
-    /// applied: before + w m (along each vertex's normal for a normal load),
-    /// the renderer's arithmetic, so apply and redo land on the same bits.
-    fn after(&self, mesh: &Mesh) -> Vec<(u32, Vec3)> {
-        self.moved
-            .iter()
-            .zip(&self.before)
-            .zip(&self.weights)
-            .map(|((&i, p), &w)| {
-                (
-                    i,
-                    *p + w * displacement_direction(self.amplitude, mesh.normals()[i as usize]),
-                )
-            })
-            .collect()
-    }
-}
-
-/// What w multiplies at a vertex with this normal, in f32 as on the GPU.
-fn displacement_direction(amplitude: Amplitude, normal: Vec3) -> Vec3 {
-    match amplitude {
-        Amplitude::Fixed(m) => m.as_vec3(),
-        Amplitude::Normal(m) => normal * m as f32,
-    }
-}
-
-/// Applied deformations kept for undo; older ones are dropped.
-pub const HISTORY_LIMIT: usize = 200;
-
 /// A surface, a boundary on it and the plate that deforms its region.
 #[derive(Debug, Clone)]
 pub struct Scene {
-    source: Source,
-    mesh: Mesh,
-    outline: Outline,
-    closed: Option<ClosedRegion>,
-    material: Material,
-    load: Load,
-    amplitude: Amplitude,
+    pub(super) source: Source,
+    pub(super) mesh: Mesh,
+    pub(super) outline: Outline,
+    pub(super) closed: Option<ClosedRegion>,
+    pub(super) material: Material,
+    pub(super) load: Load,
+    pub(super) amplitude: Amplitude,
     /// Weights of a region no longer shown, recycled by the next close.
-    spare: Option<Weights>,
-    history: Vec<Applied>,
-    undone: Vec<Applied>,
+    pub(super) spare: Option<Weights>,
+    pub(super) history: History,
     /// Vertices whose position or normal the last apply, undo or redo changed.
-    changed: Option<std::ops::RangeInclusive<u32>>,
+    pub(super) changed: Option<std::ops::RangeInclusive<u32>>,
 }
 
 impl Scene {
@@ -231,7 +112,7 @@ impl Scene {
     /// no boundary and the paper's base parameters (load q_z = 100).
     pub fn new(surface: BuiltinSurface, resolution: u32) -> Self {
         let mesh = surface.tessellate(resolution);
-        let quads = resolution.clamp(1, 4096) as usize;
+        let quads = resolution.clamp(1, crate::geometry::surfaces::MAX_RESOLUTION) as usize;
         Self::with(Source::Builtin(SculptedSurface::new(surface, quads)), mesh)
     }
 
@@ -270,8 +151,7 @@ impl Scene {
             material,
             load,
             spare: None,
-            history: Vec::new(),
-            undone: Vec::new(),
+            history: History::default(),
             changed: None,
         }
     }
@@ -479,10 +359,6 @@ impl Scene {
         let after = step.after(&self.mesh);
         self.changed = self.mesh.move_vertices(after);
         self.history.push(step);
-        if self.history.len() > HISTORY_LIMIT {
-            self.history.remove(0);
-        }
-        self.undone.clear();
         self.spare = Some(region.weights);
         self.outline.clear();
         self.follow_mesh();
@@ -492,14 +368,8 @@ impl Scene {
     /// Keeps the parametric surface in step with the mesh after vertices of
     /// the last (un)done step moved.
     fn follow_mesh(&mut self) {
-        let moved = self
-            .history
-            .last()
-            .map(|s| &s.moved)
-            .into_iter()
-            .chain(self.undone.last().map(|s| &s.moved));
-        let moved: Vec<u32> = moved.flatten().copied().collect();
-        let depth = self.history.len();
+        let moved = self.history.last_moved();
+        let depth = self.history.undo_depth();
         if let Source::Builtin(surface) = &mut self.source {
             surface.follow(&self.mesh, &moved, depth);
         }
@@ -507,39 +377,39 @@ impl Scene {
 
     /// Applied deformations that can be undone.
     pub fn undo_depth(&self) -> usize {
-        self.history.len()
+        self.history.undo_depth()
     }
 
     /// Undone deformations that can be redone.
     pub fn redo_depth(&self) -> usize {
-        self.undone.len()
+        self.history.redo_depth()
     }
 
     /// Takes back the last applied deformation, restoring the moved vertices
     /// exactly (only they and their neighbours' normals are touched). The
     /// current boundary is cleared. False if there is none.
     pub fn undo(&mut self) -> bool {
-        let Some(step) = self.history.pop() else {
+        if self.history.undo_depth() == 0 {
             return false;
-        };
+        }
         self.clear();
-        self.changed = self
-            .mesh
-            .move_vertices(step.moved.iter().copied().zip(step.before.iter().copied()));
-        self.undone.push(step);
+        if let Some(step) = self.history.undo() {
+            self.changed = self.mesh.move_vertices(step.undo_moves());
+        }
         self.follow_mesh();
         true
     }
 
     /// Applies again the last undone deformation. False if there is none.
     pub fn redo(&mut self) -> bool {
-        let Some(step) = self.undone.pop() else {
+        if self.history.redo_depth() == 0 {
             return false;
-        };
+        }
         self.clear();
-        let after = step.after(&self.mesh);
-        self.changed = self.mesh.move_vertices(after);
-        self.history.push(step);
+        if let Some(step) = self.history.redo() {
+            let after = step.after(&self.mesh);
+            self.changed = self.mesh.move_vertices(after);
+        }
         self.follow_mesh();
         true
     }
@@ -554,31 +424,6 @@ impl Scene {
         count
     }
 
-    /// The numbers for the readouts.
-    pub fn readouts(&self) -> Readouts {
-        let region = self.closed.as_ref();
-        let normal = region.map_or(DVec3::ZERO, |r| r.chart.centre_normal);
-        Readouts {
-            rigidity: self.material.rigidity(),
-            amplitude: self.amplitude.at(normal),
-            normal_amplitude: match self.amplitude {
-                Amplitude::Normal(m) => Some(m),
-                Amplitude::Fixed(_) => None,
-            },
-            max_displacement: region.map_or(0.0, |r| {
-                r.weights.max_displacement(self.amplitude.magnitude())
-            }),
-            region_vertices: region.map_or(0, |r| r.weights.region_vertices()),
-            centre: region.map(|r| r.chart.centre),
-            warnings: self
-                .material
-                .warnings()
-                .iter()
-                .map(ToString::to_string)
-                .collect(),
-        }
-    }
-
     /// The mesh positions with the current deformation applied.
     pub fn deformed_positions(&self) -> Vec<Vec3> {
         match &self.closed {
@@ -591,7 +436,7 @@ impl Scene {
 
     /// The current mesh, deformed, in the units it came in (an imported
     /// file's own units): for export.
-    pub fn export_mesh(&self) -> Result<Mesh, crate::mesh::MeshError> {
+    pub fn export_mesh(&self) -> Result<Mesh, crate::geometry::mesh::MeshError> {
         let mut positions = self.deformed_positions();
         if let Source::Imported { placement, .. } = &self.source {
             for p in &mut positions {
@@ -606,63 +451,6 @@ impl Scene {
         )
     }
 
-    /// The displacement at the surface point closest to `point`, from the
-    /// disk map (exact, not interpolated between vertices).
-    pub fn query(&self, point: Vec3) -> Query {
-        let hit = pick::closest_point(&self.mesh, point);
-        let Some(region) = &self.closed else {
-            return Query {
-                point: hit.position.as_dvec3(),
-                rho: None,
-                displacement: DVec3::ZERO,
-            };
-        };
-        let chart = match &region.chart.vertex_chart {
-            Some(vertex_chart) => hit.interpolate(&self.mesh, vertex_chart),
-            None => hit.chart(&self.mesh).unwrap_or_default(),
-        };
-        let normal = hit
-            .interpolate(&self.mesh, self.mesh.normals())
-            .normalize_or_zero()
-            .as_dvec3();
-        let mut q = self.query_chart(DVec2::new(chart.x as f64, chart.y as f64));
-        if self.sculpted().is_none() {
-            q.point = hit.position.as_dvec3();
-        }
-        if let (Amplitude::Normal(_), Some(rho)) = (self.amplitude, q.rho) {
-            q.displacement = plate::weight(rho) * self.amplitude.at(normal);
-        }
-        q
-    }
-
-    /// The displacement at a chart point, from the disk map (for a normal
-    /// load, along the surface normal there).
-    pub fn query_chart(&self, chart: DVec2) -> Query {
-        let region = self.closed.as_ref();
-        let rho = region
-            .map(|r| r.chart.map.rho(chart))
-            .filter(|&rho| rho <= 1.0 + 1e-9);
-        let (point, normal) = match self.sculpted() {
-            Some(surface) => (
-                surface.point(chart),
-                crate::surface_metric::normal(surface, chart),
-            ),
-            None => (
-                region
-                    .and_then(|r| r.chart.plane)
-                    .map_or(DVec3::ZERO, |p| p.point(chart)),
-                region.map_or(DVec3::Z, |r| r.chart.centre_normal),
-            ),
-        };
-        Query {
-            point,
-            rho,
-            displacement: rho.map_or(DVec3::ZERO, |rho| {
-                plate::weight(rho) * self.amplitude.at(normal)
-            }),
-        }
-    }
-
     /// The boundary as a polyline on the surface, following it; closed
     /// (ending at the first point) once the region is closed.
     pub fn boundary_polyline(&self) -> Vec<Vec3> {
@@ -674,7 +462,7 @@ impl Scene {
     /// it is now.
     pub fn applied_boundary_polylines(&self) -> Vec<Vec<Vec3>> {
         self.history
-            .iter()
+            .applied()
             .map(|step| step.trace.polyline(self.sculpted(), &self.mesh))
             .collect()
     }

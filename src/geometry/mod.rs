@@ -1,0 +1,25 @@
+//! Surfaces and meshes: what a region is drawn on.
+//!
+//! Layer 2 of the crate (see `lib.rs`). May use glam and [`crate::names`];
+//! must not use the plate, the maps, the scene, wgpu or anything of the
+//! browser: it is the geometry any of them may stand on.
+//!
+//! - [`mesh`]: indexed triangle meshes with normals, vertex areas, adjacency,
+//!   an optional (s, t) chart per vertex and seams; local updates;
+//! - [`surfaces`]: the built-in parametric surfaces and their tessellation;
+//!   the [`surfaces::Parametrization`] trait every chart implements;
+//! - [`periodic`]: charts that wrap round (a sphere's longitude);
+//! - [`sculpted`]: a built-in surface with what has been applied to it, still
+//!   parametric;
+//! - [`metric`]: lengths, areas, normals and centroids measured on a
+//!   parametric surface;
+//! - [`pick`]: ray → mesh point, closest mesh point;
+//! - [`camera`]: the orbit camera and canvas pixel ↔ world ray.
+
+pub mod camera;
+pub mod mesh;
+pub mod metric;
+pub mod periodic;
+pub mod pick;
+pub mod sculpted;
+pub mod surfaces;

@@ -1,0 +1,23 @@
+//! Regions and their maps to the unit disk: from the boundary a visitor
+//! draws to a weight per vertex.
+//!
+//! Layer 3 of the crate (see `lib.rs`). May use [`crate::geometry`] and the
+//! closed form of [`crate::plate::disk`]; must not use the scene, wgpu or
+//! anything of the browser.
+//!
+//! - [`region`]: a closed boundary in a 2D chart, its arc length, area
+//!   centroid and the star-shape test;
+//! - [`radial`]: the paper's map — arc length on the boundary, rays from the
+//!   centre O inside — as a gauge function, O(log B) per point;
+//! - [`weights`]: per vertex ρ, w and ∇w for the renderer, and displaced
+//!   positions;
+//! - [`mesh_region`]: regions on meshes without parameters — edge paths, the
+//!   loop's inside, the projection chart, folds;
+//! - [`outline`]: the boundary as drawn (chart points or mesh vertices) and
+//!   the region it closes into.
+
+pub mod mesh_region;
+pub mod outline;
+pub mod radial;
+pub mod region;
+pub mod weights;

@@ -1,0 +1,38 @@
+//! What a visitor edits: a surface, the boundary drawn on it, the plate and
+//! the deformations applied — free of GPU, browser and command line.
+//!
+//! Layer 4 of the crate (see `lib.rs`). May use [`crate::plate`],
+//! [`crate::geometry`], [`crate::map`] and [`crate::io`]; must not use wgpu
+//! ([`crate::render`]) or anything of the browser. Both shells drive the
+//! same [`Scene`], and every product rule about it lives here, with native
+//! tests:
+//!
+//! - [`edit`]: the [`Scene`] and every edit on it (points, close, plate,
+//!   apply, undo, redo, reset, export);
+//! - [`history`]: the applied steps, kept sparsely for undo and redo;
+//! - [`placement`]: how an imported mesh sits in view;
+//! - [`query`]: displacements read off the disk map at any point;
+//! - [`readouts`]: the numbers beside the sliders, and the text alternative;
+//! - [`presets`]: the paper's figures as scenes;
+//! - [`spec`]: [`SceneSpec`], the one description of a scene that a link and
+//!   the command line's arguments both become, and how it is built;
+//! - [`link`]: a [`SceneSpec`] in a URL hash, parsed strictly;
+//! - [`teaching`]: data for the mapping inset and the deflection profile.
+
+pub mod edit;
+pub mod history;
+pub mod link;
+pub mod placement;
+pub mod presets;
+pub mod query;
+pub mod readouts;
+pub mod spec;
+pub mod teaching;
+
+pub use crate::map::outline::BoundaryPoint;
+pub use edit::{ChartSurface, ClosedRegion, Scene, SceneError, Source};
+pub use history::HISTORY_LIMIT;
+pub use placement::Placement;
+pub use query::Query;
+pub use readouts::{Readouts, Value};
+pub use spec::{SceneSpec, SpecError};

@@ -1,0 +1,200 @@
+//! The numbers a shell shows beside the sliders, as one list of named
+//! entries, and the sentence that describes the scene for the canvas's
+//! text alternative.
+//!
+//! A new readout is one field and one entry here, plus the element that
+//! shows it: the browser's conversion and the page's display go over
+//! [`Readouts::entries`] by name.
+
+use super::edit::{Scene, Source};
+use crate::plate::{Amplitude, ForceDirection};
+use glam::DVec3;
+
+/// The numbers shown beside the sliders.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Readouts {
+    /// Flexural rigidity D.
+    pub rigidity: f64,
+    /// Where O moves: m for a fixed load, m along O's normal for a normal
+    /// one (zero-length direction before a region is closed).
+    pub amplitude: DVec3,
+    /// The signed m of a load along the normal.
+    pub normal_amplitude: Option<f64>,
+    /// The largest displacement of any mesh vertex.
+    pub max_displacement: f64,
+    /// Vertices strictly inside the region (0 while the boundary is open).
+    pub region_vertices: usize,
+    /// The region's centre O on the surface, once the boundary is closed.
+    pub centre: Option<DVec3>,
+    /// Things that are allowed but worth saying (non-physical μ).
+    pub warnings: Vec<String>,
+    /// Boundary points placed.
+    pub points: usize,
+    /// Applied deformations that can be undone.
+    pub undo: usize,
+    /// Undone deformations that can be redone.
+    pub redo: usize,
+}
+
+/// One readout's value, as a shell shows it.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    /// A measured number.
+    Number(f64),
+    /// A count.
+    Count(usize),
+    /// Yes or no.
+    Flag(bool),
+    /// A vector.
+    Vector(DVec3),
+    /// A point that may not exist yet.
+    Point(Option<DVec3>),
+    /// Sentences.
+    Texts(Vec<String>),
+}
+
+impl Readouts {
+    /// The signed m along `direction`, as the force slider's readout shows it.
+    pub fn signed_amplitude(&self, direction: ForceDirection) -> f64 {
+        self.normal_amplitude
+            .unwrap_or_else(|| self.amplitude.dot(direction.axis()))
+    }
+
+    /// Every readout by the name shells and pages use (`data-readout="D"`),
+    /// with m signed along `direction`.
+    pub fn entries(&self, direction: ForceDirection) -> Vec<(&'static str, Value)> {
+        vec![
+            ("D", Value::Number(self.rigidity)),
+            ("m", Value::Number(self.signed_amplitude(direction))),
+            ("amplitude", Value::Vector(self.amplitude)),
+            ("max", Value::Number(self.max_displacement)),
+            ("region", Value::Count(self.region_vertices)),
+            ("closed", Value::Flag(self.centre.is_some())),
+            ("centre", Value::Point(self.centre)),
+            ("warnings", Value::Texts(self.warnings.clone())),
+            ("points", Value::Count(self.points)),
+            ("undo", Value::Count(self.undo)),
+            ("redo", Value::Count(self.redo)),
+        ]
+    }
+}
+
+impl Scene {
+    /// The numbers for the readouts.
+    pub fn readouts(&self) -> Readouts {
+        let region = self.closed.as_ref();
+        let normal = region.map_or(DVec3::ZERO, |r| r.chart.centre_normal);
+        Readouts {
+            rigidity: self.material.rigidity(),
+            amplitude: self.amplitude.at(normal),
+            normal_amplitude: match self.amplitude {
+                Amplitude::Normal(m) => Some(m),
+                Amplitude::Fixed(_) => None,
+            },
+            max_displacement: region.map_or(0.0, |r| {
+                r.weights.max_displacement(self.amplitude.magnitude())
+            }),
+            region_vertices: region.map_or(0, |r| r.weights.region_vertices()),
+            centre: region.map(|r| r.chart.centre),
+            warnings: self
+                .material
+                .warnings()
+                .iter()
+                .map(ToString::to_string)
+                .collect(),
+            points: self.points().len(),
+            undo: self.undo_depth(),
+            redo: self.redo_depth(),
+        }
+    }
+
+    /// A sentence describing the scene for the canvas's text alternative:
+    /// the surface, the region and how far it moves, and what is applied.
+    pub fn describe(&self, direction: ForceDirection) -> String {
+        let surface = match self.source() {
+            Source::Imported { name, .. } => format!("the mesh {name}"),
+            Source::Builtin(_) => self
+                .base_surface()
+                .map_or("a surface", |s| s.label())
+                .to_lowercase(),
+        };
+        let r = self.readouts();
+        let along = match direction {
+            ForceDirection::Normal => "along its normals".to_string(),
+            d => format!("along {}", d.name()),
+        };
+        let region = if r.centre.is_some() {
+            format!(
+                "a closed region of {} vertices is displaced {along} by up to {:.4} (m = {:.6})",
+                r.region_vertices,
+                r.max_displacement,
+                r.signed_amplitude(direction)
+            )
+        } else {
+            match r.points {
+                0 => "no boundary is drawn".to_string(),
+                1 => "one boundary point is placed".to_string(),
+                n => format!("{n} boundary points are placed, not yet closed"),
+            }
+        };
+        let applied = match r.undo {
+            0 => String::new(),
+            n => format!("; {n} deformation{} applied", if n == 1 { "" } else { "s" }),
+        };
+        format!("3D view of {surface}: {region}{applied}.")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::surfaces::BuiltinSurface;
+    use glam::DVec2;
+
+    #[test]
+    fn the_description_follows_the_edits() {
+        let mut scene = Scene::new(BuiltinSurface::Plane, 32);
+        assert_eq!(
+            scene.describe(ForceDirection::Z),
+            "3D view of plane: no boundary is drawn."
+        );
+        scene.add_chart_point(DVec2::new(-2.0, -1.5)).unwrap();
+        assert!(
+            scene
+                .describe(ForceDirection::Z)
+                .contains("one boundary point")
+        );
+        scene.add_chart_point(DVec2::new(2.0, -1.5)).unwrap();
+        scene.add_chart_point(DVec2::new(0.0, 2.0)).unwrap();
+        assert!(
+            scene
+                .describe(ForceDirection::Z)
+                .contains("3 boundary points are placed")
+        );
+        scene.close().unwrap();
+        let closed = scene.describe(ForceDirection::Z);
+        assert!(
+            closed.contains("displaced along z") && closed.contains("(m = 1.706250)"),
+            "{closed}"
+        );
+        scene.apply().unwrap();
+        assert!(
+            scene
+                .describe(ForceDirection::Z)
+                .ends_with("; 1 deformation applied.")
+        );
+    }
+
+    #[test]
+    fn entries_name_every_readout_once() {
+        let scene = Scene::new(BuiltinSurface::Plane, 8);
+        let entries = scene.readouts().entries(ForceDirection::Z);
+        let mut names: Vec<_> = entries.iter().map(|(n, _)| *n).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), entries.len());
+        assert!(entries.contains(&("D", Value::Number(Material::PAPER_BASE.rigidity()))));
+    }
+
+    use crate::plate::Material;
+}

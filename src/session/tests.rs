@@ -1,0 +1,190 @@
+//! The shells' rules, tested natively: what a click does, links in and
+//! out, what is refused and what is kept.
+
+use super::*;
+use crate::plate::Load;
+use glam::DVec3;
+
+fn viewport() -> Viewport {
+    Viewport::new(800.0, 600.0, 1.0)
+}
+
+/// The canvas pixel of the plane's chart point (s, t).
+fn pixel(session: &Session, s: f32, t: f32) -> Vec2 {
+    session.project(Vec3::new(s, t, 0.0)).unwrap()
+}
+
+fn triangle(session: &mut Session) {
+    for (s, t) in [(-2.0, -1.5), (2.0, -1.5), (0.0, 2.0)] {
+        let at = pixel(session, s, t);
+        assert_eq!(session.click(at), Ok(Click::Added));
+    }
+}
+
+#[test]
+fn a_click_on_the_first_point_closes_the_boundary() {
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    triangle(&mut session);
+    let first = pixel(&session, -2.0, -1.5) + Vec2::new(CLOSE_RADIUS - 1.0, 0.0);
+    assert_eq!(session.click(first), Ok(Click::Closed));
+    let r = session.readouts();
+    assert!((r.amplitude.z - 1.70625).abs() < 1e-9 && r.region_vertices > 100);
+    // A click after closing starts a new boundary.
+    let inside = pixel(&session, 0.0, 0.0);
+    assert_eq!(session.click(inside), Ok(Click::Added));
+    assert!(session.scene().region().is_none());
+    assert_eq!(session.click(Vec2::new(1.0, 1.0)), Ok(Click::Missed));
+    assert_eq!(session.click(Vec2::NAN), Err(SessionError::BadPixel));
+}
+
+#[test]
+fn edits_say_what_the_renderer_must_upload() {
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    assert!(session.take_changes().everything);
+    session.set_force(50.0, ForceDirection::Z).unwrap();
+    let changes = session.take_changes();
+    assert!(changes.amplitude && !changes.weights && !changes.everything);
+    triangle(&mut session);
+    session.take_changes();
+    session.close().unwrap();
+    assert!(session.take_changes().weights);
+    session.apply().unwrap();
+    let changes = session.take_changes();
+    assert!(changes.vertices.is_some() && changes.weights && changes.overlay);
+    assert_eq!(session.take_changes(), Changes::default());
+}
+
+#[test]
+fn a_zero_force_keeps_its_direction() {
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    session.set_force(0.0, ForceDirection::Y).unwrap();
+    assert_eq!(session.plate().direction, ForceDirection::Y);
+    assert_eq!(session.plate().q, 0.0);
+    assert_eq!(session.scene().load(), Load::Fixed(DVec3::ZERO));
+}
+
+#[test]
+fn refused_edits_keep_the_session() {
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    triangle(&mut session);
+    session.close().unwrap();
+    let before = session.readouts();
+    assert!(matches!(
+        session.set_material(10000.0, 1.0, 0.1),
+        Err(SessionError::Plate(_))
+    ));
+    let err = session.set_surface("teapot", None).unwrap_err();
+    assert!(
+        err.to_string()
+            .starts_with("unknown surface \"teapot\"; choose one of plane")
+    );
+    assert!(session.set_surface("dome", Some(5000)).is_err());
+    assert!(session.import_mesh(b"solid nothing", "broken.stl").is_err());
+    assert!(
+        session
+            .export_mesh("3mf")
+            .unwrap_err()
+            .to_string()
+            .contains("choose one of obj, stl, ply, glb")
+    );
+    assert_eq!(session.readouts(), before);
+}
+
+#[test]
+fn a_link_round_trips_the_scene() {
+    let mut session = Session::new(BuiltinSurface::Dome, viewport());
+    for (s, t) in [(0.3, 0.3), (0.7, 0.3), (0.5, 0.7)] {
+        session
+            .scene
+            .add_chart_point(glam::DVec2::new(s, t))
+            .unwrap();
+    }
+    session.close().unwrap();
+    session.set_force(-60.0, ForceDirection::Normal).unwrap();
+    session.orbit(40.0, -20.0);
+    let hash = session.share_state("profile,colours,sparkles");
+    assert!(
+        hash.starts_with("surface=dome&pts=0.3,0.3;0.7,0.3;0.5,0.7&closed=1&E=10000"),
+        "{hash}"
+    );
+    assert!(hash.ends_with("&views=profile,colours"), "{hash}");
+    let mut other = Session::new(BuiltinSurface::Plane, viewport());
+    let outcome = other.load_state(&hash).unwrap();
+    assert_eq!(outcome.views, Some(vec!["profile", "colours"]));
+    assert!(outcome.warnings.is_empty());
+    assert_eq!(other.readouts(), session.readouts());
+    assert_eq!(other.plate(), session.plate());
+    assert!((other.camera().yaw - session.camera().yaw).abs() < 1e-5);
+    assert_eq!(other.share_state("profile,colours"), hash);
+}
+
+#[test]
+fn a_bad_link_says_why_in_the_links_terms_and_keeps_the_scene() {
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    let before = session.share_state("");
+    let said =
+        |session: &mut Session, hash: &str| session.load_state(hash).unwrap_err().to_string();
+    assert_eq!(
+        said(&mut session, "preset=fig99"),
+        "the link names an unknown figure \"fig99\""
+    );
+    assert!(said(&mut session, "nu=1").starts_with("the link's plate: Poisson's ratio"));
+    assert!(said(&mut session, "pts=0,0;1,0;2,0&closed=1").starts_with("the link's boundary:"));
+    assert!(said(&mut session, "E=1e-30&q=1").contains("bad E"));
+    let huge = format!("cam=1{},0,1", "0".repeat(39));
+    assert!(said(&mut session, &huge).contains("bad cam"));
+    assert_eq!(session.share_state(""), before);
+}
+
+#[test]
+fn a_huge_but_finite_camera_angle_still_gives_a_view() {
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    session
+        .load_state("cam=300000000000000000000000000000000000,0.5,1")
+        .unwrap();
+    let view = session.view();
+    assert!(view.view_projection.is_finite() && view.eye.is_finite());
+    assert!(session.camera().yaw.abs() <= std::f32::consts::PI);
+}
+
+#[test]
+fn a_figure_shows_its_own_parameters_and_direction() {
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    session.load_preset("fig6b").unwrap();
+    let plate = session.plate();
+    assert_eq!(plate.direction, ForceDirection::Y);
+    assert_eq!(plate.q, -40.0);
+    assert!(session.share_state("").starts_with("preset=fig6b&"));
+    let err = session.load_preset("fig9").unwrap_err().to_string();
+    assert!(
+        err.starts_with("unknown preset \"fig9\"; choose one of fig3, fig4a"),
+        "{err}"
+    );
+    // A new surface is no longer the figure.
+    session.set_surface("torus", Some(32)).unwrap();
+    assert!(session.share_state("").starts_with("surface=torus&"));
+}
+
+#[test]
+fn the_teaching_data_follows_the_boundary() {
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    assert!(session.mapping_view().is_err());
+    triangle(&mut session);
+    let open = session.mapping_view().unwrap().boundary.len();
+    assert_eq!(
+        open, 4,
+        "drawn before closing, closed back to the first point"
+    );
+    session.close().unwrap();
+    let profile = session.profile().unwrap();
+    assert!(profile.weight.iter().cloned().fold(0.0, f64::max) > 0.9);
+    assert_eq!(session.mapping_view().unwrap().disk_profile[0], 1.0);
+}
+
+#[test]
+fn the_viewport_stays_usable_whatever_the_page_says() {
+    let v = Viewport::new(f32::NAN, -5.0, 100.0);
+    assert_eq!(v.css, Vec2::ONE);
+    assert_eq!(v.pixel_ratio, 4.0);
+    assert_eq!(Viewport::new(300.0, 200.0, 2.0).device_pixels(), (600, 400));
+}
