@@ -107,7 +107,7 @@ function slider(app, quads) {
   return { vertices: (quads + 1) ** 2, region: app.readouts().region, usPerChange: us };
 }
 
-const canvas = document.getElementById('canvas');
+const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('canvas'));
 const out = document.getElementById('results');
 try {
   await init();

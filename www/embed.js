@@ -3,5 +3,5 @@
 // disconnectedCallback calls destroy()).
 document.getElementById('remove-second').addEventListener('click', (event) => {
   document.getElementById('second')?.remove();
-  event.target.disabled = true;
+  /** @type {HTMLButtonElement} */ (event.target).disabled = true;
 });

@@ -56,10 +56,10 @@ export function drawMapping(canvas, view, m) {
   const scale = Math.min((half - 2 * pad) / (x1 - x0 || 1), (height - 2 * pad) / (y1 - y0 || 1));
   const cx = (half - scale * (x1 - x0)) / 2;
   const cy = (height - scale * (y1 - y0)) / 2;
-  const chart = ([x, y]) => [cx + (x - x0) * scale, height - (cy + (y - y0) * scale)];
+  const chart = (/** @type {number[]} */ [x, y]) => [cx + (x - x0) * scale, height - (cy + (y - y0) * scale)];
   // Disk: the unit circle in the right square.
   const radius = (Math.min(half, height) - 2 * pad) / 2;
-  const disk = ([u, v]) => [half + half / 2 + u * radius, height / 2 - v * radius];
+  const disk = (/** @type {number[]} */ [u, v]) => [half + half / 2 + u * radius, height / 2 - v * radius];
 
   const polyline = (points, map, close = false) => {
     ctx.beginPath();
@@ -71,12 +71,11 @@ export function drawMapping(canvas, view, m) {
     if (close) ctx.closePath();
   };
 
-  // The plate solution on the disk: shaded by (ρ² − 1)², the sign of m as hue.
+  // The plate solution on the disk, w(ρ) sampled by the core from the
+  // centre to the rim; the sign of m as hue.
   const shade = ctx.createRadialGradient(half + half / 2, height / 2, 0, half + half / 2, height / 2, radius);
-  for (let k = 0; k <= 20; k++) {
-    const rho = k / 20;
-    shade.addColorStop(rho, deflectionColour(m, (rho * rho - 1) ** 2));
-  }
+  const profile = view.diskProfile;
+  profile.forEach((w, k) => shade.addColorStop(k / (profile.length - 1), deflectionColour(m, w)));
   ctx.beginPath();
   ctx.arc(half + half / 2, height / 2, radius, 0, 2 * Math.PI);
   ctx.fillStyle = shade;
@@ -117,7 +116,7 @@ export function drawMapping(canvas, view, m) {
   ctx.arc(half + half / 2, height / 2, radius, 0, 2 * Math.PI);
   ctx.stroke();
 
-  const dot = ([x, y], label, offset = 6) => {
+  const dot = (/** @type {number[]} */ [x, y], /** @type {string} */ label, offset = 6) => {
     ctx.fillStyle = colours.fg;
     ctx.beginPath();
     ctx.arc(x, y, 3.5, 0, 2 * Math.PI);

@@ -3,6 +3,7 @@
 //! in Cargo.lock, npm packages, Debian's Chromium) before using it.
 
 mod bench;
+mod lint;
 mod serve;
 mod size;
 mod tools;
@@ -32,8 +33,10 @@ enum Command {
         #[arg(long, default_value = "127.0.0.1")]
         host: String,
     },
-    /// Run every test: Rust (unit, integration, CLI, benchmarks once) and
-    /// the browser tests in headless Chromium on WebGPU and WebGL2.
+    /// Run every test: the lint gate (rustfmt, clippy natively and for
+    /// wasm32, the TypeScript check of www/), Rust (unit, integration, CLI,
+    /// benchmarks once) and the browser tests in headless Chromium on
+    /// WebGPU and WebGL2.
     Test,
     /// Measure: the native benchmarks (criterion) and the same steps in
     /// headless Chromium; prints ns/vertex for both.
@@ -76,6 +79,7 @@ fn test() -> Result<(), String> {
     let browser_tests = root.join("tests/browser");
     // The npm packages come first: the Rust tests read the bunny they hold.
     let bunny = tools::bunny_obj(&root)?;
+    lint::rust(&root)?;
     tools::step("Rust tests");
     tools::run(
         tools::cargo()
@@ -96,6 +100,7 @@ fn test() -> Result<(), String> {
             .current_dir(&root),
     )?;
     wasm::build()?;
+    lint::types(&root)?;
     let dist = wasm::dist()?;
     tools::step("Size of what the page transfers (dist/)");
     let total = size::report(&dist)?;

@@ -7,12 +7,17 @@ use std::path::Path;
 pub const BUDGET_GZIP_BYTES: u64 = 900 * 1000;
 
 /// What the demo page (index.html) loads.
-const PAGE: [&str; 8] = [
+const PAGE: [&str; 13] = [
     "index.html",
     "style.css",
     "main.js",
-    "plate-sculpt.js",
+    "controls.js",
+    "link.js",
     "teaching.js",
+    "view.js",
+    "gestures.js",
+    "format.js",
+    "loader.js",
     "favicon.svg",
     "pkg/plate_sculpt.js",
     "pkg/plate_sculpt_bg.wasm",

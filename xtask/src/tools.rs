@@ -51,6 +51,28 @@ pub fn ensure_wasm_target() -> Result<(), String> {
     run(Command::new("rustup").args(["target", "add", "wasm32-unknown-unknown"]))
 }
 
+/// Adds rustup components (rustfmt, clippy) that the toolchain lacks.
+pub fn ensure_rust_components(components: &[&str]) -> Result<(), String> {
+    let installed = output(Command::new("rustup").args(["component", "list", "--installed"]))
+        .unwrap_or_default();
+    let missing: Vec<&str> = components
+        .iter()
+        .copied()
+        .filter(|c| {
+            !installed
+                .lines()
+                .any(|l| l.starts_with(&format!("{c}-")) || l.trim() == *c)
+        })
+        .collect();
+    if missing.is_empty() {
+        return Ok(());
+    }
+    step(&format!("Installing {}", missing.join(", ")));
+    run(Command::new("rustup")
+        .args(["component", "add"])
+        .args(&missing))
+}
+
 /// The version of a package recorded in Cargo.lock.
 pub fn locked_version(root: &Path, package: &str) -> Result<String, String> {
     let lock = std::fs::read_to_string(root.join("Cargo.lock"))

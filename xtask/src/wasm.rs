@@ -75,7 +75,7 @@ fn compile(root: &Path) -> Result<PathBuf, String> {
 fn bindgen(root: &Path, module: &Path, out_dir: &Path, strip: bool) -> Result<PathBuf, String> {
     let wasm_bindgen = tools::ensure_wasm_bindgen(root)?;
     let mut command = std::process::Command::new(&wasm_bindgen);
-    command.args(["--target", "web", "--no-typescript"]);
+    command.args(["--target", "web"]);
     if strip {
         command.args(["--remove-name-section", "--remove-producers-section"]);
     }
@@ -88,13 +88,21 @@ fn bindgen(root: &Path, module: &Path, out_dir: &Path, strip: bool) -> Result<Pa
 
 /// The files of www/ that make the product (the benchmark page, the gallery
 /// and the README's screenshot stay behind).
-const SHIPPED: [&str; 9] = [
+pub const SHIPPED: [&str; 17] = [
     "index.html",
     "embed.html",
     "embed.js",
     "main.js",
+    "controls.js",
+    "link.js",
     "teaching.js",
     "plate-sculpt.js",
+    "plate-sculpt.d.ts",
+    "view.js",
+    "element.js",
+    "gestures.js",
+    "format.js",
+    "loader.js",
     "style.css",
     "plate-sculpt.css",
     "favicon.svg",

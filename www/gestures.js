@@ -1,0 +1,127 @@
+// Pointer, wheel and keyboard input on a canvas, turned into intentions: a
+// click (or tap) at a point, an orbit by a drag, a zoom by the wheel or a
+// pinch, a long press, and the editing keys. Knows nothing of the session.
+
+/** A press that moves less than this many CSS pixels is a click (or tap). */
+export const DRAG_THRESHOLD = 4;
+/** A press held this long without moving closes the boundary (touch has no Enter). */
+export const LONG_PRESS_MS = 600;
+/** Camera steps for the keyboard. */
+const KEY_ORBIT_PX = 12;
+const KEY_ZOOM = 1.15;
+
+/** What a key does on the view, or undefined. */
+export function keyAction(event) {
+  const ctrl = event.ctrlKey || event.metaKey;
+  if (ctrl && (event.key === 'z' || event.key === 'Z' || event.key === 'y')) {
+    return event.key === 'y' || event.shiftKey ? { edit: 'redo' } : { edit: 'undo' };
+  }
+  const camera = { ArrowLeft: [-KEY_ORBIT_PX, 0], ArrowRight: [KEY_ORBIT_PX, 0], ArrowUp: [0, -KEY_ORBIT_PX], ArrowDown: [0, KEY_ORBIT_PX] };
+  if (camera[event.key]) return { orbit: camera[event.key] };
+  switch (event.key) {
+    case 'Enter': return { edit: 'close' };
+    case 'Backspace': return { edit: 'removeLastPoint' };
+    case 'Escape': return { edit: 'clear' };
+    case '+': case '=': return { zoom: 1 / KEY_ZOOM };
+    case '-': return { zoom: KEY_ZOOM };
+    default: return undefined;
+  }
+}
+
+/**
+ * Listens on `canvas` and calls `handlers`: `click(x, y)` in CSS pixels from
+ * the canvas's corner, `orbit(dx, dy)`, `zoom(factor)`, `longPress()`, and
+ * `busy()` (true while input must wait). `listen(target, type, handler,
+ * options)` adds a listener that the caller removes later.
+ */
+export class Gestures {
+  #canvas;
+  #handlers;
+  #press = null;
+  #pointers = new Map();
+
+  constructor(canvas, handlers, listen) {
+    this.#canvas = canvas;
+    this.#handlers = handlers;
+    listen(canvas, 'pointerdown', (e) => this.#down(e));
+    listen(canvas, 'pointermove', (e) => this.#move(e));
+    listen(canvas, 'pointerup', (e) => this.#up(e));
+    listen(canvas, 'pointercancel', (e) => this.#cancel(e));
+    listen(canvas, 'wheel', (e) => this.#wheel(e), { passive: false });
+    listen(canvas, 'contextmenu', (e) => e.preventDefault());
+  }
+
+  /** Forgets a press in progress (the view is going away). */
+  stop() {
+    this.#cancelPress();
+  }
+
+  #down(event) {
+    if (this.#handlers.busy()) return;
+    try {
+      // Keep getting moves when the pointer leaves the canvas mid-drag.
+      this.#canvas.setPointerCapture(event.pointerId);
+    } catch {
+      // A pointer the browser no longer tracks (a synthetic one) cannot be captured; carry on.
+    }
+    this.#pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
+    if (this.#pointers.size === 1) {
+      const press = { id: event.pointerId, x: event.clientX, y: event.clientY, moved: false, done: false };
+      this.#press = press;
+      press.timer = setTimeout(() => {
+        if (this.#press === press && !press.moved) {
+          press.done = this.#handlers.longPress();
+        }
+      }, LONG_PRESS_MS);
+    } else {
+      this.#cancelPress();
+    }
+  }
+
+  #move(event) {
+    const last = this.#pointers.get(event.pointerId);
+    if (!last || this.#handlers.busy()) return;
+    if (this.#pointers.size === 2) {
+      // Pinch: the change in distance between the two fingers zooms.
+      const other = [...this.#pointers.entries()].find(([id]) => id !== event.pointerId)[1];
+      const before = Math.hypot(last.x - other.x, last.y - other.y);
+      const after = Math.hypot(event.clientX - other.x, event.clientY - other.y);
+      if (before > 0 && after > 0) this.#handlers.zoom(before / after);
+    } else if (this.#press) {
+      const press = this.#press;
+      if (!press.moved && Math.hypot(event.clientX - press.x, event.clientY - press.y) > DRAG_THRESHOLD) {
+        press.moved = true;
+        clearTimeout(press.timer);
+      }
+      if (press.moved) this.#handlers.orbit(event.clientX - last.x, event.clientY - last.y);
+    }
+    this.#pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
+  }
+
+  #up(event) {
+    const press = this.#press;
+    this.#pointers.delete(event.pointerId);
+    if (!press || press.id !== event.pointerId) return;
+    clearTimeout(press.timer);
+    this.#press = null;
+    if (press.moved || press.done || this.#handlers.busy()) return;
+    const box = this.#canvas.getBoundingClientRect();
+    this.#handlers.click(event.clientX - box.left, event.clientY - box.top);
+  }
+
+  #cancel(event) {
+    this.#pointers.delete(event.pointerId);
+    this.#cancelPress();
+  }
+
+  #cancelPress() {
+    if (this.#press) clearTimeout(this.#press.timer);
+    this.#press = null;
+  }
+
+  #wheel(event) {
+    event.preventDefault();
+    if (this.#handlers.busy()) return;
+    this.#handlers.zoom(Math.exp(event.deltaY * 0.0015));
+  }
+}
