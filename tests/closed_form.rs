@@ -1,10 +1,12 @@
-//! The closed-form plate solution against DESIGN.md's reference table and
-//! the invariants that make it a clamped plate.
+//! The closed-form plate solution against the reference table of
+//! docs/method.md and the invariants that make it a clamped plate.
 
 use glam::{DVec2, DVec3};
 use plate_sculpt::map::radial::RadialMap;
 use plate_sculpt::map::region::{Boundary, Region};
 use plate_sculpt::plate::{self, Material};
+
+mod support;
 
 /// E, μ, h, q, D as an exact fraction, m as an exact fraction, the table's D, the table's m.
 type Row = (f64, f64, f64, f64, f64, f64, f64, f64);
@@ -82,10 +84,6 @@ const TABLE: [Row; 7] = [
     ),
 ];
 
-fn relative_error(a: f64, b: f64) -> f64 {
-    (a - b).abs() / b.abs()
-}
-
 #[test]
 fn rigidity_and_amplitude_match_every_row_of_the_table() {
     for (e, nu, h, q, d_exact, m_exact, d_table, m_table) in TABLE {
@@ -113,17 +111,10 @@ fn poisson_ratio_0_6_is_accepted_but_flagged() {
     assert!(Material::PAPER_BASE.warnings().is_empty());
 }
 
-fn polygon(points: &[(f64, f64)]) -> RadialMap {
-    let boundary = Boundary::new(points.iter().map(|&(x, y)| DVec2::new(x, y))).unwrap();
-    RadialMap::new(&Region::new(boundary).unwrap())
-}
+use support::{polygon_map as polygon, relative_error};
 
 fn ellipse(a: f64, b: f64, n: usize) -> RadialMap {
-    let boundary = Boundary::new((0..n).map(|k| {
-        let t = std::f64::consts::TAU * k as f64 / n as f64;
-        DVec2::new(a * t.cos(), b * t.sin())
-    }))
-    .unwrap();
+    let boundary = Boundary::new(support::ellipse((0.0, 0.0), (a, b), n)).unwrap();
     RadialMap::new(&Region::new(boundary).unwrap())
 }
 

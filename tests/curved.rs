@@ -8,6 +8,8 @@ use plate_sculpt::geometry::periodic::nearest_copy;
 use plate_sculpt::geometry::surfaces::{BuiltinSurface, Parametrization};
 use plate_sculpt::map::radial::RadialMap;
 use plate_sculpt::scene::Scene;
+
+mod support;
 use std::f64::consts::TAU;
 
 fn ellipse(centre: (f64, f64), radii: (f64, f64), n: usize) -> Vec<DVec2> {
@@ -40,12 +42,7 @@ fn cases() -> Vec<(BuiltinSurface, Vec<DVec2>)> {
 }
 
 fn closed(surface: BuiltinSurface, boundary: &[DVec2]) -> Scene {
-    let mut scene = Scene::new(surface, 128);
-    for &p in boundary {
-        scene.add_chart_point(p).unwrap();
-    }
-    scene.close().unwrap_or_else(|e| panic!("{surface:?}: {e}"));
-    scene
+    support::closed_scene(surface, 128, boundary)
 }
 
 /// Arc length of S along the chart segment a → b, finely.

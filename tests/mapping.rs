@@ -3,12 +3,11 @@
 
 use glam::DVec2;
 use plate_sculpt::map::radial::RadialMap;
-use plate_sculpt::map::region::{Boundary, Region, RegionError};
+use plate_sculpt::map::region::{Region, RegionError};
 use std::f64::consts::TAU;
 
-fn boundary(points: &[(f64, f64)]) -> Boundary {
-    Boundary::new(points.iter().map(|&(x, y)| DVec2::new(x, y))).unwrap()
-}
+mod support;
+use support::boundary;
 
 #[test]
 fn square_corners_map_to_quarter_turns() {

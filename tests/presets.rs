@@ -1,9 +1,9 @@
-//! The paper's figures: every preset's readouts equal DESIGN.md's table,
+//! The paper's figures: every preset's readouts equal the reference table,
 //! the undeformed variants do not move, and every preset builds.
 
 use plate_sculpt::scene::presets;
 
-/// (preset, D, m) from the table in DESIGN.md §1.2.
+/// (preset, D, m) from the reference table (docs/method.md).
 const TABLE: [(&str, f64, f64); 8] = [
     ("fig3", 0.915751, 1.706250),
     ("fig4b", 0.915751, 1.706250),
@@ -15,10 +15,8 @@ const TABLE: [(&str, f64, f64); 8] = [
     ("fig5d", 2.747253, -0.682500),
 ];
 
-/// Equal to 6 significant digits.
-fn six_digits(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 5e-6 * b.abs()
-}
+mod support;
+use support::six_digits;
 
 #[test]
 fn readouts_equal_the_table() {

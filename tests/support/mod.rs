@@ -1,0 +1,85 @@
+//! What the integration tests share: tolerance checks with messages that
+//! say what was compared, and the shapes they draw regions with.
+//!
+//! Each test file takes what it needs (`mod support;`), so some items go
+//! unused in some files.
+#![allow(dead_code)]
+
+use glam::{DVec2, DVec3};
+use plate_sculpt::geometry::surfaces::BuiltinSurface;
+use plate_sculpt::map::radial::RadialMap;
+use plate_sculpt::map::region::{Boundary, Region};
+use plate_sculpt::scene::Scene;
+use std::f64::consts::TAU;
+
+/// |a − b| / |b|.
+pub fn relative_error(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+/// Asserts that `actual` is within `tolerance` of `expected`, relatively.
+#[track_caller]
+pub fn assert_relative(actual: f64, expected: f64, tolerance: f64, what: &str) {
+    let error = relative_error(actual, expected);
+    assert!(
+        error <= tolerance,
+        "{what}: {actual} vs {expected} (relative error {error:.3e} > {tolerance:.1e})"
+    );
+}
+
+/// Asserts that `actual` is within `tolerance` of `expected`, absolutely.
+#[track_caller]
+pub fn assert_near(actual: f64, expected: f64, tolerance: f64, what: &str) {
+    assert!(
+        (actual - expected).abs() <= tolerance,
+        "{what}: {actual} vs {expected} (off by {:.3e} > {tolerance:.1e})",
+        (actual - expected).abs()
+    );
+}
+
+/// Equal to 6 significant digits, as the readouts show numbers.
+pub fn six_digits(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 5e-6 * b.abs()
+}
+
+/// Chart points from pairs.
+pub fn points(pairs: &[(f64, f64)]) -> Vec<DVec2> {
+    pairs.iter().map(|&(x, y)| DVec2::new(x, y)).collect()
+}
+
+/// A closed boundary through `pairs`.
+pub fn boundary(pairs: &[(f64, f64)]) -> Boundary {
+    Boundary::new(points(pairs)).unwrap()
+}
+
+/// The radial map of the polygon through `pairs`, centred at its area centroid.
+pub fn polygon_map(pairs: &[(f64, f64)]) -> RadialMap {
+    RadialMap::new(&Region::new(boundary(pairs)).unwrap())
+}
+
+/// `n` points of the ellipse with semi-axes `radii` round `centre`, the
+/// first on the positive x side, counter-clockwise.
+pub fn ellipse(centre: (f64, f64), radii: (f64, f64), n: usize) -> Vec<DVec2> {
+    (0..n)
+        .map(|k| {
+            let t = TAU * k as f64 / n as f64;
+            DVec2::new(centre.0 + radii.0 * t.cos(), centre.1 + radii.1 * t.sin())
+        })
+        .collect()
+}
+
+/// The paper's Figure 3 triangle on the plane, as (x, y) pairs.
+pub const TRIANGLE: [(f64, f64); 3] = [(-2.0, -1.5), (2.0, -1.5), (0.0, 2.0)];
+
+/// The base case's amplitude m along z (E 10000, μ 0.3, h 0.1, q 100).
+pub const M_BASE: DVec3 = DVec3::new(0.0, 0.0, 1.70625);
+
+/// A scene on `surface` at `resolution` with the chart boundary `boundary` closed.
+pub fn closed_scene(surface: BuiltinSurface, resolution: u32, boundary: &[DVec2]) -> Scene {
+    let mut scene = Scene::new(surface, resolution);
+    for &p in boundary {
+        scene.add_chart_point(p).unwrap();
+    }
+    scene.close().unwrap_or_else(|e| panic!("{surface:?}: {e}"));
+    scene
+}
