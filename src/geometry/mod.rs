@@ -1,8 +1,8 @@
 //! Surfaces and meshes: what a region is drawn on.
 //!
 //! Layer 2 of the crate (see `lib.rs`). May use glam and [`crate::names`];
-//! must not use the plate, the maps, the scene, wgpu or anything of the
-//! browser: it is the geometry any of them may stand on.
+//! must not use the maps or any layer above them (what a visitor edits, the
+//! renderer, the shells): it is the geometry they all stand on.
 //!
 //! - [`mesh`]: indexed triangle meshes with normals, vertex areas, adjacency,
 //!   an optional (s, t) chart per vertex and seams; local updates;

@@ -2,8 +2,8 @@
 //! draws to a weight per vertex.
 //!
 //! Layer 3 of the crate (see `lib.rs`). May use [`crate::geometry`] and the
-//! closed form of [`crate::plate::disk`]; must not use the scene, wgpu or
-//! anything of the browser.
+//! closed form of [`crate::plate::disk`]; must not use any layer above it
+//! (what a visitor edits, the renderer, the shells).
 //!
 //! - [`region`]: a closed boundary in a 2D chart, its arc length, area
 //!   centroid and the star-shape test;

@@ -20,6 +20,7 @@
 //! page can load its default scene instead of half of one.
 
 use super::spec::{ForceSpec, SceneSpec, SpecBoundary};
+use crate::geometry::surfaces::{BuiltinSurface, MAX_RESOLUTION};
 use crate::plate::ForceDirection;
 use glam::DVec2;
 use std::fmt::Write;
@@ -93,9 +94,8 @@ impl SceneSpec {
                     let n: u32 = value.parse().map_err(|_| {
                         bad("res", format!("\"{}\" is not a whole number", clip(value)))
                     })?;
-                    if !(1..=1024).contains(&n) {
-                        return Err(bad("res", format!("{n} is outside 1 to 1024")));
-                    }
+                    BuiltinSurface::check_resolution(n)
+                        .map_err(|_| bad("res", format!("{n} is outside 1 to {MAX_RESOLUTION}")))?;
                     scene.resolution = Some(n);
                 }
                 "pts" => scene.boundary = SpecBoundary::Chart(points(value)?),
