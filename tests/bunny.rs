@@ -181,3 +181,109 @@ fn exports_load_back_in_the_files_own_units() {
         assert!((*p - *o).length() <= 2e-6 * o.length().max(1.0) || (*p - *o).length() > 1e-4);
     }
 }
+
+/// Runs the command line on `file` with boundary `points` (in the file's
+/// units), writing `out`; returns the stats.
+fn deform_file(
+    file: &std::path::Path,
+    points: &[Vec3],
+    out: &std::path::Path,
+) -> serde_json::Value {
+    let boundary: Vec<String> = points
+        .iter()
+        .map(|p| format!("{},{},{}", p.x, p.y, p.z))
+        .collect();
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_plate-sculpt"))
+        .args(["deform", "--input"])
+        .arg(file)
+        .args([
+            "--boundary",
+            &boundary.join(";"),
+            "--force",
+            "0,50,0",
+            "--out",
+        ])
+        .arg(out)
+        .args(["--stats", "-"])
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    serde_json::from_slice(&output.stdout).unwrap()
+}
+
+/// The largest distance a vertex moved between two files of one mesh.
+fn largest_move(before: &[u8], after: &[u8], name: &str) -> f64 {
+    let a = io::import(before, name).unwrap().mesh;
+    let b = io::import(after, name).unwrap().mesh;
+    assert_eq!(a.vertex_count(), b.vertex_count());
+    a.positions()
+        .iter()
+        .zip(b.positions())
+        .map(|(p, q)| p.as_dvec3().distance(q.as_dvec3()))
+        .fold(0.0, f64::max)
+}
+
+#[test]
+#[ignore = "needs the bunny as OBJ in PLATE_SCULPT_BUNNY (cargo xtask test provides it)"]
+fn the_command_line_speaks_the_files_units() {
+    let path = std::env::var("PLATE_SCULPT_BUNNY").expect(NEEDS);
+    let dir = std::env::temp_dir().join(format!("plate-sculpt-units-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // A ring on the back, in the package's own coordinates.
+    let ring: Vec<Vec3> = (0..7)
+        .map(|k| {
+            let a = std::f32::consts::TAU * k as f32 / 7.0;
+            BACK + 1.1 * Vec3::new(a.cos(), 0.0, a.sin())
+        })
+        .collect();
+    let original = std::fs::read(&path).unwrap();
+    let out = dir.join("bunny-out.obj");
+    let stats = deform_file(std::path::Path::new(&path), &ring, &out);
+    let moved = largest_move(&original, &std::fs::read(&out).unwrap(), "bunny.obj");
+    let max = stats["max_displacement"].as_f64().unwrap();
+    assert!(max > 0.3, "the back moves visibly in file units: {max}");
+    assert!(
+        (moved - max).abs() <= 1e-4 * max,
+        "the stats' largest displacement {max} is the file's {moved}"
+    );
+    // The boundary snapped near the points given, in the file's units.
+    for (p, b) in ring.iter().zip(stats["boundary"].as_array().unwrap()) {
+        let b = Vec3::new(
+            b[0].as_f64().unwrap() as f32,
+            b[1].as_f64().unwrap() as f32,
+            b[2].as_f64().unwrap() as f32,
+        );
+        assert!(p.distance(b) < 0.6, "{p} snapped to {b}");
+    }
+
+    // The same bunny in units a thousand times smaller: the same shape, scaled.
+    let mesh = io::import(&original, "bunny.obj").unwrap().mesh;
+    let big: Vec<Vec3> = mesh.positions().iter().map(|p| *p * 1000.0).collect();
+    let scaled =
+        plate_sculpt::geometry::mesh::Mesh::new(big, mesh.triangles().to_vec(), None).unwrap();
+    let file = dir.join("bunny-mm.obj");
+    std::fs::write(&file, io::export(&scaled, MeshFormat::Obj)).unwrap();
+    let ring_mm: Vec<Vec3> = ring.iter().map(|p| *p * 1000.0).collect();
+    let out_mm = dir.join("bunny-mm-out.obj");
+    let stats_mm = deform_file(&file, &ring_mm, &out_mm);
+    let ratio = |key: &str| stats_mm[key].as_f64().unwrap() / stats[key].as_f64().unwrap();
+    assert!(
+        (ratio("max_displacement") - 1000.0).abs() < 1e-3 * 1000.0,
+        "{}",
+        ratio("max_displacement")
+    );
+    assert!((ratio("scale") - 1e-3).abs() < 1e-9);
+    assert_eq!(stats_mm["region_vertices"], stats["region_vertices"]);
+    for axis in 0..3 {
+        let (a, b) = (
+            stats["centre"][axis].as_f64().unwrap(),
+            stats_mm["centre"][axis].as_f64().unwrap(),
+        );
+        assert!((b - 1000.0 * a).abs() < 1e-2, "centre {axis}: {a} vs {b}");
+    }
+    std::fs::remove_dir_all(dir).ok();
+}

@@ -450,7 +450,15 @@ fn meshes_from_files_and_to_any_format() {
     );
     assert_eq!(stats["normal_force"], -80.0);
     assert!(stats["force"].is_null());
-    assert!((stats["m_normal"].as_f64().unwrap() + 80.0 / 64.0 / (250.0 / 273.0)).abs() < 1e-12);
+    // m in the file's units: the view's m over the scale the file was placed at.
+    let scale = stats["scale"].as_f64().unwrap();
+    assert!(
+        (scale - 3.0 / (72.0f64 + 0.9 * 0.9).sqrt() * 2.0).abs() < 1e-6,
+        "{scale}"
+    );
+    assert!(
+        (stats["m_normal"].as_f64().unwrap() * scale + 80.0 / 64.0 / (250.0 / 273.0)).abs() < 1e-12
+    );
     assert!(stats["region_vertices"].as_u64().unwrap() > 50);
     // Pushed in along the normal near the dome's top: O moves down.
     assert!(stats["m"][2].as_f64().unwrap() < -1.0);

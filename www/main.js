@@ -86,6 +86,7 @@ function updateReadouts(r = view.readouts()) {
   fillReadouts(document, r);
   enableButtons(r);
   $('warnings').textContent = r.warnings.join(' ');
+  $('units').textContent = r.units;
   status.textContent = statusSentence(r, { meshName: view.meshName });
   updateTeaching(r);
 }

@@ -167,6 +167,15 @@ impl Scene {
         &self.source
     }
 
+    /// How the scene's units relate to its source's: a mesh file's
+    /// placement in view, the identity on a built-in surface.
+    pub fn placement(&self) -> Placement {
+        match &self.source {
+            Source::Imported { placement, .. } => *placement,
+            Source::Builtin(_) => Placement::IDENTITY,
+        }
+    }
+
     /// The built-in surface the scene is on, if it is on one.
     pub fn base_surface(&self) -> Option<BuiltinSurface> {
         self.sculpted().map(SculptedSurface::base)

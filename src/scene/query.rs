@@ -19,6 +19,18 @@ pub struct Query {
 }
 
 impl Scene {
+    /// [`Scene::query`] with the point and the answer in the units of the
+    /// scene's source (a mesh file's own).
+    pub fn query_in_file_units(&self, point: DVec3) -> Query {
+        let placement = self.placement();
+        let q = self.query(placement.point_to_world(point).as_vec3());
+        Query {
+            point: placement.point_to_file(q.point),
+            rho: q.rho,
+            displacement: placement.vector_to_file(q.displacement),
+        }
+    }
+
     /// The displacement at the surface point closest to `point`, from the
     /// disk map (exact, not interpolated between vertices).
     pub fn query(&self, point: Vec3) -> Query {

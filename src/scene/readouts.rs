@@ -7,6 +7,7 @@
 //! [`Readouts::entries`] by name.
 
 use super::edit::{Scene, Source};
+use super::placement::Placement;
 use crate::plate::{Amplitude, ForceDirection};
 use glam::DVec3;
 
@@ -34,6 +35,8 @@ pub struct Readouts {
     pub undo: usize,
     /// Undone deformations that can be redone.
     pub redo: usize,
+    /// The units the lengths above are in, in words.
+    pub units: String,
 }
 
 /// One readout's value, as a shell shows it.
@@ -51,9 +54,24 @@ pub enum Value {
     Point(Option<DVec3>),
     /// Sentences.
     Texts(Vec<String>),
+    /// A word or phrase.
+    Text(String),
 }
 
 impl Readouts {
+    /// These readouts in the units of the scene's source (`placement`): a
+    /// mesh file's own units, in which the exported file is written.
+    /// Displacements and points change; D and counts do not.
+    pub fn in_units(&self, placement: Placement) -> Readouts {
+        Readouts {
+            amplitude: placement.vector_to_file(self.amplitude),
+            normal_amplitude: self.normal_amplitude.map(|m| m / placement.scale),
+            max_displacement: self.max_displacement / placement.scale,
+            centre: self.centre.map(|c| placement.point_to_file(c)),
+            ..self.clone()
+        }
+    }
+
     /// The signed m along `direction`, as the force slider's readout shows it.
     pub fn signed_amplitude(&self, direction: ForceDirection) -> f64 {
         self.normal_amplitude
@@ -75,6 +93,7 @@ impl Readouts {
             ("points", Value::Count(self.points)),
             ("undo", Value::Count(self.undo)),
             ("redo", Value::Count(self.redo)),
+            ("units", Value::Text(self.units.clone())),
         ]
     }
 }
@@ -105,6 +124,22 @@ impl Scene {
             points: self.points().len(),
             undo: self.undo_depth(),
             redo: self.redo_depth(),
+            units: self.units(),
+        }
+    }
+
+    /// The units lengths are shown in: the surface's own, or, on a mesh
+    /// file placed in view, how many of the file's units one view unit is.
+    pub fn units(&self) -> String {
+        match self.source() {
+            Source::Builtin(_) => "surface units".into(),
+            Source::Imported { placement, .. } => {
+                let per_view = 1.0 / placement.scale;
+                format!(
+                    "view units (the mesh is scaled to fit the view: 1 view unit = {} file units)",
+                    significant(per_view, 4)
+                )
+            }
         }
     }
 
@@ -143,6 +178,15 @@ impl Scene {
         };
         format!("3D view of {surface}: {region}{applied}.")
     }
+}
+
+/// `x` to `digits` significant digits, without an exponent for everyday sizes.
+fn significant(x: f64, digits: i32) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let decimals = (digits - 1 - x.abs().log10().floor() as i32).clamp(0, 12) as usize;
+    format!("{x:.decimals$}")
 }
 
 #[cfg(test)]
@@ -197,4 +241,12 @@ mod tests {
     }
 
     use crate::plate::Material;
+
+    #[test]
+    fn units_say_how_a_mesh_was_scaled() {
+        assert_eq!(Scene::new(BuiltinSurface::Plane, 4).units(), "surface units");
+        assert_eq!(significant(23.6257, 4), "23.63");
+        assert_eq!(significant(0.00423456, 3), "0.00423");
+        assert_eq!(significant(1234.6, 4), "1235");
+    }
 }

@@ -215,10 +215,13 @@ impl SceneSpec {
                     .iter()
                     .enumerate()
                     .try_for_each(|(i, &p)| scene.add_chart_point(p).map_err(|e| (i, e))),
-                SpecBoundary::Near(points) => points
-                    .iter()
-                    .enumerate()
-                    .try_for_each(|(i, p)| scene.add_point_near(p.as_vec3()).map_err(|e| (i, e))),
+                SpecBoundary::Near(points) => {
+                    let placement = scene.placement();
+                    points.iter().enumerate().try_for_each(|(i, &p)| {
+                        let world = placement.point_to_world(p).as_vec3();
+                        scene.add_point_near(world).map_err(|e| (i, e))
+                    })
+                }
             };
             placed.map_err(|(i, error)| SpecError::Point {
                 index: i + 1,

@@ -14,7 +14,7 @@ const SHAPES: &'static str = r#"
 export interface Readouts {
   D: number; m: number; amplitude: [number, number, number]; max: number;
   region: number; closed: boolean; centre: [number, number, number] | null;
-  warnings: string[]; points: number; undo: number; redo: number;
+  warnings: string[]; points: number; undo: number; redo: number; units: string;
 }
 /** The plate parameters as the sliders show them. */
 export interface Plate { E: number; nu: number; h: number; q: number; axis: 'x' | 'y' | 'z' | 'normal'; }
@@ -70,6 +70,7 @@ fn value(v: &Value) -> JsValue {
         Value::Vector(v) => vector(*v),
         Value::Point(p) => p.map_or(JsValue::NULL, vector),
         Value::Texts(t) => strings(t.iter().map(String::as_str)).into(),
+        Value::Text(t) => JsValue::from_str(t),
     }
 }
 

@@ -24,9 +24,8 @@ pub struct DeformArgs {
     /// Built-in surface: plane, dome, wave, sphere, torus or bust.
     #[arg(long, conflicts_with = "input")]
     surface: Option<String>,
-    /// A mesh file to sculpt instead: OBJ, STL, PLY or GLB. It is centred and
-    /// scaled into a 3-unit sphere; boundary points are in those units, and
-    /// --out writes the file's own units.
+    /// A mesh file to sculpt instead: OBJ, STL, PLY or GLB. Boundary and
+    /// query points, the stats and --out are all in the file's own units.
     #[arg(long)]
     input: Option<PathBuf>,
     /// Quads per side of the surface's grid (1 to 1024; default 128).
@@ -85,6 +84,8 @@ struct Stats {
     max_displacement: f64,
     region_vertices: usize,
     centre: Option<[f64; 3]>,
+    /// View units per file unit (1 on a built-in surface).
+    scale: f64,
     boundary: Vec<[f64; 3]>,
     applied: usize,
     warnings: Vec<String>,
@@ -111,7 +112,10 @@ pub fn run(args: DeformArgs) -> Result<(), String> {
         write_mesh(&scene, path)?;
     }
     if let Some(target) = &args.stats {
-        let readouts = scene.readouts();
+        // Everything in the file's own units: the stats describe the file
+        // --out writes.
+        let placement = scene.placement();
+        let readouts = scene.readouts().in_units(placement);
         let material = scene.material();
         let stats = Stats {
             preset: args.preset.clone(),
@@ -135,10 +139,11 @@ pub fn run(args: DeformArgs) -> Result<(), String> {
             max_displacement: readouts.max_displacement,
             region_vertices: readouts.region_vertices,
             centre: readouts.centre.map(|c| c.to_array()),
+            scale: placement.scale,
             boundary: scene
                 .points()
                 .iter()
-                .map(|p| p.position.as_dvec3().to_array())
+                .map(|p| placement.point_to_file(p.position.as_dvec3()).to_array())
                 .collect(),
             applied: scene.undo_depth(),
             warnings: readouts.warnings,
@@ -146,7 +151,7 @@ pub fn run(args: DeformArgs) -> Result<(), String> {
                 points
                     .iter()
                     .map(|p| {
-                        let q = scene.query(p.as_vec3());
+                        let q = scene.query_in_file_units(*p);
                         QueryResult {
                             point: q.point.to_array(),
                             rho: q.rho,
