@@ -9,6 +9,7 @@
 //! - [`surfaces`]: the built-in parametric surfaces and their tessellation;
 //!   the [`surfaces::Parametrization`] trait every chart implements;
 //! - [`periodic`]: charts that wrap round (a sphere's longitude);
+//! - [`mirror`]: mirror planes, and the chart mirrors of the symmetric surfaces;
 //! - [`sculpted`]: a built-in surface with what has been applied to it, still
 //!   parametric;
 //! - [`metric`]: lengths, areas, normals and centroids measured on a
@@ -19,6 +20,7 @@
 pub mod camera;
 pub mod mesh;
 pub mod metric;
+pub mod mirror;
 pub mod periodic;
 pub mod pick;
 pub mod sculpted;

@@ -244,7 +244,10 @@ mod tests {
 
     #[test]
     fn units_say_how_a_mesh_was_scaled() {
-        assert_eq!(Scene::new(BuiltinSurface::Plane, 4).units(), "surface units");
+        assert_eq!(
+            Scene::new(BuiltinSurface::Plane, 4).units(),
+            "surface units"
+        );
         assert_eq!(significant(23.6257, 4), "23.63");
         assert_eq!(significant(0.00423456, 3), "0.00423");
         assert_eq!(significant(1234.6, 4), "1235");
