@@ -1,6 +1,7 @@
 //! Surfaces and meshes: what a region is drawn on.
 //!
-//! Layer 2 of the crate (see `lib.rs`). May use glam and [`crate::names`];
+//! Layer 2 of the crate (see `lib.rs`). May use glam, spade (for
+//! triangulations) and [`crate::names`];
 //! must not use the maps or any layer above them (what a visitor edits, the
 //! renderer, the shells): it is the geometry they all stand on.
 //!
@@ -15,7 +16,9 @@
 //! - [`metric`]: lengths, areas, normals and centroids measured on a
 //!   parametric surface;
 //! - [`pick`]: ray → mesh point, closest mesh point;
-//! - [`camera`]: the orbit camera and canvas pixel ↔ world ray.
+//! - [`camera`]: the orbit camera and canvas pixel ↔ world ray;
+//! - `triangulate` (with the `solver` feature): conforming triangulations of
+//!   a chart polygon (spade), lifting, and locating points in them.
 
 pub mod camera;
 pub mod mesh;
@@ -25,3 +28,5 @@ pub mod periodic;
 pub mod pick;
 pub mod sculpted;
 pub mod surfaces;
+#[cfg(feature = "solver")]
+pub mod triangulate;

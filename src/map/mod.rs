@@ -1,14 +1,18 @@
 //! Regions and their maps to the unit disk: from the boundary a visitor
 //! draws to a weight per vertex.
 //!
-//! Layer 3 of the crate (see `lib.rs`). May use [`crate::geometry`] and the
-//! closed form of [`crate::plate::disk`]; must not use any layer above it
+//! Layer 3 of the crate (see `lib.rs`). May use [`crate::geometry`], the
+//! closed form of [`crate::plate::disk`] and faer's sparse solvers; must not use any layer above it
 //! (what a visitor edits, the renderer, the shells).
 //!
 //! - [`region`]: a closed boundary in a 2D chart, its arc length, area
 //!   centroid and the star-shape test;
 //! - [`radial`]: the paper's map — arc length on the boundary, rays from the
 //!   centre O inside — as a gauge function, O(log B) per point;
+//! - [`harmonic`]: a bijection onto the disk for any simple region given as a
+//!   triangle mesh (a U, a C, a comb), the paper's arc length on the
+//!   boundary and a mean-value Laplace solve inside (needs the `solver`
+//!   feature: sparse factorisations from faer);
 //! - [`weights`]: per vertex ρ, w and ∇w for the renderer, and displaced
 //!   positions;
 //! - [`mesh_region`]: regions on meshes without parameters — edge paths, the
@@ -16,6 +20,8 @@
 //! - [`outline`]: the boundary as drawn (chart points or mesh vertices) and
 //!   the region it closes into.
 
+#[cfg(feature = "solver")]
+pub mod harmonic;
 pub mod mesh_region;
 pub mod outline;
 pub mod radial;

@@ -1,13 +1,20 @@
 //! The plate: its material and the deflection a uniform load gives.
 //!
-//! Layer 1 of the crate (see `lib.rs`): plain Rust and glam. It knows no
+//! Layer 1 of the crate (see `lib.rs`): plain Rust and glam (and faer for
+//! the exact solve). It knows no
 //! mesh, surface, scene, GPU or browser; everything else builds on it.
 //!
 //! - [`material`]: E, μ, h, validated, and the rigidity D = E h³ / (12 (1 − μ²));
 //! - [`load`]: the force q (along an axis or the normal) and m = q / (64 D);
-//! - [`disk`]: the closed form on the unit disk, w(ρ) = (ρ² − 1)².
+//! - [`disk`]: the closed form on the unit disk, w(ρ) = (ρ² − 1)²;
+//! - [`estimate`]: a size-aware amplitude m R⁴ without a solve;
+//! - `exact` (with the `solver` feature): the exact clamped plate on any
+//!   triangle mesh, Δ²φ = 1, by the mixed bi-Laplacian and sparse Cholesky.
 
 pub mod disk;
+pub mod estimate;
+#[cfg(feature = "solver")]
+pub mod exact;
 pub mod load;
 pub mod material;
 
