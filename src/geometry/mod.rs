@@ -16,11 +16,13 @@
 //! - [`metric`]: lengths, areas, normals and centroids measured on a
 //!   parametric surface;
 //! - [`pick`]: ray → mesh point, closest mesh point;
+//! - [`locate`]: which triangle of a 2D triangulation holds a point;
 //! - [`camera`]: the orbit camera and canvas pixel ↔ world ray;
 //! - `triangulate` (with the `solver` feature): conforming triangulations of
 //!   a chart polygon (spade), lifting, and locating points in them.
 
 pub mod camera;
+pub mod locate;
 pub mod mesh;
 pub mod metric;
 pub mod mirror;
