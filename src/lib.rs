@@ -16,7 +16,7 @@
 //! | 2 | [`geometry`] | meshes, built-in surfaces, sculpted surfaces, surface metric, picking, camera |
 //! | 3 | [`map`] | regions in a chart, the radial and harmonic disk maps, weights, regions on meshes, outlines |
 //! | 3 | [`io`] | mesh files: OBJ, STL, PLY, GLB, read and written from bytes |
-//! | 3 | `solve` | the exact plate and the harmonic map on a region's own triangulation (the `solver` feature) |
+//! | 3 | [`solve`] | jobs for the exact plate and the harmonic map on a region's own triangulation, and (the `solver` feature) running them |
 //! | 4 | [`scene`] | what a visitor edits: scene, history, queries, readouts, figures, links, `SceneSpec` |
 //! | 4 | [`render`] | wgpu: meshes, per-vertex samples, one amplitude, overlay instances |
 //! | 5 | [`session`] | a scene with its camera and shown choices; what the renderer draws of it |
@@ -36,7 +36,6 @@ pub mod plate;
 pub mod render;
 pub mod scene;
 pub mod session;
-#[cfg(feature = "solver")]
 pub mod solve;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

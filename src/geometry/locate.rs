@@ -277,7 +277,10 @@ mod tests {
             DVec2::new(0.5, 1.0),
         ] {
             let v = grid.interpolate(&values, p).unwrap();
-            assert!((v - (2.0 * p.x - 3.0 * p.y + 1.0)).abs() < 1e-12, "{p}: {v}");
+            assert!(
+                (v - (2.0 * p.x - 3.0 * p.y + 1.0)).abs() < 1e-12,
+                "{p}: {v}"
+            );
         }
         for p in [DVec2::new(-0.1, 0.5), DVec2::new(0.5, 1.2), DVec2::NAN] {
             assert_eq!(grid.locate(p), None);

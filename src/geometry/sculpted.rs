@@ -40,6 +40,38 @@ impl SculptedSurface {
         self.applied
     }
 
+    /// Quads per side of the grid the applied displacement lives on.
+    pub fn quads(&self) -> usize {
+        self.quads
+    }
+
+    /// The applied displacement per grid vertex, None before the first apply.
+    pub fn offsets(&self) -> Option<&[Vec3]> {
+        self.offsets.as_deref()
+    }
+
+    /// The surface from its parts (as [`SculptedSurface::base`],
+    /// [`SculptedSurface::quads`], [`SculptedSurface::offsets`] and
+    /// [`SculptedSurface::applied`] give them), for sending it elsewhere;
+    /// None if the offsets do not fit the grid.
+    pub fn from_parts(
+        base: BuiltinSurface,
+        quads: usize,
+        offsets: Option<Vec<Vec3>>,
+        applied: usize,
+    ) -> Option<Self> {
+        let vertices = (quads + 1).checked_mul(quads + 1)?;
+        if quads == 0 || offsets.as_ref().is_some_and(|o| o.len() != vertices) {
+            return None;
+        }
+        Some(SculptedSurface {
+            base,
+            quads,
+            offsets,
+            applied,
+        })
+    }
+
     /// Records that `mesh` (the tessellation, `moved` vertices just moved)
     /// now holds `applied` deformations.
     pub fn follow(&mut self, mesh: &Mesh, moved: &[u32], applied: usize) {

@@ -1,0 +1,426 @@
+//! What a solve is asked and what it answers, as plain data that can cross
+//! to a Web Worker and back ([`RegionJob::encode`], [`RegionSolution::decode`]).
+//!
+//! A job names the region's domain — a chart polygon on a (sculpted)
+//! parametric surface, to be triangulated and lifted, or an imported mesh's
+//! own triangles with the loop as boundary — what to compute (the harmonic
+//! map, the exact plate), and the display vertices to evaluate the answer
+//! at. The answer carries the values there, the solve mesh with its values
+//! (a field the scene reads anywhere: queries, the profile), and what the
+//! teaching views draw.
+
+use super::wire::{Reader, WireError, Writer};
+use crate::geometry::locate::Locator;
+use crate::geometry::sculpted::SculptedSurface;
+use crate::geometry::surfaces::BuiltinSurface;
+use glam::{DVec2, DVec3};
+
+/// Solve vertices of a chart domain when nobody says: the exact plate's
+/// maxima are within 0.1 % of the references there (docs/method.md), and a
+/// solve takes a few tenths of a second in the browser's worker.
+pub const DEFAULT_SOLVE_VERTICES: u32 = 20_000;
+
+/// The most solve vertices a job may ask for.
+pub const MAX_SOLVE_VERTICES: u32 = 1_000_000;
+
+/// Where a region lives.
+#[derive(Debug, Clone)]
+pub enum Domain {
+    /// A closed polygon in a parametric surface's chart (consecutive
+    /// points at nearest copies on a wrapping chart), meshed conformingly
+    /// and lifted by the surface.
+    Chart {
+        /// The polygon, in the order it was drawn.
+        polygon: Vec<DVec2>,
+        /// The surface with what has been applied to it.
+        surface: SculptedSurface,
+    },
+    /// A region of an imported mesh: its own vertices and triangles.
+    Mesh {
+        /// Positions of the region's vertices.
+        positions: Vec<DVec3>,
+        /// Its triangles, indices into `positions`.
+        triangles: Vec<[u32; 3]>,
+        /// The boundary loop, from the first point drawn, in drawing order.
+        boundary: Vec<u32>,
+        /// Each vertex's point in the region's projection chart.
+        chart: Vec<DVec2>,
+    },
+}
+
+/// One region to solve on.
+#[derive(Debug, Clone)]
+pub struct RegionJob {
+    /// Which boundary this is for: an answer for an older one is dropped.
+    pub generation: u64,
+    /// Which part of the region (the drawn one, or its mirror image).
+    pub part: u32,
+    /// Compute the harmonic disk map.
+    pub harmonic: bool,
+    /// Compute the exact plate.
+    pub exact: bool,
+    /// Where.
+    pub domain: Domain,
+    /// Chart points of the display vertices to evaluate at (a chart
+    /// domain); a mesh domain is evaluated at its own vertices.
+    pub targets: Vec<DVec2>,
+    /// Vertices of the solve mesh of a chart domain.
+    pub solve_vertices: u32,
+}
+
+/// The solve mesh in its chart, with which the scene reads the answer at
+/// any chart point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Field {
+    /// Chart points of the solve mesh's vertices.
+    pub chart: Vec<DVec2>,
+    /// Its triangles.
+    pub triangles: Vec<[u32; 3]>,
+}
+
+impl Field {
+    /// A point locator over the field.
+    pub fn locator(&self) -> Locator {
+        Locator::new(&self.chart, &self.triangles)
+    }
+}
+
+/// The harmonic map's answer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HarmonicAnswer {
+    /// Disk point of every target.
+    pub targets: Vec<DVec2>,
+    /// Disk point of every field vertex.
+    pub field: Vec<DVec2>,
+    /// The region's centre: the point that maps to the disk's centre, in
+    /// the chart and on the surface.
+    pub centre_chart: DVec2,
+    /// The same on the surface.
+    pub centre: DVec3,
+    /// Chart polylines of the rings ρ = 1/4, 1/2, 3/4 (a ring may come in pieces).
+    pub rings: Vec<Vec<Vec<DVec2>>>,
+    /// Chart polylines of the rays at disk angles 2πk/8, from the centre out.
+    pub rays: Vec<Vec<DVec2>>,
+}
+
+/// The exact plate's answer: φ with Δ²φ = 1 and φ = ∂φ/∂n = 0 on the
+/// boundary, so that the deflection is (q / D) φ = 64 m φ.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExactAnswer {
+    /// φ at every target.
+    pub targets: Vec<f64>,
+    /// φ at every field vertex.
+    pub field: Vec<f64>,
+    /// The largest φ (refined between vertices).
+    pub max: f64,
+    /// Where it is, in the chart and on the surface.
+    pub max_chart: DVec2,
+    /// The same on the surface.
+    pub max_at: DVec3,
+    /// Vertices of the solve mesh.
+    pub vertices: u32,
+    /// Seconds the solve took (triangulation to solution), where a clock was given.
+    pub seconds: f64,
+}
+
+/// Everything a job computed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RegionSolution {
+    /// The job's generation.
+    pub generation: u64,
+    /// The job's part.
+    pub part: u32,
+    /// The solve mesh.
+    pub field: Field,
+    /// The harmonic map, if asked.
+    pub harmonic: Option<HarmonicAnswer>,
+    /// The exact plate, if asked.
+    pub exact: Option<ExactAnswer>,
+}
+
+/// A job's failure, said for the visitor, with its generation and part.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SolveFailure {
+    /// The job's generation.
+    pub generation: u64,
+    /// The job's part.
+    pub part: u32,
+    /// Why.
+    pub message: String,
+}
+
+const JOB_MAGIC: &[u8; 4] = b"PSJ1";
+const SOLUTION_MAGIC: &[u8; 4] = b"PSS1";
+
+impl RegionJob {
+    /// The job as bytes.
+    pub fn encode(&self) -> Vec<u8> {
+        let mut w = Writer::new();
+        for &b in JOB_MAGIC {
+            w.u8(b);
+        }
+        w.u64(self.generation);
+        w.u32(self.part);
+        w.u8(u8::from(self.harmonic) | u8::from(self.exact) << 1);
+        w.u32(self.solve_vertices);
+        match &self.domain {
+            Domain::Chart { polygon, surface } => {
+                w.u8(0);
+                w.dvec2s(polygon);
+                w.u8(BuiltinSurface::ALL
+                    .iter()
+                    .position(|s| *s == surface.base())
+                    .unwrap_or(0) as u8);
+                w.u32(surface.quads() as u32);
+                w.u32(surface.applied() as u32);
+                match surface.offsets() {
+                    Some(offsets) => {
+                        w.u8(1);
+                        w.vec3s(offsets);
+                    }
+                    None => w.u8(0),
+                }
+            }
+            Domain::Mesh {
+                positions,
+                triangles,
+                boundary,
+                chart,
+            } => {
+                w.u8(1);
+                w.dvec3s(positions);
+                w.triangles(triangles);
+                w.u32s(boundary);
+                w.dvec2s(chart);
+            }
+        }
+        w.dvec2s(&self.targets);
+        w.finish()
+    }
+
+    /// A job from [`RegionJob::encode`]'s bytes.
+    pub fn decode(bytes: &[u8]) -> Result<Self, WireError> {
+        let mut r = Reader::new(bytes);
+        if (0..4).map(|_| r.u8()).collect::<Result<Vec<_>, _>>()? != JOB_MAGIC {
+            return Err(WireError::Unknown("not a job"));
+        }
+        let generation = r.u64()?;
+        let part = r.u32()?;
+        let wants = r.u8()?;
+        let solve_vertices = r.u32()?;
+        let domain = match r.u8()? {
+            0 => {
+                let polygon = r.dvec2s()?;
+                let base = *BuiltinSurface::ALL
+                    .get(r.u8()? as usize)
+                    .ok_or(WireError::Unknown("surface"))?;
+                let quads = r.u32()? as usize;
+                let applied = r.u32()? as usize;
+                let offsets = match r.u8()? {
+                    0 => None,
+                    1 => Some(r.vec3s()?),
+                    _ => return Err(WireError::Unknown("offsets")),
+                };
+                let surface = SculptedSurface::from_parts(base, quads, offsets, applied)
+                    .ok_or(WireError::Unknown("surface grid"))?;
+                Domain::Chart { polygon, surface }
+            }
+            1 => Domain::Mesh {
+                positions: r.dvec3s()?,
+                triangles: r.triangles()?,
+                boundary: r.u32s()?,
+                chart: r.dvec2s()?,
+            },
+            _ => return Err(WireError::Unknown("domain")),
+        };
+        let targets = r.dvec2s()?;
+        r.end()?;
+        Ok(RegionJob {
+            generation,
+            part,
+            harmonic: wants & 1 != 0,
+            exact: wants & 2 != 0,
+            domain,
+            targets,
+            solve_vertices,
+        })
+    }
+}
+
+impl RegionSolution {
+    /// The solution as bytes.
+    pub fn encode(&self) -> Vec<u8> {
+        let mut w = Writer::new();
+        for &b in SOLUTION_MAGIC {
+            w.u8(b);
+        }
+        w.u64(self.generation);
+        w.u32(self.part);
+        w.dvec2s(&self.field.chart);
+        w.triangles(&self.field.triangles);
+        match &self.harmonic {
+            Some(h) => {
+                w.u8(1);
+                w.dvec2s(&h.targets);
+                w.dvec2s(&h.field);
+                w.dvec2(h.centre_chart);
+                w.dvec3(h.centre);
+                w.len(h.rings.len());
+                for ring in &h.rings {
+                    w.len(ring.len());
+                    for piece in ring {
+                        w.dvec2s(piece);
+                    }
+                }
+                w.len(h.rays.len());
+                for ray in &h.rays {
+                    w.dvec2s(ray);
+                }
+            }
+            None => w.u8(0),
+        }
+        match &self.exact {
+            Some(e) => {
+                w.u8(1);
+                w.f64s(&e.targets);
+                w.f64s(&e.field);
+                w.f64(e.max);
+                w.dvec2(e.max_chart);
+                w.dvec3(e.max_at);
+                w.u32(e.vertices);
+                w.f64(e.seconds);
+            }
+            None => w.u8(0),
+        }
+        w.finish()
+    }
+
+    /// A solution from [`RegionSolution::encode`]'s bytes.
+    pub fn decode(bytes: &[u8]) -> Result<Self, WireError> {
+        let mut r = Reader::new(bytes);
+        if (0..4).map(|_| r.u8()).collect::<Result<Vec<_>, _>>()? != SOLUTION_MAGIC {
+            return Err(WireError::Unknown("not a solution"));
+        }
+        let generation = r.u64()?;
+        let part = r.u32()?;
+        let field = Field {
+            chart: r.dvec2s()?,
+            triangles: r.triangles()?,
+        };
+        let harmonic = match r.u8()? {
+            0 => None,
+            1 => {
+                let targets = r.dvec2s()?;
+                let field = r.dvec2s()?;
+                let centre_chart = r.dvec2()?;
+                let centre = r.dvec3()?;
+                let rings = (0..r.u32()?.min(64))
+                    .map(|_| (0..r.u32()?.min(4096)).map(|_| r.dvec2s()).collect())
+                    .collect::<Result<_, _>>()?;
+                let rays = (0..r.u32()?.min(64))
+                    .map(|_| r.dvec2s())
+                    .collect::<Result<_, _>>()?;
+                Some(HarmonicAnswer {
+                    targets,
+                    field,
+                    centre_chart,
+                    centre,
+                    rings,
+                    rays,
+                })
+            }
+            _ => return Err(WireError::Unknown("harmonic")),
+        };
+        let exact = match r.u8()? {
+            0 => None,
+            1 => Some(ExactAnswer {
+                targets: r.f64s()?,
+                field: r.f64s()?,
+                max: r.f64()?,
+                max_chart: r.dvec2()?,
+                max_at: r.dvec3()?,
+                vertices: r.u32()?,
+                seconds: r.f64()?,
+            }),
+            _ => return Err(WireError::Unknown("exact")),
+        };
+        r.end()?;
+        Ok(RegionSolution {
+            generation,
+            part,
+            field,
+            harmonic,
+            exact,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec3;
+
+    #[test]
+    fn jobs_and_solutions_cross_and_come_back_the_same() {
+        let mut surface = SculptedSurface::new(BuiltinSurface::Dome, 2);
+        let grid = BuiltinSurface::Dome.tessellate(2);
+        surface.follow(&grid, &[], 1);
+        let job = RegionJob {
+            generation: 9,
+            part: 1,
+            harmonic: true,
+            exact: false,
+            domain: Domain::Chart {
+                polygon: vec![DVec2::ZERO, DVec2::X, DVec2::Y],
+                surface,
+            },
+            targets: vec![DVec2::splat(0.25)],
+            solve_vertices: 500,
+        };
+        let back = RegionJob::decode(&job.encode()).unwrap();
+        assert_eq!(back.encode(), job.encode());
+        assert!(back.harmonic && !back.exact);
+        let Domain::Chart { surface, .. } = &back.domain else {
+            panic!("a chart domain")
+        };
+        assert_eq!(surface.offsets().map(<[Vec3]>::len), Some(9));
+
+        let solution = RegionSolution {
+            generation: 9,
+            part: 1,
+            field: Field {
+                chart: vec![DVec2::ZERO, DVec2::X, DVec2::Y],
+                triangles: vec![[0, 1, 2]],
+            },
+            harmonic: Some(HarmonicAnswer {
+                targets: vec![DVec2::splat(0.1)],
+                field: vec![DVec2::X, DVec2::Y, -DVec2::X],
+                centre_chart: DVec2::splat(0.3),
+                centre: DVec3::ONE,
+                rings: vec![vec![vec![DVec2::X, DVec2::Y]], vec![]],
+                rays: vec![vec![DVec2::ZERO, DVec2::X]],
+            }),
+            exact: Some(ExactAnswer {
+                targets: vec![0.01],
+                field: vec![0.0, 0.0, 0.0],
+                max: 0.02,
+                max_chart: DVec2::splat(0.3),
+                max_at: DVec3::Z,
+                vertices: 3,
+                seconds: 0.5,
+            }),
+        };
+        let bytes = solution.encode();
+        assert_eq!(RegionSolution::decode(&bytes), Ok(solution));
+        for cut in [0, 3, 10, bytes.len() - 1] {
+            assert!(
+                RegionSolution::decode(&bytes[..cut]).is_err(),
+                "cut at {cut}"
+            );
+        }
+        assert!(
+            RegionJob::decode(&bytes).is_err(),
+            "a solution is not a job"
+        );
+    }
+}

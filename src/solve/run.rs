@@ -1,0 +1,319 @@
+//! Running a [`RegionJob`]: triangulate and lift (a chart domain) or take
+//! the mesh as it is, then the harmonic map and the exact plate on it, and
+//! read both at the display vertices. The same code runs natively and in
+//! the browser's solver worker.
+
+use super::job::{
+    Domain, ExactAnswer, Field, HarmonicAnswer, MAX_SOLVE_VERTICES, RegionJob, RegionSolution,
+    SolveFailure,
+};
+use crate::geometry::surfaces::Parametrization;
+use crate::geometry::triangulate::ChartMesh;
+use crate::map::harmonic::{HarmonicMap, Weighting, chart_turning};
+use crate::plate::exact::{PlateMesh, SolveOptions, Stage, unit_load_solution_with};
+use glam::{DVec2, DVec3};
+use std::f64::consts::TAU;
+
+/// The ρ of the rings the mapping inset draws.
+pub const RINGS: [f64; 3] = [0.25, 0.5, 0.75];
+/// Rays the mapping inset draws, evenly spaced in disk angle.
+pub const RAYS: usize = 8;
+
+/// Where a running job is, for a progress bar.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Progress {
+    /// Meshing the region.
+    Mesh,
+    /// Solving for the harmonic map.
+    Harmonic,
+    /// A stage of the exact solve.
+    Exact(Stage),
+    /// Reading the answers at the display vertices.
+    Evaluate,
+}
+
+impl Progress {
+    /// A rough fraction of the whole job done when this step starts.
+    pub fn fraction(self) -> f64 {
+        match self {
+            Progress::Mesh => 0.0,
+            Progress::Harmonic => 0.15,
+            Progress::Exact(Stage::Assemble) => 0.3,
+            Progress::Exact(Stage::Analyse) => 0.4,
+            Progress::Exact(Stage::Factor) => 0.5,
+            Progress::Exact(Stage::Solve) => 0.9,
+            Progress::Evaluate => 0.95,
+        }
+    }
+
+    /// What the step is, for a status line.
+    pub fn label(self) -> &'static str {
+        match self {
+            Progress::Mesh => "meshing the region",
+            Progress::Harmonic => "solving for the harmonic map",
+            Progress::Exact(Stage::Assemble) => "assembling the plate's bi-Laplacian",
+            Progress::Exact(Stage::Analyse) => "ordering the unknowns",
+            Progress::Exact(Stage::Factor) => "factoring (sparse Cholesky)",
+            Progress::Exact(Stage::Solve) => "solving",
+            Progress::Evaluate => "reading the solution at the display vertices",
+        }
+    }
+}
+
+/// The solve mesh of a job: positions, triangles, boundary loop and chart.
+struct SolveMesh {
+    positions: Vec<DVec3>,
+    triangles: Vec<[u32; 3]>,
+    boundary: Vec<u32>,
+    chart: Vec<DVec2>,
+    /// True when the surface is its chart (a plane not yet sculpted).
+    flat: bool,
+}
+
+/// Runs `job`. `clock` (seconds) times it where the platform has one;
+/// `progress` is told each step and stops the job by returning false.
+pub fn run(
+    job: &RegionJob,
+    clock: Option<fn() -> f64>,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<RegionSolution, SolveFailure> {
+    let fail = |message: String| SolveFailure {
+        generation: job.generation,
+        part: job.part,
+        message,
+    };
+    let cancelled = || fail("the solve was cancelled".into());
+    let now = || clock.map_or(0.0, |c| c());
+    let started = now();
+    if !progress(Progress::Mesh) {
+        return Err(cancelled());
+    }
+    let mesh = solve_mesh(job).map_err(&fail)?;
+    let locator = Field {
+        chart: mesh.chart.clone(),
+        triangles: mesh.triangles.clone(),
+    }
+    .locator();
+    let mesh_targets = matches!(job.domain, Domain::Mesh { .. });
+    let mut harmonic = None;
+    if job.harmonic {
+        if !progress(Progress::Harmonic) {
+            return Err(cancelled());
+        }
+        let turning = chart_turning(&mesh.chart, &mesh.boundary);
+        let map = HarmonicMap::with_turning(
+            &mesh.positions,
+            &mesh.triangles,
+            &mesh.boundary,
+            Weighting::MeanValue,
+            turning,
+        )
+        .map_err(|e| fail(format!("the harmonic map: {e}")))?;
+        let uv = map.uv().to_vec();
+        let targets = if mesh_targets {
+            uv.clone()
+        } else {
+            job.targets
+                .iter()
+                .map(|&p| locator.interpolate_with(&uv, p).unwrap_or(OUTSIDE))
+                .collect()
+        };
+        let centre = map.centre();
+        let tri = mesh.triangles[centre.triangle as usize];
+        let w = centre.barycentric;
+        let centre_chart = mesh.chart[tri[0] as usize] * w.x
+            + mesh.chart[tri[1] as usize] * w.y
+            + mesh.chart[tri[2] as usize] * w.z;
+        let rings = RINGS
+            .iter()
+            .map(|&r| map.ring_of(r, &mesh.chart).unwrap_or_default())
+            .collect();
+        let rays = (0..RAYS)
+            .map(|k| {
+                map.ray_of(TAU * k as f64 / RAYS as f64, &mesh.chart)
+                    .unwrap_or_default()
+            })
+            .collect();
+        harmonic = Some(HarmonicAnswer {
+            targets,
+            field: uv,
+            centre_chart,
+            centre: centre.position,
+            rings,
+            rays,
+        });
+    }
+    let mut exact = None;
+    if job.exact {
+        let plate = PlateMesh {
+            positions: mesh.positions.clone(),
+            triangles: mesh.triangles.clone(),
+            fixed: fixed_mask(mesh.positions.len(), &mesh.boundary),
+        };
+        let options = SolveOptions {
+            clock,
+            ..SolveOptions::default()
+        };
+        let solution = unit_load_solution_with(&plate, &options, &mut |stage| {
+            progress(Progress::Exact(stage))
+        })
+        .map_err(|e| fail(format!("the exact plate: {e}")))?;
+        if !progress(Progress::Evaluate) {
+            return Err(cancelled());
+        }
+        let peak = solution
+            .refined_max(&plate)
+            .ok_or_else(|| fail("the exact plate has no free vertex".into()))?;
+        let max_chart = if mesh.flat {
+            peak.position.truncate()
+        } else {
+            mesh.chart[peak.vertex as usize]
+        };
+        let targets = if mesh_targets {
+            solution.phi.clone()
+        } else {
+            job.targets
+                .iter()
+                .map(|&p| locator.interpolate(&solution.phi, p).unwrap_or(0.0))
+                .collect()
+        };
+        exact = Some(ExactAnswer {
+            targets,
+            field: solution.phi,
+            max: peak.value,
+            max_chart,
+            max_at: peak.position,
+            vertices: mesh.positions.len() as u32,
+            seconds: now() - started,
+        });
+    }
+    Ok(RegionSolution {
+        generation: job.generation,
+        part: job.part,
+        field: Field {
+            chart: mesh.chart,
+            triangles: mesh.triangles,
+        },
+        harmonic,
+        exact,
+    })
+}
+
+/// The disk point a target outside the solve mesh gets: off the disk.
+pub const OUTSIDE: DVec2 = DVec2::new(2.0, 0.0);
+
+fn fixed_mask(n: usize, boundary: &[u32]) -> Vec<bool> {
+    let mut fixed = vec![false; n];
+    for &v in boundary {
+        if let Some(f) = fixed.get_mut(v as usize) {
+            *f = true;
+        }
+    }
+    fixed
+}
+
+fn solve_mesh(job: &RegionJob) -> Result<SolveMesh, String> {
+    match &job.domain {
+        Domain::Chart { polygon, surface } => {
+            let target = job.solve_vertices.clamp(64, MAX_SOLVE_VERTICES) as usize;
+            let chart = ChartMesh::with_vertices(polygon, target)
+                .map_err(|e| format!("meshing the region: {e}"))?;
+            let positions = chart.lift(|st| surface.point(st));
+            Ok(SolveMesh {
+                positions,
+                triangles: chart.triangles,
+                boundary: chart.boundary,
+                chart: chart.points,
+                flat: surface.is_flat(),
+            })
+        }
+        Domain::Mesh {
+            positions,
+            triangles,
+            boundary,
+            chart,
+        } => {
+            if chart.len() != positions.len() {
+                return Err("the region's chart does not match its vertices".into());
+            }
+            Ok(SolveMesh {
+                positions: positions.clone(),
+                triangles: triangles.clone(),
+                boundary: boundary.clone(),
+                chart: chart.clone(),
+                flat: false,
+            })
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::sculpted::SculptedSurface;
+    use crate::geometry::surfaces::BuiltinSurface;
+
+    fn plane_job(polygon: Vec<DVec2>, targets: Vec<DVec2>) -> RegionJob {
+        RegionJob {
+            generation: 1,
+            part: 0,
+            harmonic: true,
+            exact: true,
+            domain: Domain::Chart {
+                polygon,
+                surface: SculptedSurface::new(BuiltinSurface::Plane, 8),
+            },
+            targets,
+            solve_vertices: 4000,
+        }
+    }
+
+    #[test]
+    fn a_disk_gives_the_closed_form_and_the_identity_map() {
+        let polygon: Vec<DVec2> = (0..128)
+            .map(|k| DVec2::from_angle(TAU * k as f64 / 128.0))
+            .collect();
+        let targets = vec![DVec2::ZERO, DVec2::new(0.5, 0.0), DVec2::new(3.0, 0.0)];
+        let job = plane_job(polygon, targets);
+        let solution = RegionSolution::decode(
+            &run(
+                &RegionJob::decode(&job.encode()).unwrap(),
+                None,
+                &mut |_| true,
+            )
+            .unwrap()
+            .encode(),
+        )
+        .unwrap();
+        let exact = solution.exact.unwrap();
+        // Δ²φ = 1 on the unit disk: φ = (1 − r²)² / 64.
+        assert!((64.0 * exact.max - 1.0).abs() < 5e-3, "{}", exact.max);
+        assert!((64.0 * exact.targets[1] - 0.5625).abs() < 5e-3);
+        assert_eq!(exact.targets[2], 0.0, "outside the region");
+        let harmonic = solution.harmonic.unwrap();
+        assert!(harmonic.targets[0].length() < 1e-2);
+        assert!((harmonic.targets[1] - DVec2::new(0.5, 0.0)).length() < 1e-2);
+        assert_eq!(harmonic.targets[2], OUTSIDE);
+        assert!(harmonic.centre_chart.length() < 1e-2);
+        assert_eq!(harmonic.rings.len(), 3);
+        assert_eq!(harmonic.rays.len(), RAYS);
+    }
+
+    #[test]
+    fn a_job_stops_when_told() {
+        let square = vec![DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y];
+        let job = plane_job(square, Vec::new());
+        let err = run(&job, None, &mut |p| {
+            !matches!(p, Progress::Exact(Stage::Factor))
+        })
+        .unwrap_err();
+        assert!(err.message.contains("cancelled"), "{}", err.message);
+        let bad = plane_job(vec![DVec2::ZERO, DVec2::X], Vec::new());
+        assert!(
+            run(&bad, None, &mut |_| true)
+                .unwrap_err()
+                .message
+                .starts_with("meshing the region")
+        );
+    }
+}
