@@ -244,13 +244,33 @@ fn bad_input_is_refused_with_one_line() {
         &["deform", "--boundary", "0,0,0;2,2,0;2,0,0;0,2,0"],
         "crosses itself",
     );
+    // A U is not star-shaped: the paper's radial map refuses it (the
+    // default, auto, maps it harmonically instead).
     assert_refused(
         &[
             "deform",
+            "--map",
+            "radial",
             "--boundary",
             "0,0,0;3,0,0;3,3,0;2,3,0;2,1,0;1,1,0;1,3,0;0,3,0",
         ],
         "not star-shaped",
+    );
+    assert_refused(
+        &["deform", "--boundary", TRIANGLE, "--model", "real"],
+        "--model: unknown model",
+    );
+    assert_refused(
+        &[
+            "deform",
+            "--boundary",
+            TRIANGLE,
+            "--surface",
+            "wave",
+            "--mirror",
+            "x",
+        ],
+        "not symmetric across x = 0",
     );
     assert_refused(
         &["deform", "--boundary", TRIANGLE, "--surface", "teapot"],

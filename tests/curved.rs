@@ -80,7 +80,7 @@ fn boundary_point(map: &RadialMap, x: DVec2) -> DVec2 {
 fn centre_moves_by_exactly_m() {
     for (surface, boundary) in cases() {
         let scene = closed(surface, &boundary);
-        let o = scene.region().unwrap().map().centre();
+        let o = scene.region().unwrap().map().unwrap().centre();
         let q = scene.query_chart(o);
         assert_eq!(q.rho, Some(0.0), "{surface:?}");
         assert_eq!(q.displacement, scene.readouts().amplitude, "{surface:?}");
@@ -91,7 +91,7 @@ fn centre_moves_by_exactly_m() {
 fn rho_is_the_ratio_of_lengths_on_the_surface() {
     for (surface, boundary) in cases() {
         let scene = closed(surface, &boundary);
-        let map = scene.region().unwrap().map();
+        let map = scene.region().unwrap().map().unwrap();
         let o = map.centre();
         for k in 0..24 {
             let dir = DVec2::from_angle(TAU * (k as f64 + 0.37) / 24.0);
@@ -114,7 +114,7 @@ fn rho_is_the_ratio_of_lengths_on_the_surface() {
 fn boundary_stays_put_and_leaves_with_zero_slope() {
     for (surface, boundary) in cases() {
         let scene = closed(surface, &boundary);
-        let map = scene.region().unwrap().map();
+        let map = scene.region().unwrap().map().unwrap();
         let s = scene.sculpted().unwrap();
         let o = map.centre();
         let m = scene.readouts().amplitude;
@@ -172,7 +172,7 @@ fn inside(polygon: &[DVec2], x: DVec2) -> bool {
 fn the_map_is_a_bijection_onto_the_disk() {
     for (surface, boundary) in cases() {
         let scene = closed(surface, &boundary);
-        let map = scene.region().unwrap().map();
+        let map = scene.region().unwrap().map().unwrap();
         let polygon: Vec<DVec2> = map.region().boundary().points().to_vec();
         let chart = scene.mesh().chart().unwrap();
         let mut inside_count = 0;

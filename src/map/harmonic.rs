@@ -679,9 +679,12 @@ fn find_centre(positions: &[DVec3], triangles: &[[u32; 3]], uv: &[DVec2]) -> Cen
 
 /// A GPU sample from f64 ρ and ∇w, ρ clamped as the radial map's are.
 fn sample(rho: f64, gradient: DVec3) -> WeightSample {
+    let weight = plate::weight(rho) as f32;
     WeightSample {
         rho: rho.min(RHO_OUTSIDE as f64) as f32,
-        weight: plate::weight(rho) as f32,
+        weight,
+        colour: weight,
+        mirror: 0.0,
         gradient: gradient.as_vec3(),
     }
 }

@@ -210,6 +210,8 @@ pub struct MeshRegion {
     pub centre_point: DVec3,
     /// The interpolated vertex normal at the centre.
     pub centre_normal: DVec3,
+    /// The triangles inside the loop.
+    pub faces: Vec<u32>,
 }
 
 /// The region inside the closed edge loop `boundary` (consecutive vertices
@@ -354,6 +356,7 @@ pub fn region(
         centre,
         centre_point,
         centre_normal,
+        faces,
     })
 }
 

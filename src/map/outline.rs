@@ -9,7 +9,7 @@
 
 use crate::geometry::mesh::Mesh;
 use crate::geometry::metric;
-use crate::geometry::periodic::nearest_copy;
+use crate::geometry::periodic::{Periods, nearest_copy};
 use crate::geometry::pick::SurfacePoint;
 use crate::geometry::sculpted::SculptedSurface;
 use crate::geometry::surfaces::Parametrization;
@@ -35,22 +35,33 @@ pub enum OutlineError {
 /// Segments drawn per chart edge so that it follows a curved surface.
 const SAMPLES_PER_EDGE: usize = 24;
 
-/// A region ready to deform: its disk map and what goes with it.
+/// A closed boundary's region in its chart, ready for a disk map: the
+/// paper's radial one where it is star-shaped from its centroid, else a
+/// harmonic one (solved elsewhere, on the region's own triangulation).
 #[derive(Debug, Clone)]
 pub struct RegionChart {
-    /// The disk map.
-    pub map: RadialMap,
+    /// The boundary polygon in the chart (arc length measured on the surface).
+    pub boundary: Boundary,
+    /// The area centroid in the chart (area measured on the surface).
+    pub centroid: DVec2,
+    /// The paper's radial map, or why the region has none (it is not
+    /// star-shaped from its centroid: a U, a C).
+    pub radial: Result<RadialMap, RegionError>,
+    /// The chart's periods (a wrapping chart).
+    pub periods: Periods,
     /// Per-vertex chart coordinates for the weights, when they are not the
     /// mesh's own chart (a projection chart on an imported mesh).
     pub vertex_chart: Option<Vec<Vec2>>,
-    /// The centre O on the surface.
+    /// The centroid on the surface.
     pub centre: DVec3,
-    /// The surface normal at O.
+    /// The surface normal there.
     pub centre_normal: DVec3,
     /// The projection plane, on a mesh without parameters.
     pub plane: Option<Plane>,
     /// The boundary as it was drawn, for drawing it again after an apply.
     pub trace: Trace,
+    /// On a mesh: the triangles inside the loop.
+    pub faces: Option<Vec<u32>>,
 }
 
 /// A boundary as drawn: chart points, or mesh vertices.
@@ -280,20 +291,25 @@ fn chart_region(surface: &SculptedSurface, chart: &[DVec2]) -> Result<RegionChar
         (boundary.remeasured(lengths)?, centre)
     };
     let trace = Trace::Chart(boundary.points().to_vec());
-    let region = Region::with_centre(boundary, centre)?;
-    let map = RadialMap::new(&region).with_periods(periods);
-    let map = if surface.is_flat() {
-        map
-    } else {
-        map.measured_on(surface)
-    };
+    let radial = Region::with_centre(boundary.clone(), centre).map(|region| {
+        let map = RadialMap::new(&region).with_periods(periods);
+        if surface.is_flat() {
+            map
+        } else {
+            map.measured_on(surface)
+        }
+    });
     Ok(RegionChart {
         centre: surface.point(centre),
         centre_normal: metric::normal(surface, centre),
-        map,
+        boundary,
+        centroid: centre,
+        radial,
+        periods,
         vertex_chart: None,
         plane: None,
         trace,
+        faces: None,
     })
 }
 
@@ -301,13 +317,17 @@ fn chart_region(surface: &SculptedSurface, chart: &[DVec2]) -> Result<RegionChar
 fn mesh_region(mesh: &Mesh, loop_: Vec<u32>, corners: &[u32]) -> Result<RegionChart, OutlineError> {
     let found = mesh_region::region(mesh, &loop_, corners)?;
     let boundary = Boundary::new(found.polygon.iter().copied())?;
-    let region = Region::with_centre(boundary, found.centre)?;
+    let radial = Region::with_centre(boundary.clone(), found.centre).map(|r| RadialMap::new(&r));
     Ok(RegionChart {
-        map: RadialMap::new(&region),
+        boundary,
+        centroid: found.centre,
+        radial,
+        periods: [None, None],
         vertex_chart: Some(found.chart),
         centre: found.centre_point,
         centre_normal: found.centre_normal,
         plane: Some(found.plane),
         trace: Trace::Vertices(loop_),
+        faces: Some(found.faces),
     })
 }

@@ -15,8 +15,9 @@ use glam::{DVec2, Vec2, Vec3};
 pub const RHO_OUTSIDE: f32 = 2.0;
 
 /// What one vertex needs to be displaced and shaded, laid out for the GPU:
-/// the renderer adds `weight` · m to the position and bends the normal by
-/// `gradient`; `rho` draws the disk map's rings.
+/// the renderer adds `weight` · m to the position (m mirrored where
+/// `mirror` is 1) and bends the normal by `gradient`; `rho` draws the disk
+/// map's rings and `colour` is what the colour map shows.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct WeightSample {
@@ -24,9 +25,30 @@ pub struct WeightSample {
     pub rho: f32,
     /// w: what the amplitude m is multiplied by at this vertex (0 outside).
     pub weight: f32,
+    /// The colour map's value, 0 to 1 (w over the largest w, or a difference).
+    pub colour: f32,
+    /// 1 where the vertex belongs to a mirrored region (a fixed force acts
+    /// mirrored there), 0 elsewhere.
+    pub mirror: f32,
     /// Surface gradient ∇w in 3D (tangent to the surface), the area-weighted
     /// average of the gradients of w on the triangles around the vertex.
     pub gradient: Vec3,
+}
+
+/// One vertex's share of a region, before gradients: what a map or a solve
+/// gives for the vertices it covers.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Entry {
+    /// The vertex.
+    pub vertex: u32,
+    /// Its disk radius (below 1: inside).
+    pub rho: f32,
+    /// Its w.
+    pub weight: f32,
+    /// What the colour map shows there (0 to 1); `None`: w over the largest w.
+    pub colour: Option<f32>,
+    /// Whether it belongs to a mirrored region.
+    pub mirror: bool,
 }
 
 impl WeightSample {
@@ -34,6 +56,8 @@ impl WeightSample {
     pub const OUTSIDE: WeightSample = WeightSample {
         rho: RHO_OUTSIDE,
         weight: 0.0,
+        colour: 0.0,
+        mirror: 0.0,
         gradient: Vec3::ZERO,
     };
 
@@ -41,11 +65,16 @@ impl WeightSample {
     #[inline]
     pub fn at(map: &RadialMap, x: Vec2) -> Self {
         match map.rho_in_box(DVec2::new(x.x as f64, x.y as f64)) {
-            Some(rho) if rho < 1.0 => WeightSample {
-                rho: rho as f32,
-                weight: plate::weight(rho) as f32,
-                gradient: Vec3::ZERO,
-            },
+            Some(rho) if rho < 1.0 => {
+                let weight = plate::weight(rho) as f32;
+                WeightSample {
+                    rho: rho as f32,
+                    weight,
+                    colour: weight,
+                    mirror: 0.0,
+                    gradient: Vec3::ZERO,
+                }
+            }
             Some(rho) => WeightSample {
                 rho: rho.min(RHO_OUTSIDE as f64) as f32,
                 ..WeightSample::OUTSIDE
@@ -73,7 +102,7 @@ pub struct Weights {
     samples: Vec<WeightSample>,
     region_vertices: usize,
     max_weight: f32,
-    /// Scratch: the vertices strictly inside, kept for reuse.
+    /// The vertices strictly inside, in increasing order.
     inside: Vec<u32>,
 }
 
@@ -100,6 +129,46 @@ impl Weights {
         weights
     }
 
+    /// Weights from what maps or solves gave for the vertices they cover
+    /// (every other vertex is outside), with gradients, into this value's
+    /// storage. A vertex named twice keeps its first entry; entries with
+    /// ρ ≥ 1 are outside. Colours left `None` become w over the largest w
+    /// (when every entry leaves it `None`).
+    pub fn recompute_from(&mut self, mesh: &Mesh, entries: impl IntoIterator<Item = Entry>) {
+        self.samples.clear();
+        self.samples
+            .resize(mesh.vertex_count(), WeightSample::OUTSIDE);
+        let mut inside = std::mem::take(&mut self.inside);
+        inside.clear();
+        let mut max_weight = 0.0f32;
+        let mut custom_colour = false;
+        for e in entries {
+            let Some(sample) = self.samples.get_mut(e.vertex as usize) else {
+                continue;
+            };
+            if sample.is_inside() || e.rho.is_nan() || e.rho >= 1.0 || !e.weight.is_finite() {
+                continue;
+            }
+            custom_colour |= e.colour.is_some();
+            *sample = WeightSample {
+                rho: e.rho.max(0.0),
+                weight: e.weight,
+                colour: e.colour.unwrap_or(0.0),
+                mirror: if e.mirror { 1.0 } else { 0.0 },
+                gradient: Vec3::ZERO,
+            };
+            inside.push(e.vertex);
+            max_weight = max_weight.max(e.weight.abs());
+        }
+        inside.sort_unstable();
+        self.finish(mesh, inside, max_weight, !custom_colour);
+    }
+
+    /// The vertices strictly inside, in increasing order.
+    pub fn inside(&self) -> &[u32] {
+        &self.inside
+    }
+
     /// [`Weights::compute`] into this value's storage: a second region on
     /// the same mesh reuses the buffers instead of allocating (and, for a
     /// large mesh, page-faulting in) fresh ones.
@@ -117,9 +186,23 @@ impl Weights {
             }
             sample
         }));
+        self.finish(mesh, inside, max_weight, false);
+    }
+
+    /// The common end of every computation: seam vertices share their
+    /// representative's sample (then the inside list and the largest w are
+    /// gathered again), colours become w over the largest w where
+    /// `normalise_colour`, and the gradients are accumulated.
+    fn finish(
+        &mut self,
+        mesh: &Mesh,
+        mut inside: Vec<u32>,
+        mut max_weight: f32,
+        normalise_colour: bool,
+    ) {
         // A seam point is one point: all its vertices take the
-        // representative's weight (their chart coordinates differ by a period,
-        // which rounds differently).
+        // representative's sample (their chart coordinates differ by a
+        // period, which rounds differently).
         let mut changed = false;
         for &[other, rep] in mesh.seams() {
             let shared = self.samples[rep as usize];
@@ -133,8 +216,14 @@ impl Weights {
             for (i, sample) in self.samples.iter().enumerate() {
                 if sample.is_inside() {
                     inside.push(i as u32);
-                    max_weight = max_weight.max(sample.weight());
+                    max_weight = max_weight.max(sample.weight.abs());
                 }
+            }
+        }
+        if normalise_colour && max_weight > 0.0 {
+            for &v in &inside {
+                let sample = &mut self.samples[v as usize];
+                sample.colour = sample.weight.abs() / max_weight;
             }
         }
         self.region_vertices = inside.len();

@@ -11,7 +11,9 @@ struct VertexIn {
     @location(2) chart: vec2<f32>,
     @location(3) rho: f32,
     @location(4) weight: f32,
-    @location(5) gradient: vec3<f32>,
+    @location(5) colour: f32,
+    @location(6) mirror: f32,
+    @location(7) gradient: vec3<f32>,
 };
 
 struct VertexOut {
@@ -20,7 +22,7 @@ struct VertexOut {
     @location(1) normal: vec3<f32>,
     @location(2) chart: vec2<f32>,
     @location(3) rho: f32,
-    @location(4) displacement: f32,
+    @location(4) colour: f32,
 };
 
 @vertex
@@ -28,7 +30,11 @@ fn vs_main(v: VertexIn) -> VertexOut {
     let along_normal = deform.amplitude.w > 0.5;
     // Along the normal, m varies with n; the normal formula below then
     // reduces to n - m g, dropping the curvature term.
-    let m = select(deform.amplitude.xyz, v.normal * deform.amplitude.x, along_normal);
+    // A mirrored region's vertices move by the mirror image of a fixed m
+    // (along the normal, the normals are mirror images already).
+    let n = deform.mirror.xyz;
+    let fixed = select(deform.amplitude.xyz, deform.amplitude.xyz - 2.0 * dot(deform.amplitude.xyz, n) * n, v.mirror > 0.5);
+    let m = select(fixed, v.normal * deform.amplitude.x, along_normal);
     let w = v.weight;
     let world = v.position + w * m;
     var out: VertexOut;
@@ -37,7 +43,7 @@ fn vs_main(v: VertexIn) -> VertexOut {
     out.normal = v.normal * (1.0 + dot(v.gradient, m)) - dot(m, v.normal) * v.gradient;
     out.chart = v.chart;
     out.rho = v.rho;
-    out.displacement = w;
+    out.colour = v.colour;
     return out;
 }
 
@@ -91,9 +97,10 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
     var albedo = vec3<f32>(0.42, 0.47, 0.55);
     let inside = in.rho < 1.0;
     if deform.style.y > 0.5 {
-        // Displacement magnitude w |m| over |m|: the weight itself. The
-        // fit is in sRGB; the target encodes linear colour, so decode.
-        albedo = pow(viridis(in.displacement), vec3<f32>(2.2));
+        // The colour value the CPU chose (the displacement over its scale,
+        // or a difference). The fit is in sRGB; the target encodes linear
+        // colour, so decode.
+        albedo = pow(viridis(in.colour), vec3<f32>(2.2));
     } else if inside && deform.style.x > 0.5 {
         albedo = mix(albedo, vec3<f32>(0.95, 0.50, 0.16), 0.7);
     }

@@ -9,7 +9,7 @@
 //! Per-vertex data lives in two buffers: the mesh (position, normal, chart),
 //! uploaded when the mesh changes, and the samples (ρ, w, ∇w), uploaded when
 //! a boundary closes. The amplitude m is one uniform, so moving a slider
-//! writes the 48-byte deform uniform whatever the mesh size.
+//! writes the 64-byte deform uniform whatever the mesh size.
 
 mod gpu;
 #[cfg(not(target_arch = "wasm32"))]
@@ -21,7 +21,7 @@ mod targets;
 pub use gpu::{Gpu, GpuError};
 #[cfg(not(target_arch = "wasm32"))]
 pub use offscreen::{Offscreen, ReadbackError};
-pub use overlay::{OverlayBuilder, OverlayInstance};
+pub use overlay::{Follow, OverlayBuilder, OverlayInstance};
 pub use surface::{Frame, SurfaceError, SurfaceFrames};
 
 use crate::geometry::mesh::Mesh;
@@ -62,7 +62,7 @@ struct FrameUniform {
     viewport: [f32; 4],
 }
 
-/// The deformation and surface styling, written when a slider moves: 48
+/// The deformation and surface styling, written when a slider moves: 64
 /// bytes, the whole cost of a slider change on the GPU.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
@@ -73,6 +73,8 @@ struct DeformUniform {
     style: [f32; 4],
     /// Chart grid spacing in s and t (0: no lines), unused, unused.
     grid: [f32; 4],
+    /// The mirror plane's normal (xyz; zero: no mirror), unused.
+    mirror: [f32; 4],
 }
 
 /// One vertex of the mesh buffer.
@@ -160,6 +162,7 @@ impl Renderer {
             amplitude: [0.0; 4],
             style: [1.0, 0.0, 0.0, 0.0],
             grid: [0.0; 4],
+            mirror: [0.0; 4],
         };
         let deform_uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("deform"),
@@ -297,7 +300,17 @@ impl Renderer {
         }
     }
 
-    /// Sets the amplitude m: one 48-byte uniform write.
+    /// The normal of the plane across which mirrored vertices (sample
+    /// `mirror` 1) take the mirror image of a fixed amplitude; zero for none.
+    pub fn set_mirror(&mut self, normal: glam::Vec3) {
+        let mirror = normal.extend(0.0).to_array();
+        if self.deform.mirror != mirror {
+            self.deform.mirror = mirror;
+            self.write_deform();
+        }
+    }
+
+    /// Sets the amplitude m: one 64-byte uniform write.
     pub fn set_amplitude(&mut self, m: crate::plate::Amplitude) {
         // xyz: m; w: 1 for a load along the normal, with m in x.
         let amplitude = match m {
@@ -472,7 +485,7 @@ fn mesh_pipeline(
         ),
     });
     let mesh_attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2];
-    let weight_attributes = wgpu::vertex_attr_array![3 => Float32, 4 => Float32, 5 => Float32x3];
+    let weight_attributes = wgpu::vertex_attr_array![3 => Float32, 4 => Float32, 5 => Float32, 6 => Float32, 7 => Float32x3];
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some("mesh"),
         layout: Some(layout),

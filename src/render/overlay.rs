@@ -21,8 +21,29 @@ pub struct OverlayInstance {
     /// Linear RGBA.
     pub color: [f32; 4],
     /// The surface normal at `a` (xyz): a marker that follows a load along
-    /// the normal moves along it.
+    /// the normal moves along it; w is 1 on a mirrored region's marker,
+    /// which follows the mirror image of a fixed m.
     pub normal: [f32; 4],
+}
+
+/// How a marker moves with the deformation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Follow {
+    /// How much of m it moves by: 1 for a region's centre, 0 for a fixed point.
+    pub amount: f32,
+    /// The surface normal there (a load along the normal moves it along this).
+    pub normal: Vec3,
+    /// Whether it belongs to a mirrored region.
+    pub mirrored: bool,
+}
+
+impl Follow {
+    /// A marker that stays put.
+    pub const STILL: Follow = Follow {
+        amount: 0.0,
+        normal: Vec3::Z,
+        mirrored: false,
+    };
 }
 
 /// Collects overlay instances.
@@ -48,22 +69,24 @@ impl OverlayBuilder {
     }
 
     /// A round marker of `diameter` pixels; `follow` = 1 moves it with m
-    /// (along `normal` for a load along the normal).
+    /// (along `normal` for a load along the normal, mirrored where `mirrored`).
     pub fn marker(
         &mut self,
         at: Vec3,
         diameter: f32,
         color: [f32; 4],
-        follow: f32,
-        normal: Vec3,
+        follow: Follow,
     ) -> &mut Self {
         self.instances.push(OverlayInstance {
             a: at.to_array(),
             width: diameter,
             b: at.to_array(),
-            follow,
+            follow: follow.amount,
             color,
-            normal: normal.extend(0.0).to_array(),
+            normal: follow
+                .normal
+                .extend(if follow.mirrored { 1.0 } else { 0.0 })
+                .to_array(),
         });
         self
     }

@@ -9,7 +9,7 @@ struct Instance {
     // xyz: end, w: how much of m to follow
     @location(1) b: vec4<f32>,
     @location(2) color: vec4<f32>,
-    // xyz: the surface normal at a
+    // xyz: the surface normal at a; w: 1 on a mirrored region's marker
     @location(3) normal: vec4<f32>,
 };
 
@@ -37,7 +37,9 @@ fn vs_main(@builtin(vertex_index) index: u32, instance: Instance) -> VertexOut {
         vec2<f32>(0.0, 1.0), vec2<f32>(1.0, -1.0), vec2<f32>(1.0, 1.0),
     );
     let corner = corners[index];
-    let m = select(deform.amplitude.xyz, instance.normal.xyz * deform.amplitude.x, deform.amplitude.w > 0.5);
+    let n = deform.mirror.xyz;
+    let fixed = select(deform.amplitude.xyz, deform.amplitude.xyz - 2.0 * dot(deform.amplitude.xyz, n) * n, instance.normal.w > 0.5);
+    let m = select(fixed, instance.normal.xyz * deform.amplitude.x, deform.amplitude.w > 0.5);
     let follow = m * instance.b.w;
     let is_marker = all(instance.a.xyz == instance.b.xyz);
     let a = lifted_clip(instance.a.xyz + follow);

@@ -16,6 +16,8 @@ struct Deform {
     style: vec4<f32>,
     // xy: chart grid spacing in s and t (0: no lines)
     grid: vec4<f32>,
+    // xyz: the mirror plane's normal (zero: no mirror)
+    mirror: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> frame: Frame;

@@ -6,17 +6,21 @@
 
 use super::history::{Applied, History};
 use super::placement::Placement;
+use super::region::{self, ClosedRegion, MapChoice, MapKind, Model, RegionPart, Shading};
+use super::solves::{SolveMode, overlap};
 use crate::geometry::mesh::Mesh;
+use crate::geometry::metric;
+use crate::geometry::mirror::{Axis, MirrorPlane};
 use crate::geometry::pick::{self, SurfacePoint};
 use crate::geometry::sculpted::SculptedSurface;
 use crate::geometry::surfaces::{BuiltinSurface, Parametrization};
 use crate::io::Imported;
 use crate::map::mesh_region::Plane;
 use crate::map::outline::{BoundaryPoint, Outline, OutlineError, RegionChart};
-use crate::map::radial::RadialMap;
 use crate::map::region::RegionError;
 use crate::map::weights::Weights;
 use crate::plate::{Amplitude, Load, Material, PlateError};
+use crate::solve::job::DEFAULT_SOLVE_VERTICES;
 use glam::{DVec2, DVec3, Vec3};
 
 /// Why an edit was refused.
@@ -39,40 +43,23 @@ pub enum SceneError {
     /// Chart points only exist on parametric surfaces.
     #[error("an imported mesh has no (s, t) chart; place points on it by clicking")]
     NoChart,
+    /// The mirror plane cannot be used on this surface.
+    #[error("{0}")]
+    Mirror(String),
+    /// The drawn region and its mirror image share vertices.
+    #[error(
+        "the region and its mirror image overlap ({0} vertices are in both); draw the region \
+         further from the mirror plane, or turn the mirror off"
+    )]
+    MirrorOverlaps(usize),
+    /// A solve failed.
+    #[error("{0}")]
+    Solve(String),
 }
 
 impl From<RegionError> for SceneError {
     fn from(e: RegionError) -> Self {
         SceneError::Outline(e.into())
-    }
-}
-
-/// A closed boundary with everything derived from it.
-#[derive(Debug, Clone)]
-pub struct ClosedRegion {
-    pub(super) chart: RegionChart,
-    pub(super) weights: Weights,
-}
-
-impl ClosedRegion {
-    /// The region's disk map.
-    pub fn map(&self) -> &RadialMap {
-        &self.chart.map
-    }
-
-    /// Per-vertex weights on the scene's mesh.
-    pub fn weights(&self) -> &Weights {
-        &self.weights
-    }
-
-    /// The centre O on the surface (before displacement).
-    pub fn centre(&self) -> DVec3 {
-        self.chart.centre
-    }
-
-    /// The surface normal at O.
-    pub fn centre_normal(&self) -> DVec3 {
-        self.chart.centre_normal
     }
 }
 
@@ -97,6 +84,22 @@ pub struct Scene {
     pub(super) mesh: Mesh,
     pub(super) outline: Outline,
     pub(super) closed: Option<ClosedRegion>,
+    /// The model shown and applied.
+    pub(super) model: Model,
+    /// The disk map asked for.
+    pub(super) map_choice: MapChoice,
+    /// The mirror plane, if the mirror is on.
+    pub(super) mirror: Option<Axis>,
+    /// What the colour map shows.
+    pub(super) shading: Shading,
+    /// Whether solves run at once here or are handed out as jobs.
+    pub(super) solve_mode: SolveMode,
+    /// Also solve the exact plate when another model is shown (to compare).
+    pub(super) compare: bool,
+    /// Vertices of a chart region's solve mesh.
+    pub(super) solve_vertices: u32,
+    /// Counts closed boundaries, so that an answer for an old one is dropped.
+    pub(super) generation: u64,
     pub(super) material: Material,
     pub(super) load: Load,
     pub(super) amplitude: Amplitude,
@@ -145,6 +148,14 @@ impl Scene {
             mesh,
             outline: Outline::default(),
             closed: None,
+            model: Model::default(),
+            map_choice: MapChoice::default(),
+            mirror: None,
+            shading: Shading::default(),
+            solve_mode: SolveMode::default(),
+            compare: false,
+            solve_vertices: DEFAULT_SOLVE_VERTICES,
+            generation: 0,
             amplitude: material
                 .amplitude_of(load)
                 .unwrap_or(Amplitude::Fixed(DVec3::ZERO)),
@@ -292,7 +303,7 @@ impl Scene {
     /// for drawing the mapping while the boundary is being drawn.
     pub fn tentative_region(&self) -> Result<RegionChart, SceneError> {
         if let Some(region) = &self.closed {
-            return Ok(region.chart.clone());
+            return Ok(region.parts[0].chart.clone());
         }
         Ok(self.outline.region(self.sculpted(), &self.mesh)?)
     }
@@ -313,24 +324,188 @@ impl Scene {
     }
 
     /// Closes the boundary from the last point to the first and computes
-    /// the region's weights. On failure the open boundary stays as it was.
+    /// the region's weights (and, with the mirror on, its mirror image's).
+    /// A region the paper's map cannot take gets a harmonic one (map
+    /// "auto"); what needs a solve is solved at once where this build has
+    /// the solver, else handed out by [`Scene::jobs`]. On failure the open
+    /// boundary stays as it was.
     pub fn close(&mut self) -> Result<(), SceneError> {
         let chart = self.outline.region(self.sculpted(), &self.mesh)?;
+        let mut charts = vec![(chart, false)];
+        if let Some(axis) = self.mirror {
+            charts.push((self.mirrored_chart(axis)?, true));
+        }
+        let single = charts.len() == 1;
+        let mut parts = Vec::with_capacity(charts.len());
+        let mut dense = None;
+        for (chart, mirrored) in charts {
+            let (part, weights) = self.part(chart, mirrored)?;
+            parts.push(part);
+            dense = weights.filter(|_| single);
+        }
+        if let [a, b] = &parts[..] {
+            let shared = overlap(&a.targets, &b.targets);
+            if shared > 0 {
+                return Err(SceneError::MirrorOverlaps(shared));
+            }
+        }
         // Closing again (a repeated Enter) recomputes into the same buffers.
         self.open();
-        let mut weights = self.spare.take().unwrap_or_else(|| Weights::none(0));
+        self.generation += 1;
+        // The paper's weights of one radial region are the ones its map
+        // just gave: no second pass over the mesh.
+        let fast = self.model == Model::Paper && self.shading == Shading::Displacement;
+        let (weights, fresh) = match dense.filter(|_| fast) {
+            Some(weights) => (weights, false),
+            None => (self.spare.take().unwrap_or_else(|| Weights::none(0)), true),
+        };
+        let mut region = ClosedRegion {
+            parts,
+            weights,
+            generation: self.generation,
+            shown: Model::Paper,
+        };
+        if fresh {
+            region.reweigh(&self.mesh, self.model, self.shading);
+        }
+        let empty = region.parts.iter().any(|p| p.targets.is_empty())
+            || (!region.solving(self.model) && region.weights.region_vertices() == 0);
+        if empty {
+            self.spare = Some(region.weights);
+            return Err(SceneError::EmptyRegion);
+        }
+        self.closed = Some(region);
+        self.solve_inline()
+    }
+
+    /// One part of a region: its map, the display vertices it covers and,
+    /// for the radial map, ρ there at once (with the paper's weights of the
+    /// whole mesh, which a region of one radial part shows as they are).
+    fn part(
+        &self,
+        chart: RegionChart,
+        mirrored: bool,
+    ) -> Result<(RegionPart, Option<Weights>), SceneError> {
+        let kind = match (self.map_choice, &chart.radial) {
+            (MapChoice::Radial, Err(e)) => return Err(SceneError::from(e.clone())),
+            (MapChoice::Radial, Ok(_)) | (MapChoice::Auto, Ok(_)) => MapKind::Radial,
+            (MapChoice::Harmonic, _) | (MapChoice::Auto, Err(_)) => MapKind::Harmonic,
+        };
         let vertex_chart = chart
             .vertex_chart
             .as_deref()
             .or(self.mesh.chart())
             .unwrap_or_default();
-        weights.recompute(&self.mesh, vertex_chart, &chart.map);
-        if weights.region_vertices() == 0 {
-            self.spare = Some(weights);
-            return Err(SceneError::EmptyRegion);
+        let mut dense = None;
+        if let (MapKind::Radial, Ok(map)) = (kind, &chart.radial) {
+            if !mirrored {
+                let mut weights = self.spare_weights();
+                weights.recompute(&self.mesh, vertex_chart, map);
+                dense = Some(weights);
+            }
         }
-        self.closed = Some(ClosedRegion { chart, weights });
-        Ok(())
+        let (targets, target_chart, rho) = match (&chart.faces, kind, &chart.radial) {
+            // A mesh region covers its own triangles' vertices.
+            (Some(faces), _, radial) => {
+                let mut vertices: Vec<u32> = faces
+                    .iter()
+                    .flat_map(|&f| self.mesh.triangles()[f as usize])
+                    .collect();
+                vertices.sort_unstable();
+                vertices.dedup();
+                let points: Vec<DVec2> = vertices
+                    .iter()
+                    .map(|&v| vertex_chart[v as usize].as_dvec2())
+                    .collect();
+                let rho = match (kind, radial) {
+                    (MapKind::Radial, Ok(map)) => {
+                        Some(points.iter().map(|&p| map.rho(p).min(2.0) as f32).collect())
+                    }
+                    _ => None,
+                };
+                (vertices, points, rho)
+            }
+            (None, MapKind::Radial, Ok(map)) => {
+                let weights = match &dense {
+                    Some(weights) => weights.clone(),
+                    None => {
+                        let mut weights = Weights::none(0);
+                        weights.recompute(&self.mesh, vertex_chart, map);
+                        weights
+                    }
+                };
+                let inside = weights.inside().to_vec();
+                let points: Vec<DVec2> = inside
+                    .iter()
+                    .map(|&v| map.nearest_copy(vertex_chart[v as usize].as_dvec2()))
+                    .collect();
+                let rho = inside
+                    .iter()
+                    .map(|&v| weights.samples()[v as usize].rho)
+                    .collect();
+                (inside, points, Some(rho))
+            }
+            (None, _, _) => {
+                let (targets, points) = region::chart_targets(&chart, vertex_chart);
+                (targets, points, None)
+            }
+        };
+        let centre = chart.centroid;
+        let estimate = match self.sculpted() {
+            Some(surface) if !surface.is_flat() => {
+                let measure = |a: DVec2, b: DVec2| metric::segment_length(surface, a, b);
+                region::estimate_for(&chart, centre, Some(&measure))
+            }
+            _ => region::estimate_for(&chart, centre, None),
+        };
+        let part = RegionPart {
+            chart,
+            kind,
+            mirrored,
+            targets,
+            target_chart,
+            rho,
+            harmonic: None,
+            exact: None,
+            field: None,
+            estimate,
+            failure: None,
+        };
+        Ok((part, dense))
+    }
+
+    /// Buffers for a region's weights: the last region's if there are any.
+    fn spare_weights(&self) -> Weights {
+        Weights::none(0)
+    }
+
+    /// The mirror image of the current boundary's region across `axis`.
+    fn mirrored_chart(&self, axis: Axis) -> Result<RegionChart, SceneError> {
+        match self.sculpted() {
+            Some(surface) => {
+                let mirror = surface
+                    .base()
+                    .mirror_chart(axis)
+                    .map_err(SceneError::Mirror)?;
+                let mut outline = Outline::default();
+                for p in self.outline.points() {
+                    if let Some(chart) = p.chart {
+                        outline.push_chart(surface, mirror(chart));
+                    }
+                }
+                Ok(outline.region(Some(surface), &self.mesh)?)
+            }
+            None => {
+                let (lo, hi) = self.mesh.bounds();
+                let plane = MirrorPlane::for_box(lo.as_dvec3(), hi.as_dvec3(), Some(axis));
+                let mut outline = Outline::default();
+                for p in self.outline.points() {
+                    let image = plane.point(p.position.as_dvec3()).as_vec3();
+                    outline.push_vertex(&self.mesh, pick::closest_point(&self.mesh, image))?;
+                }
+                Ok(outline.region(None, &self.mesh)?)
+            }
+        }
     }
 
     /// Sets material and load together; on failure nothing changes.
@@ -345,14 +520,26 @@ impl Scene {
     /// surface), so that a new region can be drawn on the result; the
     /// boundary is cleared. Undo takes it back.
     pub fn apply(&mut self) -> Result<(), SceneError> {
+        if self.closed.as_ref().is_some_and(|r| r.solving(self.model)) {
+            return Err(SceneError::Solve(
+                "the region is still being solved; apply once it is drawn".into(),
+            ));
+        }
         let Some(region) = self.closed.take() else {
             return Err(SceneError::NothingToApply);
         };
         let samples = region.weights.samples();
         let moved: Vec<u32> = (0..samples.len() as u32)
-            .filter(|&i| samples[i as usize].weight() > 0.0)
+            .filter(|&i| samples[i as usize].weight() != 0.0)
             .collect();
         let step = Applied {
+            mirror: self.mirror.map(|axis| {
+                let mirrored = moved
+                    .iter()
+                    .map(|&i| samples[i as usize].mirror > 0.5)
+                    .collect();
+                (axis, mirrored)
+            }),
             before: moved
                 .iter()
                 .map(|&i| self.mesh.positions()[i as usize])
@@ -363,7 +550,7 @@ impl Scene {
                 .collect(),
             moved,
             amplitude: self.amplitude,
-            trace: region.chart.trace,
+            traces: region.parts.iter().map(|p| p.chart.trace.clone()).collect(),
         };
         let after = step.after(&self.mesh);
         self.changed = self.mesh.move_vertices(after);
@@ -472,7 +659,8 @@ impl Scene {
     pub fn applied_boundary_polylines(&self) -> Vec<Vec<Vec3>> {
         self.history
             .applied()
-            .map(|step| step.trace.polyline(self.sculpted(), &self.mesh))
+            .flat_map(|step| &step.traces)
+            .map(|trace| trace.polyline(self.sculpted(), &self.mesh))
             .collect()
     }
 }

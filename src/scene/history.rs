@@ -5,6 +5,7 @@
 //! copy of the mesh, and redo recomputes the same bits apply wrote.
 
 use crate::geometry::mesh::Mesh;
+use crate::geometry::mirror::{Axis, MirrorPlane};
 use crate::map::outline::Trace;
 use crate::plate::Amplitude;
 use glam::Vec3;
@@ -16,8 +17,9 @@ pub const HISTORY_LIMIT: usize = 200;
 /// One applied deformation.
 #[derive(Debug, Clone)]
 pub struct Applied {
-    /// The boundary it was drawn with, for drawing it again.
-    pub trace: Trace,
+    /// The boundaries it was drawn with (and their mirror images), for
+    /// drawing them again.
+    pub traces: Vec<Trace>,
     /// m when it was applied.
     pub amplitude: Amplitude,
     /// The vertices it moved.
@@ -26,6 +28,9 @@ pub struct Applied {
     pub before: Vec<Vec3>,
     /// Their weights w.
     pub weights: Vec<f32>,
+    /// The mirror plane and which moved vertices were in the mirror image
+    /// (a fixed m acts mirrored there).
+    pub mirror: Option<(Axis, Vec<bool>)>,
 }
 
 impl Applied {
@@ -33,14 +38,20 @@ impl Applied {
     /// applied: before + w m (along each vertex's normal for a normal load),
     /// the renderer's arithmetic, so apply and redo land on the same bits.
     pub fn after(&self, mesh: &Mesh) -> Vec<(u32, Vec3)> {
+        let mirrored = |k: usize| match &self.mirror {
+            Some((axis, flags)) if flags[k] => Some(*axis),
+            _ => None,
+        };
         self.moved
             .iter()
             .zip(&self.before)
             .zip(&self.weights)
-            .map(|((&i, p), &w)| {
+            .enumerate()
+            .map(|(k, ((&i, p), &w))| {
+                let normal = mesh.normals()[i as usize];
                 (
                     i,
-                    *p + w * displacement_direction(self.amplitude, mesh.normals()[i as usize]),
+                    *p + w * displacement_direction(self.amplitude, normal, mirrored(k)),
                 )
             })
             .collect()
@@ -52,12 +63,24 @@ impl Applied {
     }
 }
 
-/// What w multiplies at a vertex with this normal, in f32 as on the GPU.
-pub fn displacement_direction(amplitude: Amplitude, normal: Vec3) -> Vec3 {
-    match amplitude {
-        Amplitude::Fixed(m) => m.as_vec3(),
-        Amplitude::Normal(m) => normal * m as f32,
+/// What w multiplies at a vertex with this normal, in f32 as on the GPU: a
+/// fixed m (its mirror image across `mirror` in a mirrored region), or m
+/// along the normal.
+pub fn displacement_direction(amplitude: Amplitude, normal: Vec3, mirror: Option<Axis>) -> Vec3 {
+    match (amplitude, mirror) {
+        (Amplitude::Fixed(m), None) => m.as_vec3(),
+        (Amplitude::Fixed(m), Some(axis)) => {
+            // As the shader: m − 2 (m·n) n in f32.
+            let (m, n) = (m.as_vec3(), axis.unit().as_vec3());
+            m - 2.0 * m.dot(n) * n
+        }
+        (Amplitude::Normal(m), _) => normal * m as f32,
     }
+}
+
+/// The mirror plane's normal as the renderer takes it.
+pub fn mirror_normal(plane: Option<MirrorPlane>) -> Vec3 {
+    plane.map_or(Vec3::ZERO, |p| p.axis.unit().as_vec3())
 }
 
 /// The applied steps (oldest first) and the undone ones (last undone last).
@@ -127,7 +150,8 @@ mod tests {
 
     fn step(i: u32) -> Applied {
         Applied {
-            trace: Trace::Vertices(vec![i]),
+            traces: vec![Trace::Vertices(vec![i])],
+            mirror: None,
             amplitude: Amplitude::Fixed(DVec3::Z),
             moved: vec![i],
             before: vec![Vec3::ZERO],

@@ -12,7 +12,10 @@
 //! | `E`, `nu`, `h` | the material |
 //! | `q`, `dir` | the force and its direction (`x`, `y`, `z`, `normal`) |
 //! | `cam` | `yaw,pitch,zoom` (zoom: times the framing distance) |
-//! | `views` | teaching views shown: `mapping,profile,formulas,colours` |
+//! | `views` | teaching views shown: `mapping,profile,formulas,colours,difference` |
+//! | `model` | `paper`, `size-aware` or `exact` |
+//! | `map` | the disk map: `radial`, `harmonic` or `auto` |
+//! | `mirror` | a mirror plane through the centre: `x`, `y` or `z` |
 //!
 //! Unknown keys and unknown view names are ignored with a warning; any
 //! other problem (a bad number, a repeated key, a stray character, a link
@@ -21,6 +24,7 @@
 
 use super::spec::{ForceSpec, SceneSpec, SpecBoundary};
 use crate::geometry::surfaces::{BuiltinSurface, MAX_RESOLUTION};
+use crate::names::UnknownName;
 use crate::plate::ForceDirection;
 use glam::DVec2;
 use std::fmt::Write;
@@ -30,7 +34,7 @@ pub const MAX_LENGTH: usize = 4096;
 /// The most boundary points a link carries.
 pub const MAX_POINTS: usize = 256;
 /// The teaching views a link can name.
-pub const VIEWS: [&str; 4] = ["mapping", "profile", "formulas", "colours"];
+pub const VIEWS: [&str; 5] = ["mapping", "profile", "formulas", "colours", "difference"];
 
 /// The largest chart coordinate a link's boundary point may have: the
 /// built-in charts span a few units, and beyond this a surface point would
@@ -128,6 +132,27 @@ impl SceneSpec {
                         _ => return Err(bad("cam", "it needs yaw,pitch,zoom".into())),
                     }
                 }
+                "model" => {
+                    scene.model = Some(
+                        value
+                            .parse()
+                            .map_err(|e: UnknownName| bad("model", e.to_string()))?,
+                    )
+                }
+                "map" => {
+                    scene.map = Some(
+                        value
+                            .parse()
+                            .map_err(|e: UnknownName| bad("map", e.to_string()))?,
+                    )
+                }
+                "mirror" => {
+                    scene.mirror = Some(
+                        value
+                            .parse()
+                            .map_err(|e: UnknownName| bad("mirror", e.to_string()))?,
+                    )
+                }
                 "views" => {
                     let mut views = Vec::new();
                     for name in value.split(',').filter(|v| !v.is_empty()) {
@@ -212,6 +237,15 @@ impl SceneSpec {
         }
         if let Some(views) = &self.views {
             put("views", &views.join(","));
+        }
+        if let Some(model) = self.model {
+            put("model", model.name());
+        }
+        if let Some(map) = self.map {
+            put("map", map.name());
+        }
+        if let Some(axis) = self.mirror {
+            put("mirror", axis.name());
         }
         out
     }
@@ -325,11 +359,16 @@ mod tests {
             },
             camera: Some([-0.5, 0.62, 1.25]),
             views: Some(vec!["mapping", "colours"]),
+            model: Some(crate::scene::Model::Exact),
+            map: Some(crate::scene::MapChoice::Harmonic),
+            mirror: Some(crate::geometry::mirror::Axis::X),
+            compare: false,
+            solve_vertices: None,
         };
         let hash = scene.to_link();
         assert_eq!(
             hash,
-            "surface=dome&res=96&pts=0.25,0.3;0.75,-0.0015;0.5,0.8&closed=1&E=20000&nu=0.6&h=0.15&q=-120&dir=normal&cam=-0.5,0.62,1.25&views=mapping,colours"
+            "surface=dome&res=96&pts=0.25,0.3;0.75,-0.0015;0.5,0.8&closed=1&E=20000&nu=0.6&h=0.15&q=-120&dir=normal&cam=-0.5,0.62,1.25&views=mapping,colours&model=exact&map=harmonic&mirror=x"
         );
         assert_eq!(SceneSpec::from_link(&hash), Ok((scene, vec![])));
     }
@@ -372,6 +411,12 @@ mod tests {
         refused(&format!("pts={}", many.join(";")), "at most 256");
         refused("pts=0,0;1e7,0;0,1", "bad pts");
         refused("pts=0,0;10000000,0;0,1", "out of range");
+        refused(
+            "model=real",
+            "bad model: unknown model \"real\"; choose one of paper, size-aware, exact",
+        );
+        refused("map=conformal", "choose one of auto, radial, harmonic");
+        refused("mirror=w", "bad mirror");
     }
 
     #[test]

@@ -13,6 +13,10 @@
 //! - [`placement`]: how an imported mesh sits in view;
 //! - [`query`]: displacements read off the disk map at any point;
 //! - [`readouts`]: the numbers beside the sliders, and the text alternative;
+//! - [`region`]: a closed region's parts (the drawn one and its mirror
+//!   image), their maps and models, and the weights shown;
+//! - [`solves`]: the model, the map choice, the mirror, and the solves a
+//!   region needs, run at once or handed out as jobs;
 //! - [`presets`]: the paper's figures as scenes;
 //! - [`spec`]: [`SceneSpec`], the one description of a scene that a link and
 //!   the command line's arguments both become, and how it is built;
@@ -26,13 +30,17 @@ pub mod placement;
 pub mod presets;
 pub mod query;
 pub mod readouts;
+pub mod region;
+pub mod solves;
 pub mod spec;
 pub mod teaching;
 
 pub use crate::map::outline::BoundaryPoint;
-pub use edit::{ChartSurface, ClosedRegion, Scene, SceneError, Source};
+pub use edit::{ChartSurface, Scene, SceneError, Source};
 pub use history::HISTORY_LIMIT;
 pub use placement::Placement;
 pub use query::Query;
 pub use readouts::{Readouts, Value};
+pub use region::{ClosedRegion, MapChoice, MapKind, Model, Shading};
+pub use solves::SolveMode;
 pub use spec::{SceneSpec, SpecError};

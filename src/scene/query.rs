@@ -2,6 +2,8 @@
 //! interpolated between vertices: the command line's `--query`.
 
 use super::edit::Scene;
+use super::region::{Model, RegionPart};
+use crate::geometry::mirror::Axis;
 use crate::geometry::pick;
 use crate::geometry::surfaces::Parametrization;
 use crate::plate::{self, Amplitude};
@@ -14,8 +16,11 @@ pub struct Query {
     pub point: DVec3,
     /// Its disk radius, or None outside the region.
     pub rho: Option<f64>,
-    /// m (ρ² − 1)² inside (along the normal there for a normal load), zero outside.
+    /// The shown model's displacement: m (ρ² − 1)² for the paper's (along
+    /// the normal there for a normal load), zero outside.
     pub displacement: DVec3,
+    /// The exact plate's displacement there, once it is solved.
+    pub exact: Option<DVec3>,
 }
 
 impl Scene {
@@ -28,63 +33,110 @@ impl Scene {
             point: placement.point_to_file(q.point),
             rho: q.rho,
             displacement: placement.vector_to_file(q.displacement),
+            exact: q.exact.map(|e| placement.vector_to_file(e)),
         }
     }
 
     /// The displacement at the surface point closest to `point`, from the
-    /// disk map (exact, not interpolated between vertices).
+    /// disk map (or the exact plate's solution) itself, not interpolated
+    /// between vertices.
     pub fn query(&self, point: Vec3) -> Query {
         let hit = pick::closest_point(&self.mesh, point);
-        let Some(region) = &self.closed else {
-            return Query {
-                point: hit.position.as_dvec3(),
-                rho: None,
-                displacement: DVec3::ZERO,
-            };
-        };
-        let chart = match &region.chart.vertex_chart {
-            Some(vertex_chart) => hit.interpolate(&self.mesh, vertex_chart),
-            None => hit.chart(&self.mesh).unwrap_or_default(),
-        };
         let normal = hit
             .interpolate(&self.mesh, self.mesh.normals())
             .normalize_or_zero()
             .as_dvec3();
-        let mut q = self.query_chart(DVec2::new(chart.x as f64, chart.y as f64));
-        if self.sculpted().is_none() {
-            q.point = hit.position.as_dvec3();
+        let outside = Query {
+            point: hit.position.as_dvec3(),
+            rho: None,
+            displacement: DVec3::ZERO,
+            exact: None,
+        };
+        let Some(region) = &self.closed else {
+            return outside;
+        };
+        for part in &region.parts {
+            let chart = match &part.chart.vertex_chart {
+                Some(vertex_chart) => hit.interpolate(&self.mesh, vertex_chart),
+                None => hit.chart(&self.mesh).unwrap_or_default(),
+            };
+            if !chart.is_finite() {
+                continue;
+            }
+            let mut q = self.query_part(part, chart.as_dvec2(), normal);
+            if q.rho.is_some() {
+                q.point = match self.sculpted() {
+                    Some(surface) => surface.point(chart.as_dvec2()),
+                    None => hit.position.as_dvec3(),
+                };
+                return q;
+            }
         }
-        if let (Amplitude::Normal(_), Some(rho)) = (self.amplitude, q.rho) {
-            q.displacement = plate::weight(rho) * self.amplitude.at(normal);
-        }
-        q
+        outside
     }
 
-    /// The displacement at a chart point, from the disk map (for a normal
-    /// load, along the surface normal there).
+    /// The displacement at a chart point of the drawn region, from the disk
+    /// map (for a normal load, along the surface normal there).
     pub fn query_chart(&self, chart: DVec2) -> Query {
-        let region = self.closed.as_ref();
-        let rho = region
-            .map(|r| r.chart.map.rho(chart))
-            .filter(|&rho| rho <= 1.0 + 1e-9);
         let (point, normal) = match self.sculpted() {
             Some(surface) => (
                 surface.point(chart),
                 crate::geometry::metric::normal(surface, chart),
             ),
-            None => (
-                region
-                    .and_then(|r| r.chart.plane)
-                    .map_or(DVec3::ZERO, |p| p.point(chart)),
-                region.map_or(DVec3::Z, |r| r.chart.centre_normal),
-            ),
+            None => {
+                let part = self.closed.as_ref().map(|r| &r.parts[0]);
+                (
+                    part.and_then(|p| p.chart.plane)
+                        .map_or(DVec3::ZERO, |p| p.point(chart)),
+                    part.map_or(DVec3::Z, |p| p.chart.centre_normal),
+                )
+            }
+        };
+        match self.closed.as_ref().map(|r| &r.parts[0]) {
+            Some(part) => Query {
+                point,
+                ..self.query_part(part, chart, normal)
+            },
+            None => Query {
+                point,
+                rho: None,
+                displacement: DVec3::ZERO,
+                exact: None,
+            },
+        }
+    }
+
+    /// The displacement of one part at a chart point, by the model shown.
+    fn query_part(&self, part: &RegionPart, chart: DVec2, normal: DVec3) -> Query {
+        let rho = part.rho_at(chart);
+        let exact_weight = part.exact_at(chart);
+        let direction = displacement_vector(
+            self.amplitude,
+            normal,
+            part.mirrored.then_some(self.mirror).flatten(),
+        );
+        let weight = match self.model {
+            Model::Paper => rho.map(plate::weight),
+            Model::SizeAware => rho.map(|r| part.estimate.factor * plate::weight(r)),
+            Model::Exact => exact_weight.or(rho.map(plate::weight)),
         };
         Query {
-            point,
+            point: DVec3::ZERO,
             rho,
-            displacement: rho.map_or(DVec3::ZERO, |rho| {
-                plate::weight(rho) * self.amplitude.at(normal)
-            }),
+            displacement: weight.map_or(DVec3::ZERO, |w| w * direction),
+            exact: exact_weight.map(|w| w * direction),
         }
+    }
+}
+
+/// What a weight multiplies at a point with `normal`: m, its mirror image
+/// in a mirrored part, or m along the normal.
+fn displacement_vector(amplitude: Amplitude, normal: DVec3, mirror: Option<Axis>) -> DVec3 {
+    match (amplitude, mirror) {
+        (Amplitude::Fixed(m), Some(axis)) => {
+            let n = axis.unit();
+            m - 2.0 * m.dot(n) * n
+        }
+        _ => amplitude.at(normal),
     }
 }

@@ -8,7 +8,8 @@
 
 use super::edit::{Scene, Source};
 use super::placement::Placement;
-use crate::plate::{Amplitude, ForceDirection};
+use super::region::{ExactSummary, MapKind, Model};
+use crate::plate::{self, Amplitude, ForceDirection};
 use glam::DVec3;
 
 /// The numbers shown beside the sliders.
@@ -37,6 +38,27 @@ pub struct Readouts {
     pub redo: usize,
     /// The units the lengths above are in, in words.
     pub units: String,
+    /// The model asked for.
+    pub model: Model,
+    /// The model the displacement shows (the paper's while the asked one
+    /// is being solved).
+    pub shown: Model,
+    /// The drawn region's disk map, once closed.
+    pub map: Option<MapKind>,
+    /// Vertices in each region (the drawn one, then its mirror image).
+    pub regions: Vec<usize>,
+    /// True while a solve the model or the views need is running.
+    pub solving: bool,
+    /// The paper's largest displacement, |m| times its largest w.
+    pub paper_max: f64,
+    /// The size-aware estimate of the largest displacement, |m| R⁴.
+    pub estimate: Option<f64>,
+    /// Why the estimate is poor here, if it is (a region that is not convex).
+    pub estimate_warning: Option<String>,
+    /// The exact plate, once solved: its weights (times m: lengths).
+    pub exact: Option<ExactSummary>,
+    /// Why a solve failed, if one did.
+    pub failure: Option<String>,
 }
 
 /// One readout's value, as a shell shows it.
@@ -56,6 +78,10 @@ pub enum Value {
     Texts(Vec<String>),
     /// A word or phrase.
     Text(String),
+    /// Counts.
+    Counts(Vec<usize>),
+    /// Not known (yet): shown as nothing.
+    Missing,
 }
 
 impl Readouts {
@@ -68,6 +94,12 @@ impl Readouts {
             normal_amplitude: self.normal_amplitude.map(|m| m / placement.scale),
             max_displacement: self.max_displacement / placement.scale,
             centre: self.centre.map(|c| placement.point_to_file(c)),
+            paper_max: self.paper_max / placement.scale,
+            estimate: self.estimate.map(|e| e / placement.scale),
+            exact: self.exact.map(|e| ExactSummary {
+                at: placement.point_to_file(e.at),
+                ..e
+            }),
             ..self.clone()
         }
     }
@@ -94,7 +126,80 @@ impl Readouts {
             ("undo", Value::Count(self.undo)),
             ("redo", Value::Count(self.redo)),
             ("units", Value::Text(self.units.clone())),
+            ("model", Value::Text(self.model.name().into())),
+            ("shown", Value::Text(self.shown.name().into())),
+            (
+                "map",
+                self.map
+                    .map_or(Value::Missing, |m| Value::Text(m.name().into())),
+            ),
+            ("regions", Value::Counts(self.regions.clone())),
+            ("solving", Value::Flag(self.solving)),
+            ("paper", Value::Number(self.paper_max)),
+            (
+                "estimate",
+                self.estimate
+                    .map_or(Value::Missing, |e| Value::Number(e * self.sign(direction))),
+            ),
+            (
+                "estimateNote",
+                self.estimate_warning
+                    .clone()
+                    .map_or(Value::Missing, Value::Text),
+            ),
+            ("exact", self.exact_number(direction, |e| e.weight_max)),
+            (
+                "exactCentre",
+                self.exact_number(direction, |e| e.centre_weight),
+            ),
+            (
+                "ratio",
+                self.exact
+                    .map_or(Value::Missing, |e| Value::Number(e.ratio)),
+            ),
+            (
+                "shape",
+                self.exact
+                    .map_or(Value::Missing, |e| Value::Number(e.shape_linf)),
+            ),
+            ("exactAt", Value::Point(self.exact.map(|e| e.at))),
+            (
+                "failure",
+                self.failure.clone().map_or(Value::Missing, Value::Text),
+            ),
         ]
+    }
+
+    /// +1 or −1: the sign of m along `direction` (a push is negative).
+    pub fn sign(&self, direction: ForceDirection) -> f64 {
+        if self.signed_amplitude(direction) < 0.0 {
+            -1.0
+        } else {
+            1.0
+        }
+    }
+
+    /// |m| times a weight of the exact plate, signed like m along `direction`.
+    fn exact_number(
+        &self,
+        direction: ForceDirection,
+        pick: impl Fn(&ExactSummary) -> f64,
+    ) -> Value {
+        self.exact.as_ref().map_or(Value::Missing, |e| {
+            Value::Number(pick(e) * self.amplitude_magnitude() * self.sign(direction))
+        })
+    }
+
+    /// |m|.
+    pub fn amplitude_magnitude(&self) -> f64 {
+        self.normal_amplitude
+            .map_or(self.amplitude.length(), f64::abs)
+    }
+
+    /// The exact plate's largest displacement (a length), once solved.
+    pub fn exact_max(&self) -> Option<f64> {
+        self.exact
+            .map(|e| e.weight_max * self.amplitude_magnitude())
     }
 }
 
@@ -102,7 +207,16 @@ impl Scene {
     /// The numbers for the readouts.
     pub fn readouts(&self) -> Readouts {
         let region = self.closed.as_ref();
-        let normal = region.map_or(DVec3::ZERO, |r| r.chart.centre_normal);
+        let magnitude = self.amplitude.magnitude();
+        let paper_weight = region.map_or(0.0, |r| {
+            r.parts()
+                .iter()
+                .filter_map(|p| p.rho.as_ref())
+                .flatten()
+                .map(|&rho| plate::weight(rho as f64))
+                .fold(0.0, f64::max)
+        });
+        let normal = region.map_or(DVec3::ZERO, |r| r.centre_normal());
         Readouts {
             rigidity: self.material.rigidity(),
             amplitude: self.amplitude.at(normal),
@@ -114,7 +228,7 @@ impl Scene {
                 r.weights.max_displacement(self.amplitude.magnitude())
             }),
             region_vertices: region.map_or(0, |r| r.weights.region_vertices()),
-            centre: region.map(|r| r.chart.centre),
+            centre: region.map(|r| r.centre()),
             warnings: self
                 .material
                 .warnings()
@@ -125,6 +239,38 @@ impl Scene {
             undo: self.undo_depth(),
             redo: self.redo_depth(),
             units: self.units(),
+            model: self.model,
+            shown: region.map_or(self.model, |r| r.shown),
+            map: region.map(|r| r.parts()[0].kind),
+            regions: region.map_or(Vec::new(), |r| {
+                r.parts()
+                    .iter()
+                    .map(|p| {
+                        p.targets
+                            .iter()
+                            .filter(|&&v| r.weights.samples()[v as usize].is_inside())
+                            .count()
+                    })
+                    .collect()
+            }),
+            solving: self.solving(),
+            paper_max: paper_weight * magnitude,
+            estimate: region.map(|r| {
+                r.parts()
+                    .iter()
+                    .map(|p| p.estimate.factor)
+                    .fold(0.0, f64::max)
+                    * magnitude
+            }),
+            estimate_warning: region
+                .filter(|r| r.parts().iter().any(|p| !p.estimate.convex))
+                .map(|_| {
+                    "the region is not convex: the size-aware estimate can be far off there \
+                     (0.2 times the exact plate on an L, 1.5 times on a star)"
+                        .to_string()
+                }),
+            exact: region.and_then(|r| r.exact_summary(paper_weight)),
+            failure: self.solve_failure().map(str::to_string),
         }
     }
 

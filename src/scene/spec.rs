@@ -10,6 +10,8 @@
 
 use super::edit::{Scene, SceneError};
 use super::presets::{self, CameraPose};
+use super::region::{MapChoice, Model};
+use crate::geometry::mirror::Axis;
 use crate::geometry::surfaces::{BuiltinSurface, DEFAULT_RESOLUTION, ResolutionError};
 use crate::names::UnknownName;
 use crate::plate::{ForceDirection, Load, Material, PlateError};
@@ -92,6 +94,17 @@ pub struct SceneSpec {
     pub camera: Option<[f64; 3]>,
     /// The teaching views shown (names from [`super::link::VIEWS`]).
     pub views: Option<Vec<&'static str>>,
+    /// The model shown and applied.
+    pub model: Option<Model>,
+    /// The disk map.
+    pub map: Option<MapChoice>,
+    /// The mirror plane, if the mirror is on.
+    pub mirror: Option<Axis>,
+    /// Also solve the exact plate when another model is shown (the command
+    /// line's `--compare`; not part of a link).
+    pub compare: bool,
+    /// Vertices of a chart region's solve mesh (not part of a link).
+    pub solve_vertices: Option<u32>,
 }
 
 /// Why a spec cannot be built. Each shell words the context itself (a
@@ -132,6 +145,9 @@ pub enum SpecError {
     /// The boundary does not close into a usable region.
     #[error("{0}")]
     Close(SceneError),
+    /// The model, map or mirror cannot be used on this scene.
+    #[error("{0}")]
+    Setting(SceneError),
     /// A spec for an existing scene (an imported mesh) names a start.
     #[error("a figure or a built-in surface cannot be combined with a mesh file")]
     StartGiven,
@@ -208,6 +224,21 @@ impl SceneSpec {
         .map_err(SpecError::Material)?;
         let (load, direction) = self.load(scene.load());
         scene.set_plate(material, load).map_err(SpecError::Force)?;
+        if let Some(n) = self.solve_vertices {
+            scene.set_solve_vertices(n);
+        }
+        if self.compare {
+            scene.set_compare(true).map_err(SpecError::Setting)?;
+        }
+        if let Some(model) = self.model {
+            scene.set_model(model).map_err(SpecError::Setting)?;
+        }
+        if let Some(map) = self.map {
+            scene.set_map_choice(map).map_err(SpecError::Setting)?;
+        }
+        if self.mirror.is_some() {
+            scene.set_mirror(self.mirror).map_err(SpecError::Setting)?;
+        }
         if !self.boundary.is_empty() {
             scene.clear();
             let placed = match &self.boundary {

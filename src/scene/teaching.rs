@@ -5,7 +5,9 @@
 
 use crate::geometry::surfaces::Parametrization;
 use crate::map::radial::RadialMap;
+use crate::map::region::Boundary;
 use crate::plate;
+use crate::solve::job::HarmonicAnswer;
 use glam::DVec2;
 use std::f64::consts::TAU;
 
@@ -31,8 +33,20 @@ pub struct MappingView {
     pub marks: Vec<Mark>,
     /// Rays O → P in the chart, as their end points P, and the disk points P' they map to.
     pub rays: Vec<(DVec2, DVec2)>,
-    /// The ρ-contours in the chart, for [`CONTOURS`] in order.
+    /// The ρ-contours in the chart, for [`CONTOURS`] in order (a harmonic
+    /// map's ring may come in several pieces: `contour_levels` says which
+    /// contour each piece belongs to).
     pub contours: Vec<Vec<DVec2>>,
+    /// Index into [`CONTOURS`] of each entry of `contours`.
+    pub contour_levels: Vec<usize>,
+    /// The rays O → P as curves in the chart, where the map bends them
+    /// (the harmonic map); empty for the radial map, whose rays are straight.
+    pub ray_curves: Vec<Vec<DVec2>>,
+    /// The boundary corners where the radial map's slope jumps across the
+    /// ray O → corner (a crease in the surface); none for the harmonic map.
+    pub creases: Vec<DVec2>,
+    /// Which map this is: "radial" or "harmonic".
+    pub map: &'static str,
     /// w at ρ = 0, 1/16, …, 1 along a radius of the disk, for shading it
     /// by the plate solution.
     pub disk_profile: Vec<f64>,
@@ -48,12 +62,17 @@ const RAYS: usize = 8;
 /// Points per contour.
 const CONTOUR_POINTS: usize = 96;
 
-/// The mapping view of a region.
-pub fn mapping_view(map: &RadialMap) -> MappingView {
-    let boundary = map.region().boundary();
+/// Where the boundary turns by more than this (radians), the radial map's
+/// crease along the ray to it is marked: a polygon traced with many points
+/// (an ellipse) turns a little everywhere, and its creases do not show.
+const CREASE_TURN: f64 = 0.35;
+
+/// The first boundary point and two more, a third and two thirds round,
+/// on both sides of the map (by arc length: the paper's rule).
+fn marks(boundary: &Boundary) -> Vec<Mark> {
     let points = boundary.points();
     let n = points.len();
-    let marks = ['A', 'B', 'C']
+    ['A', 'B', 'C']
         .into_iter()
         .zip([0, n / 3, 2 * n / 3])
         .map(|(label, i)| Mark {
@@ -61,7 +80,75 @@ pub fn mapping_view(map: &RadialMap) -> MappingView {
             chart: points[i],
             disk: DVec2::from_angle(boundary.angle(i)),
         })
+        .collect()
+}
+
+/// The boundary closed back to its first point.
+fn closed_polygon(boundary: &Boundary) -> Vec<DVec2> {
+    let mut closed = boundary.points().to_vec();
+    closed.push(boundary.points()[0]);
+    closed
+}
+
+/// The corners where the boundary turns sharply.
+fn sharp_corners(boundary: &Boundary) -> Vec<DVec2> {
+    let points = boundary.points();
+    let n = points.len();
+    (0..n)
+        .filter(|&i| {
+            let (a, b, c) = (points[(i + n - 1) % n], points[i], points[(i + 1) % n]);
+            let (u, v) = (b - a, c - b);
+            u.perp_dot(v).atan2(u.dot(v)).abs() > CREASE_TURN
+        })
+        .map(|i| points[i])
+        .collect()
+}
+
+/// The disk shading: w along a radius.
+fn disk_profile() -> Vec<f64> {
+    (0..DISK_PROFILE_SAMPLES)
+        .map(|k| plate::weight(k as f64 / (DISK_PROFILE_SAMPLES - 1) as f64))
+        .collect()
+}
+
+/// The mapping view of a region with the harmonic map: its rings and rays
+/// as the solve traced them, bent to fit the region.
+pub fn harmonic_view(boundary: &Boundary, answer: &HarmonicAnswer) -> MappingView {
+    let mut contours = Vec::new();
+    let mut contour_levels = Vec::new();
+    for (level, pieces) in answer.rings.iter().enumerate() {
+        for piece in pieces.iter().filter(|p| p.len() > 1) {
+            contours.push(piece.clone());
+            contour_levels.push(level);
+        }
+    }
+    let rays = answer
+        .rays
+        .iter()
+        .enumerate()
+        .filter_map(|(k, curve)| {
+            let theta = TAU * k as f64 / answer.rays.len() as f64;
+            Some((*curve.last()?, DVec2::from_angle(theta)))
+        })
         .collect();
+    MappingView {
+        boundary: closed_polygon(boundary),
+        centre: answer.centre_chart,
+        marks: marks(boundary),
+        rays,
+        contours,
+        contour_levels,
+        ray_curves: answer.rays.clone(),
+        creases: Vec::new(),
+        map: "harmonic",
+        disk_profile: disk_profile(),
+    }
+}
+
+/// The mapping view of a region with the paper's radial map.
+pub fn mapping_view(map: &RadialMap) -> MappingView {
+    let boundary = map.region().boundary();
+    let marks = marks(boundary);
     let rays = (0..RAYS)
         .map(|k| {
             let theta = TAU * k as f64 / RAYS as f64;
@@ -81,17 +168,17 @@ pub fn mapping_view(map: &RadialMap) -> MappingView {
                 .collect()
         })
         .collect();
-    let mut closed: Vec<DVec2> = points.to_vec();
-    closed.push(points[0]);
     MappingView {
-        boundary: closed,
+        boundary: closed_polygon(boundary),
         centre: map.centre(),
         marks,
         rays,
+        contour_levels: (0..CONTOURS.len()).collect(),
         contours,
-        disk_profile: (0..DISK_PROFILE_SAMPLES)
-            .map(|k| plate::weight(k as f64 / (DISK_PROFILE_SAMPLES - 1) as f64))
-            .collect(),
+        ray_curves: Vec::new(),
+        creases: sharp_corners(boundary),
+        map: "radial",
+        disk_profile: disk_profile(),
     }
 }
 
@@ -103,6 +190,8 @@ pub struct Profile {
     pub distance: Vec<f64>,
     /// w = (ρ² − 1)² there (0 outside); the displacement is w m.
     pub weight: Vec<f64>,
+    /// The exact plate's w = 64 φ there, once solved.
+    pub exact: Option<Vec<f64>>,
     /// The arc length at which the line crosses O.
     pub centre: f64,
 }
@@ -110,19 +199,38 @@ pub struct Profile {
 /// Samples along the profile line.
 const PROFILE_SAMPLES: usize = 161;
 
-/// The profile of a region on `surface`, reaching 15 % beyond the boundary
-/// on both sides, so that the clamped edges show.
-pub fn profile(map: &RadialMap, surface: &dyn Parametrization) -> Profile {
-    let o = map.centre();
-    // Where the line leaves the region on either side: ρ is 1 there.
+/// The profile of a radial region on `surface` (see [`profile`]).
+pub fn radial_profile(map: &RadialMap, surface: &dyn Parametrization) -> Profile {
+    let rho = |x: DVec2| Some(map.rho(x)).filter(|&r| r < 1.0);
+    let (lo, hi) = map.region().boundary().bounding_box();
+    profile(map.centre(), (hi - lo).length(), &rho, None, surface)
+}
+
+/// The profile along the chart line through `centre` parallel to the s
+/// axis, on `surface`, reaching 15 % beyond the boundary on both sides so
+/// that the clamped edges show. `rho` gives the map's ρ (None outside), of
+/// a region `size` across in the chart; `exact`, the exact plate's w.
+pub fn profile(
+    centre: DVec2,
+    size: f64,
+    rho: &dyn Fn(DVec2) -> Option<f64>,
+    exact: Option<&dyn Fn(DVec2) -> Option<f64>>,
+    surface: &dyn Parametrization,
+) -> Profile {
+    let o = centre;
+    let inside = |x: DVec2| rho(x).is_some_and(|r| r < 1.0);
+    // Where the line first leaves the region on either side: march out in
+    // small steps (a U's line may leave and enter again), then bisect.
+    let step = (size / 256.0).max(1e-9);
     let reach = |dir: DVec2| {
-        let (mut lo, mut hi) = (0.0, 1.0);
-        while map.rho(o + dir * hi) < 1.0 && hi < 1e6 {
-            hi *= 2.0;
+        let mut hi = step;
+        while inside(o + dir * hi) && hi < 2.0 * size {
+            hi += step;
         }
-        for _ in 0..60 {
+        let mut lo = (hi - step).max(0.0);
+        for _ in 0..50 {
             let mid = 0.5 * (lo + hi);
-            if map.rho(o + dir * mid) < 1.0 {
+            if inside(o + dir * mid) {
                 lo = mid
             } else {
                 hi = mid
@@ -133,8 +241,9 @@ pub fn profile(map: &RadialMap, surface: &dyn Parametrization) -> Profile {
     let (left, right) = (-1.15 * reach(-DVec2::X), 1.15 * reach(DVec2::X));
     let mut distance = Vec::with_capacity(PROFILE_SAMPLES);
     let mut weight = Vec::with_capacity(PROFILE_SAMPLES);
+    let mut exact_weight = Vec::with_capacity(PROFILE_SAMPLES);
     let mut travelled = 0.0;
-    let mut centre = 0.0;
+    let mut at_centre = 0.0;
     let mut last = None;
     for k in 0..PROFILE_SAMPLES {
         let u = left + (right - left) * k as f64 / (PROFILE_SAMPLES - 1) as f64;
@@ -144,16 +253,20 @@ pub fn profile(map: &RadialMap, surface: &dyn Parametrization) -> Profile {
             travelled += p.distance(q);
         }
         if u <= 0.0 {
-            centre = travelled;
+            at_centre = travelled;
         }
         last = Some(p);
         distance.push(travelled);
-        weight.push(plate::weight(map.rho(x)));
+        weight.push(rho(x).map_or(0.0, plate::weight));
+        if let Some(exact) = exact {
+            exact_weight.push(exact(x).unwrap_or(0.0));
+        }
     }
     Profile {
         distance,
         weight,
-        centre,
+        exact: exact.map(|_| exact_weight),
+        centre: at_centre,
     }
 }
 
@@ -192,7 +305,7 @@ mod tests {
 
     #[test]
     fn profile_is_one_at_the_centre_and_zero_past_the_edges() {
-        let p = profile(&square(), &BuiltinSurface::Plane);
+        let p = radial_profile(&square(), &BuiltinSurface::Plane);
         assert_eq!(p.weight.first(), Some(&0.0));
         assert_eq!(p.weight.last(), Some(&0.0));
         let peak = p.weight.iter().cloned().fold(0.0, f64::max);

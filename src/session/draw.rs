@@ -5,9 +5,9 @@
 
 use super::Session;
 use crate::geometry::surfaces::BuiltinSurface;
-use crate::render::{OverlayBuilder, Renderer};
+use crate::render::{Follow, OverlayBuilder, Renderer};
 use crate::scene::Scene;
-use glam::{Vec2, Vec3};
+use glam::Vec2;
 use std::ops::RangeInclusive;
 
 /// What the overlay shows of a scene.
@@ -140,19 +140,29 @@ pub fn overlay(scene: &Scene, options: OverlayOptions) -> OverlayBuilder {
     };
     for (i, p) in scene.points().iter().enumerate().take(markers) {
         if i == 0 && scene.region().is_none() {
-            overlay.marker(p.position, 13.0, FIRST_POINT, 0.0, Vec3::Z);
+            overlay.marker(p.position, 13.0, FIRST_POINT, Follow::STILL);
         } else {
-            overlay.marker(p.position, 9.0, POINT, 0.0, Vec3::Z);
+            overlay.marker(p.position, 9.0, POINT, Follow::STILL);
         }
     }
     if let Some(region) = scene.region() {
-        overlay.marker(
-            region.centre().as_vec3(),
-            9.0,
-            CENTRE,
-            1.0,
-            region.centre_normal().as_vec3(),
-        );
+        for (k, part) in region.parts().iter().enumerate() {
+            // The mirror image's boundary, drawn as the boundary is.
+            if k > 0 {
+                let line = part.chart.trace.polyline(scene.sculpted(), scene.mesh());
+                overlay.polyline(&line, 2.5, BOUNDARY);
+            }
+            overlay.marker(
+                part.centre().as_vec3(),
+                9.0,
+                CENTRE,
+                Follow {
+                    amount: 1.0,
+                    normal: part.chart.centre_normal.as_vec3(),
+                    mirrored: part.mirrored,
+                },
+            );
+        }
     }
     overlay
 }

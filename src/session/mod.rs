@@ -26,7 +26,9 @@ use crate::render::View;
 use crate::scene::link::{self, LinkError};
 use crate::scene::spec::{Built, ForceSpec, SpecBoundary, SpecError};
 use crate::scene::teaching::{self, MappingView, Profile};
-use crate::scene::{Readouts, Scene, SceneError, SceneSpec, Source, Value, presets};
+use crate::scene::{
+    MapChoice, MapKind, Model, Readouts, Scene, SceneError, SceneSpec, Source, Value, presets,
+};
 use draw::{Changes, OverlayOptions};
 use glam::{Vec2, Vec3};
 
@@ -446,6 +448,12 @@ impl Session {
                     .filter(|v| views.split(',').any(|w| w == *v))
                     .collect(),
             ),
+            // Only what differs from the defaults, so that links stay short.
+            model: Some(self.scene.model()).filter(|m| *m != Model::Paper),
+            map: Some(self.scene.map_choice()).filter(|m| *m != MapChoice::Auto),
+            mirror: self.scene.mirror(),
+            compare: false,
+            solve_vertices: None,
         }
         .to_link()
     }
@@ -594,15 +602,51 @@ impl Session {
 
     fn teaching(&mut self) -> &Teaching {
         let scene = &self.scene;
-        self.teaching.get_or_insert_with(|| {
-            let region = scene.tentative_region().map_err(|e| e.to_string())?;
-            let surface = scene.chart_surface(&region);
-            Ok((
-                teaching::mapping_view(&region.map),
-                teaching::profile(&region.map, &surface),
-            ))
-        })
+        self.teaching.get_or_insert_with(|| teaching_of(scene))
     }
+}
+
+/// The teaching views' data for a scene's region: the closed one's drawn
+/// part (radial, or harmonic once solved), else the one the points would
+/// close into (radial only: a harmonic map needs the region closed).
+fn teaching_of(scene: &Scene) -> Teaching {
+    let Some(region) = scene.region() else {
+        let chart = scene.tentative_region().map_err(|e| e.to_string())?;
+        let map = chart.radial.as_ref().map_err(|e| {
+            format!("{e}. Close the boundary to map it with the harmonic map instead.")
+        })?;
+        let surface = scene.chart_surface(&chart);
+        return Ok((
+            teaching::mapping_view(map),
+            teaching::radial_profile(map, &surface),
+        ));
+    };
+    let part = &region.parts()[0];
+    let view = match (part.kind, &part.chart.radial, &part.harmonic) {
+        (MapKind::Radial, Ok(map), _) => teaching::mapping_view(map),
+        (MapKind::Harmonic, _, Some(answer)) => {
+            teaching::harmonic_view(&part.chart.boundary, answer)
+        }
+        _ => {
+            return Err(part.failure.clone().unwrap_or_else(|| {
+                "the harmonic map is being solved; the mapping shows once it is".into()
+            }));
+        }
+    };
+    let surface = scene.chart_surface(&part.chart);
+    let (lo, hi) = part.chart.boundary.bounding_box();
+    let rho = |x: glam::DVec2| part.rho_at(x).filter(|&r| r < 1.0);
+    let exact = |x: glam::DVec2| part.exact_at(x);
+    let profile = teaching::profile(
+        part.centre_chart(),
+        (hi - lo).length(),
+        &rho,
+        part.exact
+            .is_some()
+            .then_some(&exact as &dyn Fn(glam::DVec2) -> Option<f64>),
+        &surface,
+    );
+    Ok((view, profile))
 }
 
 /// A spec's error as the page words it for a link.

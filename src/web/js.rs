@@ -15,6 +15,11 @@ export interface Readouts {
   D: number; m: number; amplitude: [number, number, number]; max: number;
   region: number; closed: boolean; centre: [number, number, number] | null;
   warnings: string[]; points: number; undo: number; redo: number; units: string;
+  model: 'paper' | 'size-aware' | 'exact'; shown: 'paper' | 'size-aware' | 'exact';
+  map: 'radial' | 'harmonic' | null; regions: number[]; solving: boolean;
+  paper: number; estimate: number | null; estimateNote: string | null;
+  exact: number | null; exactCentre: number | null; ratio: number | null; shape: number | null;
+  exactAt: [number, number, number] | null; failure: string | null;
 }
 /** The plate parameters as the sliders show them. */
 export interface Plate { E: number; nu: number; h: number; q: number; axis: 'x' | 'y' | 'z' | 'normal'; }
@@ -71,6 +76,12 @@ fn value(v: &Value) -> JsValue {
         Value::Point(p) => p.map_or(JsValue::NULL, vector),
         Value::Texts(t) => strings(t.iter().map(String::as_str)).into(),
         Value::Text(t) => JsValue::from_str(t),
+        Value::Counts(c) => c
+            .iter()
+            .map(|&n| JsValue::from_f64(n as f64))
+            .collect::<Array>()
+            .into(),
+        Value::Missing => JsValue::NULL,
     }
 }
 

@@ -17,7 +17,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Deform the region inside a boundary by the closed-form plate solution.
-    Deform(crate::deform::DeformArgs),
+    Deform(Box<crate::deform::DeformArgs>),
     /// Draw one of the paper's figures (see `presets`) as a PNG file.
     Figure(crate::figure::FigureArgs),
     /// Draw every figure into a folder, one PNG each.
@@ -58,7 +58,7 @@ pub fn main() -> ExitCode {
         }
     };
     let result = match cli.command {
-        Command::Deform(args) => crate::deform::run(args),
+        Command::Deform(args) => crate::deform::run(*args),
         Command::Figure(args) => crate::figure::run_one(args),
         Command::Figures(args) => crate::figure::run_all(args),
         Command::Presets => {

@@ -60,6 +60,28 @@ pub struct DeformArgs {
     /// Evaluate the displacement at surface points "x,y,z;..." from the map itself.
     #[arg(long, allow_hyphen_values = true)]
     query: Option<String>,
+    /// The deformation --out, the stats and the figures use: paper (the
+    /// closed form through the disk map), size-aware (scaled by the
+    /// region's size, an estimate) or exact (the clamped plate solved on the
+    /// region).
+    #[arg(long, default_value = "paper")]
+    model: String,
+    /// Also solve the exact plate and report it beside the model: the
+    /// stats gain "exact" and "size_aware", each query an "exact".
+    #[arg(long)]
+    compare: bool,
+    /// The disk map: radial (the paper's rays; star-shaped regions only),
+    /// harmonic (any simple region) or auto (radial where it can).
+    #[arg(long, default_value = "auto")]
+    map: String,
+    /// Deform the boundary's mirror image too, across the plane x = 0,
+    /// y = 0 or z = 0 through the surface's (or the mesh's) centre.
+    #[arg(long)]
+    mirror: Option<String>,
+    /// Vertices of the exact plate's and the harmonic map's solve mesh on a
+    /// built-in surface (default 20000).
+    #[arg(long)]
+    solve_vertices: Option<u32>,
 }
 
 #[derive(Serialize)]
@@ -89,8 +111,39 @@ struct Stats {
     boundary: Vec<[f64; 3]>,
     applied: usize,
     warnings: Vec<String>,
+    /// The model the deformation shows.
+    model: &'static str,
+    /// The disk map of the drawn region (null without one).
+    map: Option<&'static str>,
+    /// Vertices in each region: the drawn one, then its mirror image.
+    regions: Vec<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    exact: Option<ExactStats>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    size_aware: Option<SizeAwareStats>,
     #[serde(skip_serializing_if = "Option::is_none")]
     query: Option<Vec<QueryResult>>,
+}
+
+#[derive(Serialize)]
+struct ExactStats {
+    /// The largest deflection, signed along the force.
+    max: f64,
+    at: [f64; 3],
+    /// The deflection at the region's centre, signed along the force.
+    centre: f64,
+    /// The paper's largest over the exact one's.
+    ratio: f64,
+    shape_linf: f64,
+    vertices: usize,
+    seconds: f64,
+}
+
+#[derive(Serialize)]
+struct SizeAwareStats {
+    /// m R⁴, signed along the force.
+    max: f64,
+    warning: Option<String>,
 }
 
 #[derive(Serialize)]
@@ -98,6 +151,8 @@ struct QueryResult {
     point: [f64; 3],
     rho: Option<f64>,
     displacement: [f64; 3],
+    #[serde(skip_serializing_if = "Option::is_none")]
+    exact: Option<Option<[f64; 3]>>,
 }
 
 pub fn run(args: DeformArgs) -> Result<(), String> {
@@ -117,6 +172,10 @@ pub fn run(args: DeformArgs) -> Result<(), String> {
         let placement = scene.placement();
         let readouts = scene.readouts().in_units(placement);
         let material = scene.material();
+        // Signed along the force: the axis it acts along (the normal's sign
+        // for a normal force).
+        let sign = readouts.sign(ForceDirection::of(scene.load()));
+        let magnitude = readouts.amplitude_magnitude();
         let stats = Stats {
             preset: args.preset.clone(),
             surface: scene.base_surface().map_or("imported", |s| s.name()),
@@ -146,7 +205,27 @@ pub fn run(args: DeformArgs) -> Result<(), String> {
                 .map(|p| placement.point_to_file(p.position.as_dvec3()).to_array())
                 .collect(),
             applied: scene.undo_depth(),
-            warnings: readouts.warnings,
+            model: readouts.model.name(),
+            map: readouts.map.map(|m| m.name()),
+            regions: readouts.regions.clone(),
+            exact: if args.compare {
+                readouts.exact.map(|e| ExactStats {
+                    max: e.weight_max * magnitude * sign,
+                    at: e.at.to_array(),
+                    centre: e.centre_weight * magnitude * sign,
+                    ratio: e.ratio,
+                    shape_linf: e.shape_linf,
+                    vertices: e.vertices,
+                    seconds: e.seconds,
+                })
+            } else {
+                None
+            },
+            size_aware: args.compare.then(|| SizeAwareStats {
+                max: readouts.estimate.unwrap_or(0.0) * sign,
+                warning: readouts.estimate_warning.clone(),
+            }),
+            warnings: readouts.warnings.clone(),
             query: queries.map(|points| {
                 points
                     .iter()
@@ -156,6 +235,7 @@ pub fn run(args: DeformArgs) -> Result<(), String> {
                             point: q.point.to_array(),
                             rho: q.rho,
                             displacement: q.displacement.to_array(),
+                            exact: args.compare.then(|| q.exact.map(|e| e.to_array())),
                         }
                     })
                     .collect()
@@ -205,6 +285,16 @@ fn build(args: &DeformArgs) -> Result<Scene, String> {
         force,
         camera: None,
         views: None,
+        model: Some(args.model.parse().map_err(|e| format!("--model: {e}"))?),
+        map: Some(args.map.parse().map_err(|e| format!("--map: {e}"))?),
+        mirror: args
+            .mirror
+            .as_deref()
+            .map(str::parse)
+            .transpose()
+            .map_err(|e| format!("--mirror: {e}"))?,
+        compare: args.compare,
+        solve_vertices: args.solve_vertices,
     };
     let built = match &args.input {
         Some(path) => {
@@ -223,6 +313,7 @@ fn build(args: &DeformArgs) -> Result<Scene, String> {
         SpecError::Resolution(e) => format!("--resolution: {e}"),
         SpecError::Point { index, error } => format!("--boundary point {index}: {error}"),
         SpecError::Close(e) => format!("cannot deform: {e}"),
+        SpecError::Setting(e) => format!("cannot deform: {e}"),
         e => e.to_string(),
     })
 }

@@ -1,0 +1,482 @@
+//! A closed region as the scene holds it: one part per drawn boundary (two
+//! with the mirror on), each with its disk map (the paper's radial one, or
+//! a harmonic one from a solve), the size-aware estimate, the exact plate
+//! once solved, and the per-vertex weights of the model shown.
+//!
+//! Every model is "weights times m": the paper's w = (ρ² − 1)²; the
+//! size-aware estimate R⁴ (ρ² − 1)²; the exact plate 64 φ, since its
+//! deflection (q / D) φ is 64 m φ. So a slider still changes one number,
+//! whatever the model, and switching the model recomputes the weights.
+
+use super::placement::Placement;
+use crate::geometry::locate::Locator;
+use crate::geometry::mesh::Mesh;
+use crate::geometry::periodic::nearest_copy;
+use crate::map::outline::RegionChart;
+use crate::map::weights::{Entry, Weights};
+use crate::names::UnknownName;
+use crate::plate::{self, estimate};
+use crate::solve::job::{ExactAnswer, Field, HarmonicAnswer};
+use glam::{DVec2, DVec3, Vec2};
+
+/// Which deformation is shown (and applied).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Model {
+    /// The paper's closed form through the disk map: m (ρ² − 1)².
+    #[default]
+    Paper,
+    /// The paper's shape scaled to the region's size: m R⁴ (ρ² − 1)².
+    SizeAware,
+    /// The clamped plate solved on the region itself.
+    Exact,
+}
+
+impl Model {
+    /// Every model, in menu order.
+    pub const ALL: [Model; 3] = [Model::Paper, Model::SizeAware, Model::Exact];
+
+    /// "paper", "size-aware" or "exact".
+    pub fn name(self) -> &'static str {
+        match self {
+            Model::Paper => "paper",
+            Model::SizeAware => "size-aware",
+            Model::Exact => "exact",
+        }
+    }
+}
+
+impl std::str::FromStr for Model {
+    type Err = UnknownName;
+
+    /// The model with this [`Model::name`].
+    fn from_str(name: &str) -> Result<Self, UnknownName> {
+        crate::names::lookup("model", name, &Self::ALL, Self::name)
+    }
+}
+
+/// Which disk map a region is asked to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MapChoice {
+    /// The paper's rays from the centre; refused where the region is not
+    /// star-shaped from it.
+    Radial,
+    /// The harmonic map on the region's triangulation, any simple region.
+    Harmonic,
+    /// Radial where the region is star-shaped from its centre, else harmonic.
+    #[default]
+    Auto,
+}
+
+impl MapChoice {
+    /// Every choice, in menu order.
+    pub const ALL: [MapChoice; 3] = [MapChoice::Auto, MapChoice::Radial, MapChoice::Harmonic];
+
+    /// "radial", "harmonic" or "auto".
+    pub fn name(self) -> &'static str {
+        match self {
+            MapChoice::Radial => "radial",
+            MapChoice::Harmonic => "harmonic",
+            MapChoice::Auto => "auto",
+        }
+    }
+}
+
+impl std::str::FromStr for MapChoice {
+    type Err = UnknownName;
+
+    /// The choice with this [`MapChoice::name`].
+    fn from_str(name: &str) -> Result<Self, UnknownName> {
+        crate::names::lookup("disk map", name, &Self::ALL, Self::name)
+    }
+}
+
+/// The map a part ended up with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MapKind {
+    /// The paper's radial map.
+    Radial,
+    /// The harmonic map.
+    Harmonic,
+}
+
+impl MapKind {
+    /// "radial" or "harmonic".
+    pub fn name(self) -> &'static str {
+        match self {
+            MapKind::Radial => "radial",
+            MapKind::Harmonic => "harmonic",
+        }
+    }
+}
+
+/// What the colour map shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Shading {
+    /// The displacement of the model shown, over its largest.
+    #[default]
+    Displacement,
+    /// |w_paper − w_exact| over the exact plate's largest w: how far the
+    /// paper's surface is from the real plate's (once solved).
+    Difference,
+}
+
+/// The size-aware estimate of a part: the paper's shape times R⁴.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Estimate {
+    /// R⁴ with R⁻⁴ the mean over angle of |OP|⁻⁴.
+    pub factor: f64,
+    /// False where the region is not convex, and the estimate poor.
+    pub convex: bool,
+}
+
+/// A solve's answer kept for reading anywhere in the chart.
+#[derive(Debug, Clone)]
+pub struct SolvedField {
+    /// The solve mesh.
+    pub field: Field,
+    /// A locator over it.
+    pub locator: Locator,
+}
+
+/// One region of the scene: the drawn boundary's, or its mirror image's.
+#[derive(Debug, Clone)]
+pub struct RegionPart {
+    /// The region in its chart.
+    pub chart: RegionChart,
+    /// The map it uses.
+    pub kind: MapKind,
+    /// Whether this is the mirror image (a fixed force acts mirrored here).
+    pub mirrored: bool,
+    /// The display vertices the region covers (the solves are read there).
+    pub targets: Vec<u32>,
+    /// The chart point of each target (a chart domain), at its copy nearest
+    /// the region.
+    pub target_chart: Vec<DVec2>,
+    /// The paper's ρ at each target (radial parts at once, harmonic ones
+    /// once solved; ≥ 1 outside).
+    pub rho: Option<Vec<f32>>,
+    /// The harmonic map, once solved.
+    pub harmonic: Option<HarmonicAnswer>,
+    /// The exact plate, once solved.
+    pub exact: Option<ExactAnswer>,
+    /// The solve mesh of either.
+    pub field: Option<SolvedField>,
+    /// The size-aware estimate.
+    pub estimate: Estimate,
+    /// Why a solve failed, if it did.
+    pub failure: Option<String>,
+}
+
+impl RegionPart {
+    /// The region's centre O: the centroid for the radial map, the point
+    /// that maps to the disk's centre for the harmonic one (once solved).
+    pub fn centre(&self) -> DVec3 {
+        match (&self.kind, &self.harmonic) {
+            (MapKind::Harmonic, Some(h)) => h.centre,
+            _ => self.chart.centre,
+        }
+    }
+
+    /// O in the chart.
+    pub fn centre_chart(&self) -> DVec2 {
+        match (&self.kind, &self.harmonic) {
+            (MapKind::Harmonic, Some(h)) => h.centre_chart,
+            _ => self.chart.centroid,
+        }
+    }
+
+    /// The paper's ρ at a chart point of this region, from the map itself;
+    /// None outside (or before a harmonic map is solved).
+    pub fn rho_at(&self, chart: DVec2) -> Option<f64> {
+        let rho = match self.kind {
+            MapKind::Radial => self.chart.radial.as_ref().ok()?.rho(chart),
+            MapKind::Harmonic => {
+                let (h, f) = (self.harmonic.as_ref()?, self.field.as_ref()?);
+                let near = nearest_copy(chart, self.chart.centroid, self.chart.periods);
+                f.locator.interpolate_with(&h.field, near)?.length()
+            }
+        };
+        (rho <= 1.0 + 1e-9).then_some(rho)
+    }
+
+    /// 64 φ (the exact plate's w) at a chart point, once solved; None outside.
+    pub fn exact_at(&self, chart: DVec2) -> Option<f64> {
+        let (e, f) = (self.exact.as_ref()?, self.field.as_ref()?);
+        let near = nearest_copy(chart, self.chart.centroid, self.chart.periods);
+        Some(64.0 * f.locator.interpolate(&e.field, near)?)
+    }
+
+    /// Whether the map (radial at once, harmonic once solved) is ready.
+    pub fn map_ready(&self) -> bool {
+        self.rho.is_some()
+    }
+
+    /// The entries of this part for `model` (None while what it needs is
+    /// being solved), coloured by `shading`.
+    pub fn entries(&self, model: Model, shading: Shading) -> Option<Vec<Entry>> {
+        let rho = self.rho.as_ref()?;
+        let exact = match model {
+            Model::Exact => Some(self.exact.as_ref()?),
+            _ => None,
+        };
+        let difference = match shading {
+            Shading::Difference => self
+                .exact
+                .as_ref()
+                .map(|e| (e, 1.0 / (64.0 * e.max).max(1e-300))),
+            Shading::Displacement => None,
+        };
+        let scale = match model {
+            Model::SizeAware => self.estimate.factor,
+            _ => 1.0,
+        };
+        Some(
+            self.targets
+                .iter()
+                .enumerate()
+                .filter_map(|(k, &vertex)| {
+                    let r = rho[k];
+                    let paper = plate::weight(r as f64);
+                    let (inside, weight) = match exact {
+                        Some(e) => {
+                            let w = 64.0 * e.targets[k];
+                            (w > 0.0 || r < 1.0, w)
+                        }
+                        None => (r < 1.0, scale * paper),
+                    };
+                    inside.then(|| Entry {
+                        vertex,
+                        rho: r.min(0.999_999),
+                        weight: weight as f32,
+                        colour: difference.map(|(e, inv)| {
+                            ((paper - 64.0 * e.targets[k]).abs() * inv).min(1.0) as f32
+                        }),
+                        mirror: self.mirrored,
+                    })
+                })
+                .collect(),
+        )
+    }
+}
+
+/// A closed region: its parts and the weights of the model shown.
+#[derive(Debug, Clone)]
+pub struct ClosedRegion {
+    /// The parts: the drawn region first, then its mirror image.
+    pub parts: Vec<RegionPart>,
+    /// The weights shown (the model's where it is ready, else the paper's).
+    pub weights: Weights,
+    /// Which boundary this is: a solve's answer for another one is dropped.
+    pub generation: u64,
+    /// The model the weights show.
+    pub shown: Model,
+}
+
+impl ClosedRegion {
+    /// The first part's map, for callers that know the region is radial.
+    pub fn map(&self) -> Option<&crate::map::radial::RadialMap> {
+        self.parts.first()?.chart.radial.as_ref().ok()
+    }
+
+    /// Per-vertex weights on the scene's mesh.
+    pub fn weights(&self) -> &Weights {
+        &self.weights
+    }
+
+    /// The centre O on the surface (before displacement) of the drawn part.
+    pub fn centre(&self) -> DVec3 {
+        self.parts[0].centre()
+    }
+
+    /// The surface normal at the drawn part's centroid.
+    pub fn centre_normal(&self) -> DVec3 {
+        self.parts[0].chart.centre_normal
+    }
+
+    /// The parts.
+    pub fn parts(&self) -> &[RegionPart] {
+        &self.parts
+    }
+
+    /// True while a map or the exact plate is being solved for a part.
+    pub fn solving(&self, model: Model) -> bool {
+        self.parts.iter().any(|p| {
+            p.failure.is_none() && (!p.map_ready() || (model == Model::Exact && p.exact.is_none()))
+        })
+    }
+
+    /// Recomputes the weights for `model` and `shading` where every part
+    /// has what it needs; else shows the paper's where the maps are ready.
+    pub fn reweigh(&mut self, mesh: &Mesh, model: Model, shading: Shading) {
+        let ready = |m: Model| self.parts.iter().all(|p| p.entries(m, shading).is_some());
+        let shown = if ready(model) {
+            model
+        } else if ready(Model::Paper) {
+            Model::Paper
+        } else {
+            self.weights.recompute_from(mesh, std::iter::empty());
+            return;
+        };
+        let entries: Vec<Entry> = self
+            .parts
+            .iter()
+            .flat_map(|p| p.entries(shown, shading).unwrap_or_default())
+            .collect();
+        self.weights.recompute_from(mesh, entries);
+        self.shown = shown;
+    }
+
+    /// The exact plate's readouts, once every part is solved.
+    pub fn exact_summary(&self, paper_max: f64) -> Option<ExactSummary> {
+        let answers: Vec<(&RegionPart, &ExactAnswer)> = self
+            .parts
+            .iter()
+            .map(|p| Some((p, p.exact.as_ref()?)))
+            .collect::<Option<_>>()?;
+        let (part, best) = answers
+            .iter()
+            .copied()
+            .max_by(|a, b| a.1.max.total_cmp(&b.1.max))?;
+        let w_max = 64.0 * best.max;
+        let centre = part.exact_at(part.centre_chart()).unwrap_or(0.0);
+        // The shapes, each over its own largest, at every display vertex.
+        let mut paper_largest: f64 = 0.0;
+        let mut exact_largest: f64 = 0.0;
+        for (p, e) in &answers {
+            if let Some(rho) = &p.rho {
+                for (k, &r) in rho.iter().enumerate() {
+                    paper_largest = paper_largest.max(plate::weight(r as f64));
+                    exact_largest = exact_largest.max(e.targets[k]);
+                }
+            }
+        }
+        let mut shape: f64 = 0.0;
+        for (p, e) in &answers {
+            if let Some(rho) = &p.rho {
+                for (k, &r) in rho.iter().enumerate() {
+                    let a = plate::weight(r as f64) / paper_largest.max(1e-300);
+                    let b = e.targets[k] / exact_largest.max(1e-300);
+                    shape = shape.max((a - b).abs());
+                }
+            }
+        }
+        Some(ExactSummary {
+            weight_max: w_max,
+            at: best.max_at,
+            at_chart: best.max_chart,
+            centre_weight: centre,
+            ratio: paper_max / w_max,
+            shape_linf: shape,
+            vertices: answers.iter().map(|(_, e)| e.vertices as usize).sum(),
+            seconds: answers.iter().map(|(_, e)| e.seconds).sum(),
+        })
+    }
+}
+
+/// What the exact plate says of a region, in weights (times m: lengths).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExactSummary {
+    /// The largest 64 φ: the exact deflection's maximum over m.
+    pub weight_max: f64,
+    /// Where it is, on the surface.
+    pub at: DVec3,
+    /// Where it is, in the chart.
+    pub at_chart: DVec2,
+    /// 64 φ at the region's centre O.
+    pub centre_weight: f64,
+    /// The paper's largest weight over the exact one's: how much taller (or
+    /// flatter) the paper's spike is than the real plate.
+    pub ratio: f64,
+    /// The L∞ distance of the two shapes, each divided by its own maximum.
+    pub shape_linf: f64,
+    /// Vertices of the solve meshes.
+    pub vertices: usize,
+    /// Seconds the solves took.
+    pub seconds: f64,
+}
+
+/// The display vertices a chart region covers: those whose chart point
+/// (at its copy nearest the centroid) lies strictly inside the polygon —
+/// a vertex on the boundary stays put, whatever a solve's interpolation
+/// gives there — with those chart points.
+pub fn chart_targets(chart: &RegionChart, vertex_chart: &[Vec2]) -> (Vec<u32>, Vec<DVec2>) {
+    let polygon = chart.boundary.points();
+    let (lo, hi) = chart.boundary.bounding_box();
+    let eps = 1e-9 * (hi - lo).max_element();
+    let mut targets = Vec::new();
+    let mut points = Vec::new();
+    for (i, c) in vertex_chart.iter().enumerate() {
+        let p = nearest_copy(c.as_dvec2(), chart.centroid, chart.periods);
+        if p.cmplt(lo).any() || p.cmpgt(hi).any() || !p.is_finite() {
+            continue;
+        }
+        if winding(polygon, p) != 0 && !on_boundary(polygon, p, eps) {
+            targets.push(i as u32);
+            points.push(p);
+        }
+    }
+    (targets, points)
+}
+
+/// True when `p` lies within `eps` of an edge of the closed polygon.
+fn on_boundary(polygon: &[DVec2], p: DVec2, eps: f64) -> bool {
+    let n = polygon.len();
+    (0..n).any(|i| {
+        let (a, b) = (polygon[i], polygon[(i + 1) % n]);
+        let ab = b - a;
+        let t = ((p - a).dot(ab) / ab.length_squared().max(f64::MIN_POSITIVE)).clamp(0.0, 1.0);
+        (a + ab * t).distance(p) <= eps
+    })
+}
+
+/// The winding number of the closed polygon around `p`.
+fn winding(polygon: &[DVec2], p: DVec2) -> i32 {
+    let n = polygon.len();
+    let mut w = 0;
+    for i in 0..n {
+        let (a, b) = (polygon[i], polygon[(i + 1) % n]);
+        let cross = (b - a).perp_dot(p - a);
+        if a.y <= p.y {
+            if b.y > p.y && cross > 0.0 {
+                w += 1;
+            }
+        } else if b.y <= p.y && cross < 0.0 {
+            w -= 1;
+        }
+    }
+    w
+}
+
+/// The size-aware estimate of a region: R⁴ from |OP| in the chart (exact
+/// for a flat chart; on a curved surface measured along it where
+/// `measure` gives the surface length of the chart segment O → P).
+pub fn estimate_for(
+    chart: &RegionChart,
+    centre: DVec2,
+    measure: Option<&dyn Fn(DVec2, DVec2) -> f64>,
+) -> Estimate {
+    let polygon = chart.boundary.points();
+    let convex = estimate::is_convex(polygon);
+    let factor = match (measure, &chart.radial) {
+        (Some(length), Ok(map)) => {
+            let r = estimate::equivalent_radius_from_rays(
+                |theta| {
+                    let p = map.point_on_ray(centre + DVec2::from_angle(theta), 1.0);
+                    length(centre, p)
+                },
+                256,
+            );
+            r.map(|r| r.powi(4))
+        }
+        _ => estimate::equivalent_radius(polygon, centre).map(|r| r.powi(4)),
+    };
+    Estimate {
+        factor: factor.filter(|f| f.is_finite() && *f > 0.0).unwrap_or(1.0),
+        convex,
+    }
+}
+
+/// A region part's readouts in a mesh file's units.
+pub fn in_units(value: f64, placement: Placement) -> f64 {
+    value / placement.scale
+}

@@ -1,0 +1,380 @@
+//! The scene's side of the solves: which model is shown, which disk map is
+//! asked for, the mirror, and the jobs a closed region needs (a harmonic
+//! map, the exact plate) — run at once where this build has the solver, or
+//! handed to a shell that runs them elsewhere (the browser's worker) and
+//! brings the answers back.
+
+use super::edit::{Scene, SceneError};
+use super::region::{MapChoice, MapKind, Model, Shading, SolvedField};
+use crate::geometry::mirror::Axis;
+use crate::solve::job::{Domain, RegionJob, RegionSolution, SolveFailure};
+use glam::DVec2;
+
+/// Where the scene's solves run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SolveMode {
+    /// At once, in the edit that needs them (a build with the solver).
+    Inline,
+    /// Elsewhere: [`Scene::jobs`] says what to run, [`Scene::finish`] takes
+    /// the answer.
+    Deferred,
+}
+
+impl Default for SolveMode {
+    fn default() -> Self {
+        if cfg!(feature = "solver") {
+            SolveMode::Inline
+        } else {
+            SolveMode::Deferred
+        }
+    }
+}
+
+impl Scene {
+    /// The model shown and applied.
+    pub fn model(&self) -> Model {
+        self.model
+    }
+
+    /// Shows (and will apply) `model`; the region's weights follow, once
+    /// what the model needs is solved.
+    pub fn set_model(&mut self, model: Model) -> Result<(), SceneError> {
+        self.model = model;
+        self.reweigh();
+        self.solve_inline()
+    }
+
+    /// The disk map asked for.
+    pub fn map_choice(&self) -> MapChoice {
+        self.map_choice
+    }
+
+    /// Asks for a disk map; a closed region closes again with it (and on
+    /// failure, the map choice and the region stay as they were).
+    pub fn set_map_choice(&mut self, choice: MapChoice) -> Result<(), SceneError> {
+        let before = self.map_choice;
+        self.map_choice = choice;
+        self.reclose().inspect_err(|_| self.map_choice = before)
+    }
+
+    /// The mirror plane, if the mirror is on.
+    pub fn mirror(&self) -> Option<Axis> {
+        self.mirror
+    }
+
+    /// Turns the mirror on across `axis` (through the surface's or the
+    /// mesh's centre) or off; a closed region closes again with it, and on
+    /// failure (an asymmetric surface, an overlap) nothing changes.
+    pub fn set_mirror(&mut self, axis: Option<Axis>) -> Result<(), SceneError> {
+        if let (Some(axis), Some(surface)) = (axis, self.base_surface()) {
+            surface.mirror_chart(axis).map_err(SceneError::Mirror)?;
+        }
+        let before = self.mirror;
+        self.mirror = axis;
+        self.reclose().inspect_err(|_| self.mirror = before)
+    }
+
+    /// The axis the mirror uses when turned on without one: x on the
+    /// built-in surfaces (the one every surface but the wave and the plane's
+    /// z is symmetric across, y for the wave), the longest horizontal
+    /// extent of a mesh.
+    pub fn default_mirror_axis(&self) -> Axis {
+        match self.base_surface() {
+            Some(surface) => [Axis::X, Axis::Y]
+                .into_iter()
+                .find(|&a| surface.mirror_chart(a).is_ok())
+                .unwrap_or(Axis::X),
+            None => {
+                let (lo, hi) = self.mesh.bounds();
+                crate::geometry::mirror::MirrorPlane::for_box(lo.as_dvec3(), hi.as_dvec3(), None)
+                    .axis
+            }
+        }
+    }
+
+    /// What the colour map shows.
+    pub fn shading(&self) -> Shading {
+        self.shading
+    }
+
+    /// Colours by the displacement, or by the difference from the exact
+    /// plate (which is then solved).
+    pub fn set_shading(&mut self, shading: Shading) -> Result<(), SceneError> {
+        self.shading = shading;
+        self.reweigh();
+        self.solve_inline()
+    }
+
+    /// Also solves the exact plate when another model is shown (to compare).
+    pub fn set_compare(&mut self, compare: bool) -> Result<(), SceneError> {
+        self.compare = compare;
+        self.solve_inline()
+    }
+
+    /// Where solves run.
+    pub fn solve_mode(&self) -> SolveMode {
+        self.solve_mode
+    }
+
+    /// Runs solves at once or hands them out; [`SolveMode::Inline`] needs
+    /// a build with the solver.
+    pub fn set_solve_mode(&mut self, mode: SolveMode) {
+        self.solve_mode = mode;
+    }
+
+    /// Vertices of a chart region's solve mesh.
+    pub fn solve_vertices(&self) -> u32 {
+        self.solve_vertices
+    }
+
+    /// Sets the vertices of a chart region's solve mesh (for the next close).
+    pub fn set_solve_vertices(&mut self, vertices: u32) {
+        self.solve_vertices = vertices.clamp(64, crate::solve::job::MAX_SOLVE_VERTICES);
+    }
+
+    /// True while the region waits for a solve the model needs.
+    pub fn solving(&self) -> bool {
+        self.closed.as_ref().is_some_and(|r| {
+            r.solving(self.model)
+                || ((self.compare || self.shading == Shading::Difference)
+                    && r.parts
+                        .iter()
+                        .any(|p| p.exact.is_none() && p.failure.is_none()))
+        })
+    }
+
+    /// The solves the closed region still needs, as jobs to run elsewhere.
+    pub fn jobs(&self) -> Vec<RegionJob> {
+        let Some(region) = &self.closed else {
+            return Vec::new();
+        };
+        let want_exact =
+            self.model == Model::Exact || self.compare || self.shading == Shading::Difference;
+        region
+            .parts
+            .iter()
+            .enumerate()
+            .filter_map(|(k, p)| {
+                let harmonic = p.kind == MapKind::Harmonic && p.harmonic.is_none();
+                let exact = want_exact && p.exact.is_none();
+                if p.failure.is_some() || !(harmonic || exact) {
+                    return None;
+                }
+                // A solve answers both at once; a second one repeats the map.
+                let harmonic = p.kind == MapKind::Harmonic;
+                let domain = match &p.chart.faces {
+                    Some(faces) => self.mesh_domain(p, faces),
+                    None => Domain::Chart {
+                        polygon: p.chart.boundary.points().to_vec(),
+                        surface: self.sculpted()?.clone(),
+                    },
+                };
+                Some(RegionJob {
+                    generation: region.generation,
+                    part: k as u32,
+                    harmonic,
+                    exact,
+                    targets: if p.chart.faces.is_some() {
+                        Vec::new()
+                    } else {
+                        p.target_chart.clone()
+                    },
+                    domain,
+                    solve_vertices: self.solve_vertices,
+                })
+            })
+            .collect()
+    }
+
+    fn mesh_domain(&self, part: &super::region::RegionPart, faces: &[u32]) -> Domain {
+        let local = |v: u32| {
+            part.targets
+                .binary_search(&v)
+                .map(|i| i as u32)
+                .unwrap_or(0)
+        };
+        let positions = part
+            .targets
+            .iter()
+            .map(|&v| self.mesh.positions()[v as usize].as_dvec3())
+            .collect();
+        let triangles = faces
+            .iter()
+            .map(|&f| self.mesh.triangles()[f as usize].map(local))
+            .collect();
+        let boundary = match &part.chart.trace {
+            crate::map::outline::Trace::Vertices(loop_) => {
+                loop_.iter().map(|&v| local(v)).collect()
+            }
+            crate::map::outline::Trace::Chart(_) => Vec::new(),
+        };
+        Domain::Mesh {
+            positions,
+            triangles,
+            boundary,
+            chart: part.target_chart.clone(),
+        }
+    }
+
+    /// Takes a solve's answer: true if it was for the current region (an
+    /// answer for an older boundary is dropped and changes nothing).
+    pub fn finish(&mut self, solution: RegionSolution) -> Result<bool, SceneError> {
+        let Some(region) = &mut self.closed else {
+            return Ok(false);
+        };
+        if solution.generation != region.generation {
+            return Ok(false);
+        }
+        let Some(part) = region.parts.get_mut(solution.part as usize) else {
+            return Ok(false);
+        };
+        let n = part.targets.len();
+        if solution
+            .harmonic
+            .as_ref()
+            .is_some_and(|h| h.targets.len() != n)
+            || solution
+                .exact
+                .as_ref()
+                .is_some_and(|e| e.targets.len() != n)
+        {
+            return Err(SceneError::Solve(
+                "the solver answered for a different set of vertices".into(),
+            ));
+        }
+        let field = SolvedField {
+            locator: solution.field.locator(),
+            field: solution.field,
+        };
+        if let Some(h) = solution.harmonic {
+            part.rho = Some(
+                h.targets
+                    .iter()
+                    .map(|uv| uv.length().min(2.0) as f32)
+                    .collect(),
+            );
+            part.harmonic = Some(h);
+            if part.kind == MapKind::Harmonic {
+                let centre = part.centre_chart();
+                part.estimate = super::region::estimate_for(&part.chart, centre, None);
+            }
+        }
+        if let Some(e) = solution.exact {
+            part.exact = Some(e);
+        }
+        part.field = Some(field);
+        self.reweigh();
+        Ok(true)
+    }
+
+    /// Takes a solve's failure: the region shows what it can, and the
+    /// message is the scene's to say.
+    pub fn fail(&mut self, failure: SolveFailure) -> bool {
+        let Some(region) = &mut self.closed else {
+            return false;
+        };
+        if failure.generation != region.generation {
+            return false;
+        }
+        match region.parts.get_mut(failure.part as usize) {
+            Some(part) => {
+                part.failure = Some(failure.message);
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Why a solve failed for the current region, if one did.
+    pub fn solve_failure(&self) -> Option<&str> {
+        self.closed
+            .as_ref()?
+            .parts
+            .iter()
+            .find_map(|p| p.failure.as_deref())
+    }
+
+    /// Recomputes the shown weights (after a model, a shading or an answer).
+    pub(super) fn reweigh(&mut self) {
+        if let Some(region) = &mut self.closed {
+            region.reweigh(&self.mesh, self.model, self.shading);
+        }
+    }
+
+    /// Closes a closed region again (after a map or mirror change).
+    fn reclose(&mut self) -> Result<(), SceneError> {
+        if self.closed.is_none() {
+            return Ok(());
+        }
+        self.close()
+    }
+
+    /// Runs what the region needs now, in a build with the solver and in
+    /// [`SolveMode::Inline`]; else leaves it to [`Scene::jobs`].
+    pub(super) fn solve_inline(&mut self) -> Result<(), SceneError> {
+        if self.solve_mode != SolveMode::Inline {
+            return Ok(());
+        }
+        #[cfg(feature = "solver")]
+        {
+            for job in self.jobs() {
+                match crate::solve::run::run(&job, clock(), &mut |_| true) {
+                    Ok(solution) => {
+                        self.finish(solution)?;
+                    }
+                    Err(failure) => {
+                        let message = failure.message.clone();
+                        self.fail(failure);
+                        return Err(SceneError::Solve(message));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The exact plate's w = 64 φ at a chart point of the region, once solved.
+    pub fn exact_weight_at(&self, chart: DVec2) -> Option<f64> {
+        self.closed
+            .as_ref()?
+            .parts
+            .iter()
+            .find_map(|p| p.exact_at(chart))
+    }
+}
+
+/// Seconds since some fixed moment, where the platform has a clock the
+/// standard library can read (not the browser's wasm32).
+#[cfg(feature = "solver")]
+fn clock() -> Option<fn() -> f64> {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        fn seconds() -> f64 {
+            use std::time::Instant;
+            thread_local!(static START: Instant = Instant::now());
+            START.with(|s| s.elapsed().as_secs_f64())
+        }
+        Some(seconds)
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        None
+    }
+}
+
+/// How many vertices two sorted lists share.
+pub(super) fn overlap(a: &[u32], b: &[u32]) -> usize {
+    let (mut i, mut j, mut shared) = (0, 0, 0);
+    while i < a.len() && j < b.len() {
+        match a[i].cmp(&b[j]) {
+            std::cmp::Ordering::Less => i += 1,
+            std::cmp::Ordering::Greater => j += 1,
+            std::cmp::Ordering::Equal => {
+                shared += 1;
+                i += 1;
+                j += 1;
+            }
+        }
+    }
+    shared
+}
