@@ -313,16 +313,23 @@ impl Weights {
 
     /// Positions displaced by w m (along each vertex's normal for a normal
     /// load): what the GPU draws, computed on the CPU for export.
-    pub fn displaced_positions(&self, mesh: &Mesh, m: Amplitude) -> Vec<Vec3> {
+    ///
+    /// `mirror` is the mirror plane's unit normal (zero for none): a
+    /// mirrored vertex takes the mirror image of a fixed m, as on the GPU.
+    pub fn displaced_positions(&self, mesh: &Mesh, m: Amplitude, mirror: Vec3) -> Vec<Vec3> {
         let (fixed, along) = match m {
             Amplitude::Fixed(v) => (v.as_vec3(), 0.0),
             Amplitude::Normal(s) => (Vec3::ZERO, s as f32),
         };
+        let mirrored = fixed - 2.0 * fixed.dot(mirror) * mirror;
         mesh.positions()
             .iter()
             .zip(mesh.normals())
             .zip(&self.samples)
-            .map(|((p, n), s)| *p + s.weight() * (fixed + *n * along))
+            .map(|((p, n), s)| {
+                let m = if s.mirror > 0.5 { mirrored } else { fixed };
+                *p + s.weight() * (m + *n * along)
+            })
             .collect()
     }
 }
@@ -388,7 +395,7 @@ mod tests {
         let mesh = BuiltinSurface::Plane.tessellate(30);
         let w = Weights::compute(&mesh, mesh.chart().unwrap(), &square_map(1.5));
         let m = DVec3::new(0.0, 0.0, 1.70625);
-        let moved = w.displaced_positions(&mesh, Amplitude::Fixed(m));
+        let moved = w.displaced_positions(&mesh, Amplitude::Fixed(m), Vec3::ZERO);
         for ((p, q), s) in mesh.positions().iter().zip(&moved).zip(w.samples()) {
             assert!(((*q - *p).z - s.weight() * 1.70625).abs() < 1e-6);
         }

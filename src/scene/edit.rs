@@ -623,9 +623,11 @@ impl Scene {
     /// The mesh positions with the current deformation applied.
     pub fn deformed_positions(&self) -> Vec<Vec3> {
         match &self.closed {
-            Some(region) => region
-                .weights
-                .displaced_positions(&self.mesh, self.amplitude),
+            Some(region) => region.weights.displaced_positions(
+                &self.mesh,
+                self.amplitude,
+                self.mirror.map_or(Vec3::ZERO, |a| a.unit().as_vec3()),
+            ),
             None => self.mesh.positions().to_vec(),
         }
     }

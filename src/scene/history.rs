@@ -5,7 +5,7 @@
 //! copy of the mesh, and redo recomputes the same bits apply wrote.
 
 use crate::geometry::mesh::Mesh;
-use crate::geometry::mirror::{Axis, MirrorPlane};
+use crate::geometry::mirror::Axis;
 use crate::map::outline::Trace;
 use crate::plate::Amplitude;
 use glam::Vec3;
@@ -76,11 +76,6 @@ pub fn displacement_direction(amplitude: Amplitude, normal: Vec3, mirror: Option
         }
         (Amplitude::Normal(m), _) => normal * m as f32,
     }
-}
-
-/// The mirror plane's normal as the renderer takes it.
-pub fn mirror_normal(plane: Option<MirrorPlane>) -> Vec3 {
-    plane.map_or(Vec3::ZERO, |p| p.axis.unit().as_vec3())
 }
 
 /// The applied steps (oldest first) and the undone ones (last undone last).

@@ -74,6 +74,11 @@ pub fn sync(renderer: &mut Renderer, session: &mut Session) {
         renderer.update_mesh(scene.mesh(), range);
     }
     if changes.everything || changes.weights {
+        renderer.set_mirror(
+            scene
+                .mirror()
+                .map_or(glam::Vec3::ZERO, |a| a.unit().as_vec3()),
+        );
         match scene.region() {
             Some(region) => renderer.set_weights(region.weights().samples()),
             // A fresh mesh's samples are already all outside.

@@ -17,6 +17,7 @@ pub mod figure;
 
 use crate::geometry::camera::{CameraPose, OrbitCamera};
 use crate::geometry::mesh::MeshError;
+use crate::geometry::mirror::Axis;
 use crate::geometry::pick;
 use crate::geometry::surfaces::{BuiltinSurface, DEFAULT_RESOLUTION, ResolutionError};
 use crate::io::{ImportError, MeshFormat};
@@ -27,7 +28,8 @@ use crate::scene::link::{self, LinkError};
 use crate::scene::spec::{Built, ForceSpec, SpecBoundary, SpecError};
 use crate::scene::teaching::{self, MappingView, Profile};
 use crate::scene::{
-    MapChoice, MapKind, Model, Readouts, Scene, SceneError, SceneSpec, Source, Value, presets,
+    MapChoice, MapKind, Model, Readouts, Scene, SceneError, SceneSpec, Shading, Source, Value,
+    presets,
 };
 use draw::{Changes, OverlayOptions};
 use glam::{Vec2, Vec3};
@@ -235,6 +237,12 @@ impl Session {
     /// Whether the background is the dark one.
     pub fn dark_background(&self) -> bool {
         self.dark_background
+    }
+
+    /// Runs solves at once (a native build with the solver) or hands them
+    /// out as [`Session::jobs`] (the browser, whose worker runs them).
+    pub fn set_solve_mode(&mut self, mode: crate::scene::SolveMode) {
+        self.scene.set_solve_mode(mode);
     }
 
     /// What the renderer has not seen yet; taking it resets it.
@@ -495,6 +503,92 @@ impl Session {
         count
     }
 
+    /// Shows (and will apply) the model named `name`: "paper",
+    /// "size-aware" or "exact".
+    pub fn set_model(&mut self, name: &str) -> Result<(), SessionError> {
+        let model: Model = name.parse()?;
+        self.scene.set_model(model)?;
+        self.region_changed();
+        Ok(())
+    }
+
+    /// Asks for the disk map named `name`: "radial", "harmonic" or "auto".
+    /// A closed region closes again with it; on failure nothing changes.
+    pub fn set_map(&mut self, name: &str) -> Result<(), SessionError> {
+        let choice: MapChoice = name.parse()?;
+        self.scene.set_map_choice(choice)?;
+        self.region_changed();
+        Ok(())
+    }
+
+    /// Turns the mirror on across the plane named `axis` ("x", "y", "z",
+    /// or "" for the surface's own default) or off (None).
+    pub fn set_mirror(&mut self, axis: Option<&str>) -> Result<(), SessionError> {
+        let axis = match axis {
+            None => None,
+            Some("") => Some(self.scene.default_mirror_axis()),
+            Some(name) => Some(name.parse::<Axis>()?),
+        };
+        self.scene.set_mirror(axis)?;
+        self.region_changed();
+        Ok(())
+    }
+
+    /// Colours by the difference from the exact plate (the colour map's
+    /// "difference" view) or by the displacement.
+    pub fn set_difference(&mut self, on: bool) -> Result<(), SessionError> {
+        let shading = if on {
+            Shading::Difference
+        } else {
+            Shading::Displacement
+        };
+        self.scene.set_shading(shading)?;
+        self.region_changed();
+        Ok(())
+    }
+
+    /// The solves the region needs, each as the bytes a solver worker takes,
+    /// with the generation they are for.
+    pub fn jobs(&self) -> Vec<(u64, Vec<u8>)> {
+        self.scene
+            .jobs()
+            .iter()
+            .map(|j| (j.generation, j.encode()))
+            .collect()
+    }
+
+    /// Takes a solver worker's answer (its bytes); true if it was for the
+    /// current region.
+    pub fn finish_solve(&mut self, bytes: &[u8]) -> Result<bool, SessionError> {
+        let solution = crate::solve::RegionSolution::decode(bytes)
+            .map_err(|e| SessionError::Link(e.to_string()))?;
+        let current = self.scene.finish(solution)?;
+        if current {
+            self.region_changed();
+        }
+        Ok(current)
+    }
+
+    /// Takes a solver worker's failure for region `generation`, part `part`.
+    pub fn fail_solve(&mut self, generation: u64, part: u32, message: &str) -> bool {
+        let current = self.scene.fail(crate::solve::SolveFailure {
+            generation,
+            part,
+            message: message.to_string(),
+        });
+        if current {
+            self.teaching = None;
+        }
+        current
+    }
+
+    /// The region's weights, overlay and teaching data changed.
+    fn region_changed(&mut self) {
+        self.changes.weights = true;
+        self.changes.overlay = true;
+        self.teaching = None;
+    }
+
     /// Colours the surface by displacement instead of tinting the region.
     pub fn set_colour_map(&mut self, on: bool) {
         self.colour_map = on;
@@ -566,7 +660,8 @@ impl Session {
         self.camera = OrbitCamera::posed(lo, hi, pose);
     }
 
-    fn replace_scene(&mut self, scene: Scene, pose: CameraPose, overlay: OverlayOptions) {
+    fn replace_scene(&mut self, mut scene: Scene, pose: CameraPose, overlay: OverlayOptions) {
+        scene.set_solve_mode(self.scene.solve_mode());
         self.scene = scene;
         self.show_camera(pose);
         self.teaching = None;
@@ -579,6 +674,12 @@ impl Session {
     /// parameters carry over, the camera frames it afresh.
     fn start_fresh(&mut self, mut scene: Scene) -> Result<(), SessionError> {
         scene.set_plate(self.scene.material(), self.scene.load())?;
+        // The model and the map carry over; the mirror only where the new
+        // surface is symmetric across it.
+        scene.set_solve_mode(self.scene.solve_mode());
+        scene.set_model(self.scene.model())?;
+        scene.set_map_choice(self.scene.map_choice())?;
+        let _ = scene.set_mirror(self.scene.mirror());
         self.replace_scene(scene, CameraPose::default(), OverlayOptions::default());
         Ok(())
     }

@@ -188,3 +188,150 @@ fn the_viewport_stays_usable_whatever_the_page_says() {
     assert_eq!(v.pixel_ratio, 4.0);
     assert_eq!(Viewport::new(300.0, 200.0, 2.0).device_pixels(), (600, 400));
 }
+
+/// The U from the plane's chart: not star-shaped from its centroid.
+const U: [(f64, f64); 8] = [
+    (-1.5, -1.5),
+    (1.5, -1.5),
+    (1.5, 1.5),
+    (0.5, 1.5),
+    (0.5, -0.5),
+    (-0.5, -0.5),
+    (-0.5, 1.5),
+    (-1.5, 1.5),
+];
+
+#[cfg(feature = "solver")]
+#[test]
+fn a_deferred_solve_goes_out_as_bytes_and_comes_back() {
+    use crate::solve::{RegionJob, run::run};
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    session.set_solve_mode(crate::scene::SolveMode::Deferred);
+    for (s, t) in U {
+        session
+            .scene
+            .add_chart_point(glam::DVec2::new(s, t))
+            .unwrap();
+    }
+    session.close().unwrap();
+    let r = session.readouts();
+    assert!(
+        r.solving && r.region_vertices == 0,
+        "nothing moves until the map is solved"
+    );
+    assert!(session.mapping_view().unwrap_err().contains("being solved"));
+    let jobs = session.jobs();
+    assert_eq!(jobs.len(), 1);
+    let job = RegionJob::decode(&jobs[0].1).unwrap();
+    assert!(job.harmonic && !job.exact);
+    let answer = run(&job, None, &mut |_| true).unwrap();
+    session.take_changes();
+    assert_eq!(session.finish_solve(&answer.encode()), Ok(true));
+    assert!(session.take_changes().weights);
+    let r = session.readouts();
+    assert!(
+        !r.solving && r.region_vertices > 500,
+        "{}",
+        r.region_vertices
+    );
+    assert_eq!(r.map, Some(MapKind::Harmonic));
+    let view = session.mapping_view().unwrap();
+    assert_eq!(view.map, "harmonic");
+    assert!(!view.ray_curves.is_empty() && view.creases.is_empty());
+    // An answer for an older boundary changes nothing.
+    session.close().unwrap();
+    assert_eq!(session.finish_solve(&answer.encode()), Ok(false));
+    assert!(session.readouts().solving);
+
+    // The exact model asks for the plate; its readouts come with it.
+    session.set_model("exact").unwrap();
+    let job = RegionJob::decode(&session.jobs()[0].1).unwrap();
+    assert!(job.harmonic && job.exact);
+    session
+        .finish_solve(&run(&job, None, &mut |_| true).unwrap().encode())
+        .unwrap();
+    let r = session.readouts();
+    assert!(!r.solving);
+    let exact = r.exact.unwrap();
+    assert!(exact.weight_max > 0.0 && exact.ratio > 1.0, "{exact:?}");
+    assert!(
+        session.profile().unwrap().exact.is_some(),
+        "the profile draws both curves"
+    );
+}
+
+#[test]
+fn a_radial_region_shows_its_creases_and_a_mirror_doubles_it() {
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    triangle(&mut session);
+    session.close().unwrap();
+    let view = session.mapping_view().unwrap();
+    assert_eq!(view.map, "radial");
+    assert_eq!(
+        view.creases.len(),
+        3,
+        "every corner of the triangle creases the surface"
+    );
+    let single = session.readouts().region_vertices;
+    // The triangle straddles x = 0: its mirror image overlaps it.
+    let err = session.set_mirror(Some("x")).unwrap_err();
+    assert!(err.to_string().contains("overlap"), "{err}");
+    assert_eq!(
+        session.scene().mirror(),
+        None,
+        "a refused mirror changes nothing"
+    );
+    assert_eq!(session.readouts().region_vertices, single);
+    session.clear_boundary();
+    for (s, t) in [(0.8, -1.0), (2.4, -1.0), (2.4, 1.0), (0.8, 1.0)] {
+        session
+            .scene
+            .add_chart_point(glam::DVec2::new(s, t))
+            .unwrap();
+    }
+    session.set_mirror(Some("")).unwrap();
+    assert_eq!(session.scene().mirror(), Some(Axis::X));
+    session.close().unwrap();
+    let r = session.readouts();
+    assert_eq!(r.regions.len(), 2);
+    assert_eq!(r.regions[0], r.regions[1]);
+    // One apply moves both, one undo takes both back.
+    let flat = session.scene().mesh().positions().to_vec();
+    session.apply().unwrap();
+    assert_eq!(session.scene().undo_depth(), 1);
+    assert!(session.undo());
+    assert_eq!(session.scene().mesh().positions(), &flat[..]);
+    assert!(session.share_state("").ends_with("&mirror=x"));
+}
+
+#[test]
+fn a_mirrored_fixed_force_moves_the_image_the_mirror_way() {
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    session.set_force(100.0, ForceDirection::X).unwrap();
+    session.set_mirror(Some("x")).unwrap();
+    for (s, t) in [(0.8, -1.0), (2.4, -1.0), (2.4, 1.0), (0.8, 1.0)] {
+        session
+            .scene
+            .add_chart_point(glam::DVec2::new(s, t))
+            .unwrap();
+    }
+    session.close().unwrap();
+    let moved: Vec<(Vec3, Vec3)> = session
+        .scene()
+        .mesh()
+        .positions()
+        .iter()
+        .copied()
+        .zip(session.scene().deformed_positions())
+        .filter(|(a, b)| a != b)
+        .collect();
+    assert!(
+        moved.iter().any(|(a, b)| a.x > 0.0 && b.x > a.x),
+        "the drawn region moves +x"
+    );
+    assert!(
+        moved.iter().any(|(a, b)| a.x < 0.0 && b.x < a.x),
+        "its image moves −x"
+    );
+    assert!(moved.iter().all(|(a, b)| (a.x > 0.0) == (b.x > a.x)));
+}
