@@ -20,6 +20,13 @@ fn bunny() -> (Scene, Vec<u8>) {
     (Scene::imported(imported, "bunny.obj"), bytes)
 }
 
+/// The bunny without refinement: for the tests of the file's own vertices.
+fn coarse_bunny() -> (Scene, Vec<u8>) {
+    let (mut scene, bytes) = bunny();
+    scene.set_refine(plate_sculpt::scene::Refine::Off);
+    (scene, bytes)
+}
+
 /// The top of the bunny's back, in the package's coordinates (y is up, the
 /// head is towards −x), and a spot lower on its flank.
 const BACK: Vec3 = Vec3::new(2.0, 6.1, 1.2);
@@ -46,7 +53,7 @@ fn ring(scene: &Scene, centre: Vec3) -> Vec<Vec3> {
 #[test]
 #[ignore = "needs the bunny as OBJ in PLATE_SCULPT_BUNNY (cargo xtask test provides it)"]
 fn a_region_on_its_back_bulges_and_nothing_else_moves() {
-    let (mut scene, _) = bunny();
+    let (mut scene, _) = coarse_bunny();
     let (vertices, triangles) = (scene.mesh().vertex_count(), scene.mesh().triangle_count());
     assert!(
         vertices > 1500 && triangles > 3000,
@@ -128,7 +135,7 @@ fn apply_undo_redo_give_back_the_exact_positions() {
 #[test]
 #[ignore = "needs the bunny as OBJ in PLATE_SCULPT_BUNNY (cargo xtask test provides it)"]
 fn exports_load_back_in_the_files_own_units() {
-    let (mut scene, bytes) = bunny();
+    let (mut scene, bytes) = coarse_bunny();
     let original = io::import(&bytes, "bunny.obj").unwrap().mesh;
     for p in on_its_back(&scene) {
         scene.add_point_near(p).unwrap();
@@ -201,6 +208,9 @@ fn deform_file(
             &boundary.join(";"),
             "--force",
             "0,50,0",
+            // The file's own vertices, compared one for one.
+            "--refine",
+            "off",
             "--out",
         ])
         .arg(out)
@@ -286,4 +296,82 @@ fn the_command_line_speaks_the_files_units() {
         assert!((b - 1000.0 * a).abs() < 1e-2, "centre {axis}: {a} vs {b}");
     }
     std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+#[ignore = "needs the bunny as OBJ in PLATE_SCULPT_BUNNY (cargo xtask test provides it)"]
+fn a_small_region_is_refined_and_undo_takes_the_refinement_back() {
+    let (mut scene, _) = bunny();
+    let (vertices, triangles) = (scene.mesh().vertex_count(), scene.mesh().triangle_count());
+    let original = scene.mesh().positions().to_vec();
+    let original_triangles = scene.mesh().triangles().to_vec();
+    // A small ring on the flank: about 40 vertices inside.
+    const RADIUS: f32 = 1.4;
+    let Source::Imported { placement, .. } = scene.source() else {
+        unreachable!()
+    };
+    let ring: Vec<Vec3> = (0..6)
+        .map(|k| {
+            let a = std::f32::consts::TAU * k as f32 / 6.0;
+            placement.to_world(FLANK + RADIUS * Vec3::new(a.cos(), a.sin(), 0.0))
+        })
+        .collect();
+    scene.set_refine(plate_sculpt::scene::Refine::Off);
+    for &p in &ring {
+        scene.add_point_near(p).unwrap();
+    }
+    scene.close().unwrap();
+    let coarse = scene.readouts().region_vertices;
+    assert!(
+        (30..=60).contains(&coarse),
+        "a small region: {coarse} vertices"
+    );
+    scene.clear();
+    scene.set_refine(plate_sculpt::scene::Refine::Auto);
+    for &p in &ring {
+        scene.add_point_near(p).unwrap();
+    }
+    scene.close().unwrap();
+    let fine = scene.readouts().region_vertices;
+    assert!(
+        fine >= plate_sculpt::scene::Refine::AUTO_VERTICES,
+        "refined to {fine} vertices"
+    );
+    assert!(scene.mesh().vertex_count() > vertices);
+    assert_eq!(
+        &scene.mesh().positions()[..vertices],
+        &original[..],
+        "no vertex of the file moved"
+    );
+    // A new boundary takes the unapplied refinement back.
+    scene.clear();
+    assert_eq!(scene.mesh().vertex_count(), vertices);
+    for &p in &ring {
+        scene.add_point_near(p).unwrap();
+    }
+    scene.close().unwrap();
+    let bulged = scene.deformed_positions();
+    scene.apply().unwrap();
+    assert_eq!(scene.mesh().positions(), &bulged[..]);
+    let refined_count = scene.mesh().vertex_count();
+    // The export after the apply holds the refinement and loads elsewhere.
+    let obj = io::export(&scene.export_mesh().unwrap(), MeshFormat::Obj);
+    let (models, _) = tobj::load_obj_buf(
+        &mut std::io::Cursor::new(&obj),
+        &tobj::LoadOptions::default(),
+        |_| Ok(Default::default()),
+    )
+    .unwrap();
+    assert_eq!(models[0].mesh.positions.len() / 3, refined_count);
+    assert!(scene.undo());
+    assert_eq!(scene.mesh().vertex_count(), vertices);
+    assert_eq!(scene.mesh().triangle_count(), triangles);
+    assert_eq!(scene.mesh().positions(), &original[..]);
+    assert_eq!(scene.mesh().triangles(), &original_triangles[..]);
+    assert!(scene.redo());
+    assert_eq!(
+        scene.mesh().positions(),
+        &bulged[..],
+        "redo lands where the apply did"
+    );
 }

@@ -451,6 +451,9 @@ fn meshes_from_files_and_to_any_format() {
         "-1,-1,2;1,-1,2;1,1,2;-1,1,2",
         "--normal-force",
         "-80",
+        // The welded grid's own vertices are counted below.
+        "--refine",
+        "off",
         "--out",
         sculpted.to_str().unwrap(),
         "--stats",

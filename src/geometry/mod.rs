@@ -16,6 +16,7 @@
 //! - [`metric`]: lengths, areas, normals and centroids measured on a
 //!   parametric surface;
 //! - [`pick`]: ray → mesh point, closest mesh point;
+//! - [`refine`]: splitting a small region's triangles so that it deforms smoothly;
 //! - [`locate`]: which triangle of a 2D triangulation holds a point;
 //! - [`camera`]: the orbit camera and canvas pixel ↔ world ray;
 //! - `triangulate` (with the `solver` feature): conforming triangulations of
@@ -28,6 +29,7 @@ pub mod metric;
 pub mod mirror;
 pub mod periodic;
 pub mod pick;
+pub mod refine;
 pub mod sculpted;
 pub mod surfaces;
 #[cfg(feature = "solver")]

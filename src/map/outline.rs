@@ -62,6 +62,8 @@ pub struct RegionChart {
     pub trace: Trace,
     /// On a mesh: the triangles inside the loop.
     pub faces: Option<Vec<u32>>,
+    /// On a mesh: the clicked vertices the loop runs through.
+    pub corners: Option<Vec<u32>>,
 }
 
 /// A boundary as drawn: chart points, or mesh vertices.
@@ -233,7 +235,7 @@ impl Outline {
                 let back = self.closing_path(mesh)?;
                 loop_.extend_from_slice(&back[..back.len().saturating_sub(1)]);
                 let corners: Vec<u32> = self.points.iter().filter_map(|p| p.vertex).collect();
-                mesh_region(mesh, loop_, &corners)
+                region_on_mesh(mesh, loop_, &corners)
             }
         }
     }
@@ -310,11 +312,17 @@ fn chart_region(surface: &SculptedSurface, chart: &[DVec2]) -> Result<RegionChar
         plane: None,
         trace,
         faces: None,
+        corners: None,
     })
 }
 
-/// The region inside a closed loop of mesh vertices.
-fn mesh_region(mesh: &Mesh, loop_: Vec<u32>, corners: &[u32]) -> Result<RegionChart, OutlineError> {
+/// The region inside a closed loop of mesh vertices (consecutive vertices
+/// joined by edges) through the clicked `corners`.
+pub fn region_on_mesh(
+    mesh: &Mesh,
+    loop_: Vec<u32>,
+    corners: &[u32],
+) -> Result<RegionChart, OutlineError> {
     let found = mesh_region::region(mesh, &loop_, corners)?;
     let boundary = Boundary::new(found.polygon.iter().copied())?;
     let radial = Region::with_centre(boundary.clone(), found.centre).map(|r| RadialMap::new(&r));
@@ -329,5 +337,6 @@ fn mesh_region(mesh: &Mesh, loop_: Vec<u32>, corners: &[u32]) -> Result<RegionCh
         plane: Some(found.plane),
         trace: Trace::Vertices(loop_),
         faces: Some(found.faces),
+        corners: Some(corners.to_vec()),
     })
 }

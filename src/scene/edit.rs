@@ -12,13 +12,16 @@ use crate::geometry::mesh::Mesh;
 use crate::geometry::metric;
 use crate::geometry::mirror::{Axis, MirrorPlane};
 use crate::geometry::pick::{self, SurfacePoint};
+use crate::geometry::refine::{self, Refinement};
 use crate::geometry::sculpted::SculptedSurface;
 use crate::geometry::surfaces::{BuiltinSurface, Parametrization};
 use crate::io::Imported;
 use crate::map::mesh_region::Plane;
+use crate::map::outline::{self, Trace};
 use crate::map::outline::{BoundaryPoint, Outline, OutlineError, RegionChart};
 use crate::map::region::RegionError;
 use crate::map::weights::Weights;
+use crate::names::UnknownName;
 use crate::plate::{Amplitude, Load, Material, PlateError};
 use crate::solve::job::DEFAULT_SOLVE_VERTICES;
 use glam::{DVec2, DVec3, Vec3};
@@ -63,6 +66,62 @@ impl From<RegionError> for SceneError {
     }
 }
 
+/// How small regions on a mesh are refined before they deform.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Refine {
+    /// To [`Refine::AUTO_VERTICES`] where a region holds fewer.
+    #[default]
+    Auto,
+    /// Never.
+    Off,
+    /// To this many vertices where a region holds fewer.
+    Vertices(usize),
+}
+
+impl Refine {
+    /// The vertices "auto" refines a region to: enough for a bulge that
+    /// looks smooth at the page's size (about 40 vertices across).
+    pub const AUTO_VERTICES: usize = 1500;
+
+    /// The vertex count a region is refined to, if any.
+    pub fn target(self) -> Option<usize> {
+        match self {
+            Refine::Auto => Some(Self::AUTO_VERTICES),
+            Refine::Off => None,
+            Refine::Vertices(n) => Some(n),
+        }
+    }
+
+    /// "auto", "off" or the count.
+    pub fn name(self) -> String {
+        match self {
+            Refine::Auto => "auto".into(),
+            Refine::Off => "off".into(),
+            Refine::Vertices(n) => n.to_string(),
+        }
+    }
+}
+
+impl std::str::FromStr for Refine {
+    type Err = UnknownName;
+
+    /// "auto", "off" or a vertex count from 1 to a million.
+    fn from_str(text: &str) -> Result<Self, UnknownName> {
+        match text {
+            "auto" => Ok(Refine::Auto),
+            "off" => Ok(Refine::Off),
+            n => match n.parse::<usize>() {
+                Ok(n) if (1..=1_000_000).contains(&n) => Ok(Refine::Vertices(n)),
+                _ => Err(UnknownName::new(
+                    "refinement",
+                    text,
+                    ["auto", "off", "a vertex count"],
+                )),
+            },
+        }
+    }
+}
+
 /// Where the surface came from.
 #[derive(Debug, Clone)]
 pub enum Source {
@@ -100,6 +159,10 @@ pub struct Scene {
     pub(super) solve_vertices: u32,
     /// Counts closed boundaries, so that an answer for an old one is dropped.
     pub(super) generation: u64,
+    /// Counts replacements of the mesh (refinements).
+    pub(super) mesh_generation: u64,
+    /// How small regions on meshes are refined.
+    pub(super) refine: Refine,
     pub(super) material: Material,
     pub(super) load: Load,
     pub(super) amplitude: Amplitude,
@@ -156,6 +219,8 @@ impl Scene {
             compare: false,
             solve_vertices: DEFAULT_SOLVE_VERTICES,
             generation: 0,
+            mesh_generation: 0,
+            refine: Refine::default(),
             amplitude: material
                 .amplitude_of(load)
                 .unwrap_or(Amplitude::Fixed(DVec3::ZERO)),
@@ -290,6 +355,7 @@ impl Scene {
     /// Drops the closed region (keeping its buffers for the next one);
     /// true if there was one.
     fn open(&mut self) -> bool {
+        self.unrefine();
         match self.closed.take() {
             Some(region) => {
                 self.spare = Some(region.weights);
@@ -330,11 +396,113 @@ impl Scene {
     /// the solver, else handed out by [`Scene::jobs`]. On failure the open
     /// boundary stays as it was.
     pub fn close(&mut self) -> Result<(), SceneError> {
+        // Back to the mesh the boundary was drawn on, if a refined region shows.
+        self.unrefine();
         let chart = self.outline.region(self.sculpted(), &self.mesh)?;
         let mut charts = vec![(chart, false)];
         if let Some(axis) = self.mirror {
             charts.push((self.mirrored_chart(axis)?, true));
         }
+        let refined = self.refine_for(&mut charts)?;
+        let result = self.close_charts(charts, refined.is_some());
+        match (result, refined) {
+            (Ok(()), Some(refined)) => {
+                if let Some(region) = &mut self.closed {
+                    region.refinement = Some(refined);
+                }
+                Ok(())
+            }
+            (Ok(()), None) => Ok(()),
+            (Err(e), Some((_, original))) => {
+                self.replace_mesh(original);
+                Err(e)
+            }
+            (Err(e), None) => Err(e),
+        }
+    }
+
+    /// On an imported mesh, where the region holds fewer vertices than the
+    /// refinement asks for: splits its triangles (and closes the ring round
+    /// them), puts the refined mesh in place and redraws `charts` on it;
+    /// returns the refinement and the mesh as it was.
+    fn refine_for(
+        &mut self,
+        charts: &mut [(RegionChart, bool)],
+    ) -> Result<Option<(Refinement, Mesh)>, SceneError> {
+        let Some(target) = self.refine.target() else {
+            return Ok(None);
+        };
+        let mut faces: Vec<u32> = charts
+            .iter()
+            .filter_map(|(c, _)| c.faces.as_ref())
+            .flatten()
+            .copied()
+            .collect();
+        if faces.is_empty() || self.sculpted().is_some() {
+            return Ok(None);
+        }
+        faces.sort_unstable();
+        faces.dedup();
+        let mut vertices: Vec<u32> = faces
+            .iter()
+            .flat_map(|&f| self.mesh.triangles()[f as usize])
+            .collect();
+        vertices.sort_unstable();
+        vertices.dedup();
+        let levels = refine::levels_for(vertices.len() / charts.len(), target);
+        let Some(refinement) = Refinement::new(&self.mesh, &faces, levels) else {
+            return Ok(None);
+        };
+        let refined = refinement
+            .apply(&self.mesh)
+            .map_err(|e| SceneError::Solve(format!("refining the region: {e}")))?;
+        let original = std::mem::replace(&mut self.mesh, refined);
+        for (chart, _) in charts.iter_mut() {
+            let (Trace::Vertices(loop_), Some(corners)) = (&chart.trace, &chart.corners) else {
+                continue;
+            };
+            let n = loop_.len();
+            let finer: Vec<u32> = (0..n)
+                .flat_map(|i| {
+                    let along = refinement.edge(loop_[i], loop_[(i + 1) % n]);
+                    along[..along.len() - 1].to_vec()
+                })
+                .collect();
+            match outline::region_on_mesh(&self.mesh, finer, corners) {
+                Ok(mut finer_chart) => {
+                    // Drawn again after an apply as the visitor drew it.
+                    finer_chart.trace = chart.trace.clone();
+                    *chart = finer_chart;
+                }
+                Err(e) => {
+                    self.mesh = original;
+                    return Err(e.into());
+                }
+            }
+        }
+        self.mesh_generation += 1;
+        Ok(Some((refinement, original)))
+    }
+
+    /// The mesh before a closed region's refinement, back in place.
+    fn unrefine(&mut self) {
+        if let Some((_, original)) = self.closed.as_mut().and_then(|r| r.refinement.take()) {
+            self.replace_mesh(original);
+        }
+    }
+
+    /// Puts `mesh` in place of the scene's (a refinement made or taken back).
+    fn replace_mesh(&mut self, mesh: Mesh) {
+        self.mesh = mesh;
+        self.mesh_generation += 1;
+        self.spare = None;
+    }
+
+    fn close_charts(
+        &mut self,
+        charts: Vec<(RegionChart, bool)>,
+        refined: bool,
+    ) -> Result<(), SceneError> {
         let single = charts.len() == 1;
         let mut parts = Vec::with_capacity(charts.len());
         let mut dense = None;
@@ -351,6 +519,10 @@ impl Scene {
         }
         // Closing again (a repeated Enter) recomputes into the same buffers.
         self.open();
+        if refined {
+            // The buffers were for the mesh before its refinement.
+            self.spare = None;
+        }
         self.generation += 1;
         // The paper's weights of one radial region are the ones its map
         // just gave: no second pass over the mesh.
@@ -364,6 +536,7 @@ impl Scene {
             weights,
             generation: self.generation,
             shown: Model::Paper,
+            refinement: None,
         };
         if fresh {
             region.reweigh(&self.mesh, self.model, self.shading);
@@ -551,6 +724,7 @@ impl Scene {
             moved,
             amplitude: self.amplitude,
             traces: region.parts.iter().map(|p| p.chart.trace.clone()).collect(),
+            refinement: region.refinement.map(|(r, _)| r),
         };
         let after = step.after(&self.mesh);
         self.changed = self.mesh.move_vertices(after);
@@ -589,8 +763,15 @@ impl Scene {
             return false;
         }
         self.clear();
+        let mut unrefined = None;
         if let Some(step) = self.history.undo() {
             self.changed = self.mesh.move_vertices(step.undo_moves());
+            // A refined step takes its new vertices and triangles with it.
+            unrefined = step.refinement.as_ref().map(|r| r.undo(&self.mesh));
+        }
+        if let Some(Ok(mesh)) = unrefined {
+            self.replace_mesh(mesh);
+            self.changed = None;
         }
         self.follow_mesh();
         true
@@ -602,12 +783,40 @@ impl Scene {
             return false;
         }
         self.clear();
+        let refined = self
+            .history
+            .next_redo()
+            .and_then(|step| step.refinement.as_ref())
+            .map(|r| r.apply(&self.mesh));
+        let was_refined = refined.is_some();
+        if let Some(Ok(mesh)) = refined {
+            self.replace_mesh(mesh);
+        }
         if let Some(step) = self.history.redo() {
             let after = step.after(&self.mesh);
             self.changed = self.mesh.move_vertices(after);
         }
+        if was_refined {
+            self.changed = None;
+        }
         self.follow_mesh();
         true
+    }
+
+    /// Counts replacements of the mesh (a refinement made or taken back):
+    /// a shell that sees it change uploads the whole mesh again.
+    pub fn mesh_generation(&self) -> u64 {
+        self.mesh_generation
+    }
+
+    /// How a small region on a mesh is refined.
+    pub fn refine(&self) -> Refine {
+        self.refine
+    }
+
+    /// Sets how small regions on a mesh are refined (from the next close).
+    pub fn set_refine(&mut self, refine: Refine) {
+        self.refine = refine;
     }
 
     /// Undoes every applied deformation: back to the loaded mesh (redo

@@ -6,6 +6,7 @@
 
 use crate::geometry::mesh::Mesh;
 use crate::geometry::mirror::Axis;
+use crate::geometry::refine::Refinement;
 use crate::map::outline::Trace;
 use crate::plate::Amplitude;
 use glam::Vec3;
@@ -31,6 +32,9 @@ pub struct Applied {
     /// The mirror plane and which moved vertices were in the mirror image
     /// (a fixed m acts mirrored there).
     pub mirror: Option<(Axis, Vec<bool>)>,
+    /// The region's refinement, made before the step moved vertices and
+    /// taken back after undoing them.
+    pub refinement: Option<Refinement>,
 }
 
 impl Applied {
@@ -110,6 +114,11 @@ impl History {
         self.done.back()
     }
 
+    /// The step [`History::redo`] would redo.
+    pub fn next_redo(&self) -> Option<&Applied> {
+        self.undone.last()
+    }
+
     /// Steps that can be undone.
     pub fn undo_depth(&self) -> usize {
         self.done.len()
@@ -147,6 +156,7 @@ mod tests {
         Applied {
             traces: vec![Trace::Vertices(vec![i])],
             mirror: None,
+            refinement: None,
             amplitude: Amplitude::Fixed(DVec3::Z),
             moved: vec![i],
             before: vec![Vec3::ZERO],

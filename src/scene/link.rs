@@ -364,6 +364,7 @@ mod tests {
             mirror: Some(crate::geometry::mirror::Axis::X),
             compare: false,
             solve_vertices: None,
+            refine: None,
         };
         let hash = scene.to_link();
         assert_eq!(

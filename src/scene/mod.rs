@@ -36,7 +36,7 @@ pub mod spec;
 pub mod teaching;
 
 pub use crate::map::outline::BoundaryPoint;
-pub use edit::{ChartSurface, Scene, SceneError, Source};
+pub use edit::{ChartSurface, Refine, Scene, SceneError, Source};
 pub use history::HISTORY_LIMIT;
 pub use placement::Placement;
 pub use query::Query;

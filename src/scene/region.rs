@@ -270,6 +270,8 @@ pub struct ClosedRegion {
     pub generation: u64,
     /// The model the weights show.
     pub shown: Model,
+    /// A small region on a mesh refined for it, with the mesh before.
+    pub refinement: Option<(crate::geometry::refine::Refinement, Mesh)>,
 }
 
 impl ClosedRegion {

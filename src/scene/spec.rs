@@ -8,7 +8,7 @@
 //! out keeps the start's value: a figure's own parameters, or the paper's
 //! base case.
 
-use super::edit::{Scene, SceneError};
+use super::edit::{Refine, Scene, SceneError};
 use super::presets::{self, CameraPose};
 use super::region::{MapChoice, Model};
 use crate::geometry::mirror::Axis;
@@ -105,6 +105,8 @@ pub struct SceneSpec {
     pub compare: bool,
     /// Vertices of a chart region's solve mesh (not part of a link).
     pub solve_vertices: Option<u32>,
+    /// How small regions on a mesh are refined (not part of a link).
+    pub refine: Option<Refine>,
 }
 
 /// Why a spec cannot be built. Each shell words the context itself (a
@@ -224,6 +226,9 @@ impl SceneSpec {
         .map_err(SpecError::Material)?;
         let (load, direction) = self.load(scene.load());
         scene.set_plate(material, load).map_err(SpecError::Force)?;
+        if let Some(refine) = self.refine {
+            scene.set_refine(refine);
+        }
         if let Some(n) = self.solve_vertices {
             scene.set_solve_vertices(n);
         }

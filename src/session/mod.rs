@@ -162,6 +162,8 @@ pub struct Session {
     /// Computed on demand once per boundary; dropped when the boundary changes.
     teaching: Option<Teaching>,
     changes: Changes,
+    /// The scene's mesh generation the renderer last saw.
+    mesh_generation: u64,
 }
 
 impl Session {
@@ -183,6 +185,7 @@ impl Session {
             dark_background: false,
             teaching: None,
             changes: Changes::everything(),
+            mesh_generation: 0,
         }
     }
 
@@ -247,6 +250,11 @@ impl Session {
 
     /// What the renderer has not seen yet; taking it resets it.
     pub fn take_changes(&mut self) -> Changes {
+        // A refinement replaced the mesh: everything goes up again.
+        if self.scene.mesh_generation() != self.mesh_generation {
+            self.mesh_generation = self.scene.mesh_generation();
+            self.changes = Changes::everything();
+        }
         std::mem::take(&mut self.changes)
     }
 
@@ -462,6 +470,7 @@ impl Session {
             mirror: self.scene.mirror(),
             compare: false,
             solve_vertices: None,
+            refine: None,
         }
         .to_link()
     }
@@ -589,6 +598,13 @@ impl Session {
         self.teaching = None;
     }
 
+    /// How small regions on a mesh are refined: "auto", "off" or a vertex
+    /// count (from the next close).
+    pub fn set_refine(&mut self, refine: &str) -> Result<(), SessionError> {
+        self.scene.set_refine(refine.parse()?);
+        Ok(())
+    }
+
     /// Colours the surface by displacement instead of tinting the region.
     pub fn set_colour_map(&mut self, on: bool) {
         self.colour_map = on;
@@ -662,7 +678,9 @@ impl Session {
 
     fn replace_scene(&mut self, mut scene: Scene, pose: CameraPose, overlay: OverlayOptions) {
         scene.set_solve_mode(self.scene.solve_mode());
+        scene.set_refine(self.scene.refine());
         self.scene = scene;
+        self.mesh_generation = self.scene.mesh_generation();
         self.show_camera(pose);
         self.teaching = None;
         self.preset = None;

@@ -82,6 +82,10 @@ pub struct DeformArgs {
     /// built-in surface (default 20000).
     #[arg(long)]
     solve_vertices: Option<u32>,
+    /// Refine a small region on a mesh file before it deforms: auto (to
+    /// 1500 vertices where it has fewer), off, or the vertex count to reach.
+    #[arg(long, default_value = "auto")]
+    refine: String,
 }
 
 #[derive(Serialize)]
@@ -295,6 +299,7 @@ fn build(args: &DeformArgs) -> Result<Scene, String> {
             .map_err(|e| format!("--mirror: {e}"))?,
         compare: args.compare,
         solve_vertices: args.solve_vertices,
+        refine: Some(args.refine.parse().map_err(|e| format!("--refine: {e}"))?),
     };
     let built = match &args.input {
         Some(path) => {
