@@ -21,6 +21,7 @@
 //! | 4 | [`render`] | wgpu: meshes, per-vertex samples, one amplitude, overlay instances |
 //! | 5 | [`session`] | a scene with its camera and shown choices; what the renderer draws of it |
 //! | 6 | `web` | the browser's `#[wasm_bindgen]` shell (wasm32 only): conversions to and from JS |
+//! | 6 | `worker` | the solver worker's shell (wasm32, `worker` feature): job bytes in, answer bytes out |
 //! |   | `bin/plate-sculpt` | the command line: arguments to a `SceneSpec`, stats, files, figures |
 //!
 //! The math (`plate`, `geometry`, `map`) names no wgpu, web or scene type;
@@ -37,5 +38,7 @@ pub mod render;
 pub mod scene;
 pub mod session;
 pub mod solve;
-#[cfg(target_arch = "wasm32")]
+#[cfg(all(target_arch = "wasm32", not(feature = "worker")))]
 pub mod web;
+#[cfg(all(target_arch = "wasm32", feature = "worker"))]
+pub mod worker;

@@ -131,6 +131,17 @@ pub struct PlateControls {
     pub direction: ForceDirection,
 }
 
+/// A solve for a worker: which region and part it is for, and its bytes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JobBytes {
+    /// The region's generation.
+    pub generation: u64,
+    /// The part.
+    pub part: u32,
+    /// The job, encoded.
+    pub bytes: Vec<u8>,
+}
+
 /// What loading a link gave besides the scene.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinkOutcome {
@@ -556,13 +567,16 @@ impl Session {
         Ok(())
     }
 
-    /// The solves the region needs, each as the bytes a solver worker takes,
-    /// with the generation they are for.
-    pub fn jobs(&self) -> Vec<(u64, Vec<u8>)> {
+    /// The solves the region needs, each as the bytes a solver worker takes.
+    pub fn jobs(&self) -> Vec<JobBytes> {
         self.scene
             .jobs()
             .iter()
-            .map(|j| (j.generation, j.encode()))
+            .map(|j| JobBytes {
+                generation: j.generation,
+                part: j.part,
+                bytes: j.encode(),
+            })
             .collect()
     }
 

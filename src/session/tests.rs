@@ -222,7 +222,7 @@ fn a_deferred_solve_goes_out_as_bytes_and_comes_back() {
     assert!(session.mapping_view().unwrap_err().contains("being solved"));
     let jobs = session.jobs();
     assert_eq!(jobs.len(), 1);
-    let job = RegionJob::decode(&jobs[0].1).unwrap();
+    let job = RegionJob::decode(&jobs[0].bytes).unwrap();
     assert!(job.harmonic && !job.exact);
     let answer = run(&job, None, &mut |_| true).unwrap();
     session.take_changes();
@@ -245,7 +245,7 @@ fn a_deferred_solve_goes_out_as_bytes_and_comes_back() {
 
     // The exact model asks for the plate; its readouts come with it.
     session.set_model("exact").unwrap();
-    let job = RegionJob::decode(&session.jobs()[0].1).unwrap();
+    let job = RegionJob::decode(&session.jobs()[0].bytes).unwrap();
     assert!(job.harmonic && job.exact);
     session
         .finish_solve(&run(&job, None, &mut |_| true).unwrap().encode())

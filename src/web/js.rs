@@ -28,10 +28,12 @@ export interface MappingView {
   boundary: [number, number][]; centre: [number, number];
   marks: { label: string; chart: [number, number]; disk: [number, number] }[];
   rays: { chart: [number, number]; disk: [number, number] }[];
-  contours: [number, number][][]; contourValues: number[]; diskProfile: number[];
+  contours: [number, number][][]; contourValues: number[]; contourLevels: number[];
+  rayCurves: [number, number][][]; creases: [number, number][]; map: 'radial' | 'harmonic';
+  diskProfile: number[];
 }
 /** The deflection profile through O: the displacement is weight × m. */
-export interface Profile { distance: Float64Array; weight: Float64Array; centre: number; }
+export interface Profile { distance: Float64Array; weight: Float64Array; exact: Float64Array | null; centre: number; }
 "#;
 
 /// A plain object with these properties.
@@ -119,6 +121,27 @@ pub fn mapping(view: &MappingView) -> Object {
         ("rays", rays.into()),
         ("contours", contours.into()),
         ("contourValues", numbers(&teaching::CONTOURS).into()),
+        (
+            "contourLevels",
+            numbers(
+                &view
+                    .contour_levels
+                    .iter()
+                    .map(|&l| l as f64)
+                    .collect::<Vec<_>>(),
+            )
+            .into(),
+        ),
+        (
+            "rayCurves",
+            view.ray_curves
+                .iter()
+                .map(|c| pairs(c))
+                .collect::<Array>()
+                .into(),
+        ),
+        ("creases", pairs(&view.creases)),
+        ("map", view.map.into()),
         ("diskProfile", numbers(&view.disk_profile).into()),
     ])
 }
@@ -128,6 +151,12 @@ pub fn profile(p: &Profile) -> Object {
     object(&[
         ("distance", Float64Array::from(&p.distance[..]).into()),
         ("weight", Float64Array::from(&p.weight[..]).into()),
+        (
+            "exact",
+            p.exact
+                .as_ref()
+                .map_or(JsValue::NULL, |e| Float64Array::from(&e[..]).into()),
+        ),
         ("centre", p.centre.into()),
     ])
 }

@@ -327,6 +327,95 @@ impl PlateSculpt {
         count
     }
 
+    /// Shows (and will apply) a model: "paper", "size-aware" or "exact".
+    /// The exact plate is solved by a worker: see `jobs()`.
+    #[wasm_bindgen(js_name = setModel)]
+    pub fn set_model(&mut self, name: &str) -> Result<(), JsError> {
+        self.edit(|s| s.set_model(name))
+    }
+
+    /// Asks for a disk map: "radial", "harmonic" or "auto" (radial where the
+    /// region is star-shaped from its centre).
+    #[wasm_bindgen(js_name = setMap)]
+    pub fn set_map(&mut self, name: &str) -> Result<(), JsError> {
+        self.edit(|s| s.set_map(name))
+    }
+
+    /// Turns the mirror on across the plane "x", "y" or "z" through the
+    /// surface's centre ("" for the surface's own default), or off (null).
+    #[wasm_bindgen(js_name = setMirror)]
+    pub fn set_mirror(&mut self, axis: Option<String>) -> Result<(), JsError> {
+        self.edit(|s| s.set_mirror(axis.as_deref()))
+    }
+
+    /// The mirror plane's axis, or "" with the mirror off.
+    #[wasm_bindgen(getter)]
+    pub fn mirror(&self) -> String {
+        self.session
+            .scene()
+            .mirror()
+            .map_or("", |a| a.name())
+            .to_string()
+    }
+
+    /// The model asked for ("paper", "size-aware", "exact") and the disk map
+    /// asked for ("auto", "radial", "harmonic"): `{ model, map }`.
+    #[wasm_bindgen(unchecked_return_type = "{ model: string, map: string }")]
+    pub fn choices(&self) -> Object {
+        js::object(&[
+            ("model", self.session.scene().model().name().into()),
+            ("map", self.session.scene().map_choice().name().into()),
+        ])
+    }
+
+    /// Colours by |w_paper − w_exact| (the difference view) instead of the
+    /// displacement; the exact plate is then solved.
+    #[wasm_bindgen(js_name = setDifference)]
+    pub fn set_difference(&mut self, on: bool) -> Result<(), JsError> {
+        self.edit(|s| s.set_difference(on))
+    }
+
+    /// How small regions on a mesh are refined: "auto", "off" or a vertex count.
+    #[wasm_bindgen(js_name = setRefine)]
+    pub fn set_refine(&mut self, refine: &str) -> Result<(), JsError> {
+        self.edit(|s| s.set_refine(refine))
+    }
+
+    /// The solves the region still needs: `[{ generation, part, job }]`,
+    /// `job` the bytes the solver worker's `solve` takes.
+    #[wasm_bindgen(
+        unchecked_return_type = "{ generation: number, part: number, job: Uint8Array }[]"
+    )]
+    pub fn jobs(&self) -> Array {
+        self.session
+            .jobs()
+            .into_iter()
+            .map(|j| {
+                JsValue::from(js::object(&[
+                    ("generation", JsValue::from_f64(j.generation as f64)),
+                    ("part", JsValue::from_f64(j.part as f64)),
+                    ("job", js_sys::Uint8Array::from(&j.bytes[..]).into()),
+                ]))
+            })
+            .collect()
+    }
+
+    /// Takes a worker's answer (the bytes its `solve` returned); true if it
+    /// was for the current region (an older one's is dropped).
+    #[wasm_bindgen(js_name = finishSolve)]
+    pub fn finish_solve(&mut self, answer: &[u8]) -> Result<bool, JsError> {
+        self.edit(|s| s.finish_solve(answer))
+    }
+
+    /// Takes a worker's failure for region `generation`, part `part`; the
+    /// readouts' `failure` then says why.
+    #[wasm_bindgen(js_name = failSolve)]
+    pub fn fail_solve(&mut self, generation: f64, part: u32, message: &str) -> bool {
+        let failed = self.session.fail_solve(generation as u64, part, message);
+        self.sync();
+        failed
+    }
+
     /// Colours the surface by displacement magnitude (0 to |m|) instead of
     /// tinting the region.
     #[wasm_bindgen(js_name = setColourMap)]
