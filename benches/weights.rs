@@ -6,7 +6,7 @@ use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_m
 use glam::{DVec2, DVec3, Vec3};
 use plate_sculpt::geometry::surfaces::BuiltinSurface;
 use plate_sculpt::plate::{Load, Material};
-use plate_sculpt::scene::Scene;
+use plate_sculpt::scene::{Model, Scene};
 use std::hint::black_box;
 
 /// The paper's Figure 3 setting: a triangle covering a fifth of the plane.
@@ -72,22 +72,31 @@ fn curved(c: &mut Criterion) {
     group.finish();
 }
 
+/// A slider change: the material and load set, the readouts read. In the
+/// exact model too, whose weights are the solved plate's: the same cost.
 fn slider(c: &mut Criterion) {
     let mut group = c.benchmark_group("slider");
     for (quads, label) in [(31u32, "1k"), (999, "1M")] {
-        let mut scene = scene(quads, &TRIANGLE);
-        scene.close().unwrap();
-        let material = Material::PAPER_BASE;
-        let mut q = 0.0;
-        group.bench_function(label, |b| {
-            b.iter(|| {
-                q = (q + 1.0) % 300.0;
-                scene
-                    .set_plate(material, Load::Fixed(DVec3::new(0.0, 0.0, q)))
-                    .unwrap();
-                black_box(scene.readouts());
-            })
-        });
+        for model in [Model::Paper, Model::Exact] {
+            let mut scene = scene(quads, &TRIANGLE);
+            scene.close().unwrap();
+            scene.set_model(model).unwrap();
+            let material = Material::PAPER_BASE;
+            let mut q = 0.0;
+            let name = match model {
+                Model::Paper => label.to_string(),
+                _ => format!("{label}-{}", model.name()),
+            };
+            group.bench_function(name, |b| {
+                b.iter(|| {
+                    q = (q + 1.0) % 300.0;
+                    scene
+                        .set_plate(material, Load::Fixed(DVec3::new(0.0, 0.0, q)))
+                        .unwrap();
+                    black_box(scene.readouts());
+                })
+            });
+        }
     }
     group.finish();
 }

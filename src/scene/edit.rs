@@ -537,9 +537,12 @@ impl Scene {
             generation: self.generation,
             shown: Model::Paper,
             refinement: None,
+            summary: Default::default(),
         };
         if fresh {
             region.reweigh(&self.mesh, self.model, self.shading);
+        } else {
+            region.summarise();
         }
         let empty = region.parts.iter().any(|p| p.targets.is_empty())
             || (!region.solving(self.model) && region.weights.region_vertices() == 0);

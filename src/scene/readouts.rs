@@ -9,7 +9,7 @@
 use super::edit::{Scene, Source};
 use super::placement::Placement;
 use super::region::{ExactSummary, MapKind, Model};
-use crate::plate::{self, Amplitude, ForceDirection};
+use crate::plate::{Amplitude, ForceDirection};
 use glam::DVec3;
 
 /// The numbers shown beside the sliders.
@@ -208,14 +208,7 @@ impl Scene {
     pub fn readouts(&self) -> Readouts {
         let region = self.closed.as_ref();
         let magnitude = self.amplitude.magnitude();
-        let paper_weight = region.map_or(0.0, |r| {
-            r.parts()
-                .iter()
-                .filter_map(|p| p.rho.as_ref())
-                .flatten()
-                .map(|&rho| plate::weight(rho as f64))
-                .fold(0.0, f64::max)
-        });
+        let paper_weight = region.map_or(0.0, |r| r.summary.paper_weight);
         let normal = region.map_or(DVec3::ZERO, |r| r.centre_normal());
         Readouts {
             rigidity: self.material.rigidity(),
@@ -242,17 +235,7 @@ impl Scene {
             model: self.model,
             shown: region.map_or(self.model, |r| r.shown),
             map: region.map(|r| r.parts()[0].kind),
-            regions: region.map_or(Vec::new(), |r| {
-                r.parts()
-                    .iter()
-                    .map(|p| {
-                        p.targets
-                            .iter()
-                            .filter(|&&v| r.weights.samples()[v as usize].is_inside())
-                            .count()
-                    })
-                    .collect()
-            }),
+            regions: region.map_or(Vec::new(), |r| r.summary.counts.clone()),
             solving: self.solving(),
             paper_max: paper_weight * magnitude,
             estimate: region.map(|r| {
@@ -269,7 +252,7 @@ impl Scene {
                      (0.2 times the exact plate on an L, 1.5 times on a star)"
                         .to_string()
                 }),
-            exact: region.and_then(|r| r.exact_summary(paper_weight)),
+            exact: region.and_then(|r| r.summary.exact),
             failure: self.solve_failure().map(str::to_string),
         }
     }

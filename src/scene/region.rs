@@ -272,6 +272,21 @@ pub struct ClosedRegion {
     pub shown: Model,
     /// A small region on a mesh refined for it, with the mesh before.
     pub refinement: Option<(crate::geometry::refine::Refinement, Mesh)>,
+    /// What the readouts show of it, gathered once per change of the
+    /// region (not per slider move: a slider stays O(1)).
+    pub summary: Summary,
+}
+
+/// The readouts of a region that take a pass over its vertices, gathered
+/// when the region changes.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Summary {
+    /// The paper's largest w over the parts.
+    pub paper_weight: f64,
+    /// Vertices inside each part.
+    pub counts: Vec<usize>,
+    /// The exact plate's readouts, once every part is solved.
+    pub exact: Option<ExactSummary>,
 }
 
 impl ClosedRegion {
@@ -317,6 +332,7 @@ impl ClosedRegion {
             Model::Paper
         } else {
             self.weights.recompute_from(mesh, std::iter::empty());
+            self.summarise();
             return;
         };
         let entries: Vec<Entry> = self
@@ -326,6 +342,34 @@ impl ClosedRegion {
             .collect();
         self.weights.recompute_from(mesh, entries);
         self.shown = shown;
+        self.summarise();
+    }
+
+    /// Gathers the readouts that need a pass over the region's vertices.
+    pub fn summarise(&mut self) {
+        let paper_weight = self
+            .parts
+            .iter()
+            .filter_map(|p| p.rho.as_ref())
+            .flatten()
+            .map(|&rho| plate::weight(rho as f64))
+            .fold(0.0, f64::max);
+        let samples = self.weights.samples();
+        let counts = self
+            .parts
+            .iter()
+            .map(|p| {
+                p.targets
+                    .iter()
+                    .filter(|&&v| samples.get(v as usize).is_some_and(|s| s.is_inside()))
+                    .count()
+            })
+            .collect();
+        self.summary = Summary {
+            paper_weight,
+            counts,
+            exact: self.exact_summary(paper_weight),
+        };
     }
 
     /// The exact plate's readouts, once every part is solved.
