@@ -5,7 +5,11 @@
 // about 100k vertices; and a slider change (setForce + readouts) on 1k- and
 // 1M-vertex meshes. Results go to #results as JSON; `cargo xtask bench`
 // reads them.
-import init, { PlateSculpt, SculptCore } from './pkg/plate_sculpt.js';
+import { load } from './loader.js';
+
+// The module this browser gets (the WebGPU-only build where WebGPU works);
+// set before the measurements run.
+let PlateSculpt, SculptCore;
 
 const TRIANGLE = [[-2, -1.5, 0], [2, -1.5, 0], [0, 2, 0]];
 const ELLIPSE = Array.from({ length: 64 }, (_, k) => {
@@ -110,7 +114,7 @@ function slider(app, quads) {
 const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('canvas'));
 const out = document.getElementById('results');
 try {
-  await init();
+  ({ PlateSculpt, SculptCore } = await load());
   const results = {
     userAgent: navigator.userAgent,
     weights: {

@@ -1,8 +1,6 @@
 // The demo page's controls: the plate sliders with their number boxes, the
 // surface and figure menus, the boundary and sculpting buttons, mesh files
 // (picker and drop), export, and the keys that reach the view from anywhere.
-import { PlateSculpt } from './loader.js';
-
 /** The page's element with this id (the page's own ids; any, so that each is used as what it is). */
 const $ = (/** @type {string} */ id) => /** @type {any} */ (document.getElementById(id));
 
@@ -29,7 +27,7 @@ export function bindControls(view, { attempt, showAlert }) {
 
   // Surfaces and the paper's figures.
   const surfaceSelect = $('surface');
-  for (const { name, label } of PlateSculpt.surfaces()) surfaceSelect.append(new Option(label, name));
+  for (const { name, label } of view.surfaces()) surfaceSelect.append(new Option(label, name));
   surfaceSelect.addEventListener('change', () => {
     if (!surfaceSelect.value) return;
     attempt('Cannot switch surface', () => view.setSurface(surfaceSelect.value));
@@ -37,7 +35,7 @@ export function bindControls(view, { attempt, showAlert }) {
     showSurface(view);
   });
   const presetSelect = $('preset');
-  for (const { id, title } of PlateSculpt.presets()) presetSelect.append(new Option(title, id));
+  for (const { id, title } of view.presets()) presetSelect.append(new Option(title, id));
   presetSelect.addEventListener('change', () => {
     if (!presetSelect.value) return;
     if (attempt(`Cannot load figure "${presetSelect.value}"`, () => { view.loadPreset(presetSelect.value); return true; })) showParameters(view);

@@ -18,7 +18,8 @@ const attempt = (what, action) => attemptWith(showAlert, what, action);
 const params = new URLSearchParams(location.search);
 let view;
 try {
-  view = await PlateSculptView.create(canvas, { surface: params.get('surface') ?? undefined, webgl2: params.has('webgl2'), host: viewport });
+  // `?webgl2` is read by the loader, which then loads the WebGL2 build.
+  view = await PlateSculptView.create(canvas, { surface: params.get('surface') ?? undefined, host: viewport });
 } catch (error) {
   showNoGpu(viewport, showAlert, error);
   throw error;

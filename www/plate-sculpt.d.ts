@@ -19,7 +19,7 @@ export interface ViewOptions {
   preset?: string;
   /** A link's hash without '#'. */
   state?: string;
-  /** Use WebGL2 even where WebGPU exists. */
+  /** Use the WebGL2 build and backend even where WebGPU exists. */
   webgl2?: boolean;
   /** The element that gets `data-backend` (the canvas's parent by default). */
   host?: HTMLElement;
@@ -30,6 +30,9 @@ export interface ViewErrorDetail {
   message: string;
   doing: string;
 }
+
+/** Which build of the wasm module runs a view. */
+export type ModuleName = 'webgpu' | 'webgl2';
 
 /** The events a view dispatches. */
 export interface ViewEventMap {
@@ -49,6 +52,8 @@ export class PlateSculptView extends EventTarget {
   /** The wasm session, for what this class does not wrap. */
   readonly session: PlateSculpt;
   readonly backend: 'webgpu' | 'webgl2';
+  /** Which build of the wasm module runs the view. */
+  readonly module: ModuleName;
   /** The built-in surface's name, or '' on a mesh file. */
   readonly surface: string;
   /** The mesh file's name, or '' on a built-in surface. */
@@ -59,6 +64,13 @@ export class PlateSculptView extends EventTarget {
   startState?: { warnings: string[]; views: string[] | null };
   /** Why `options.preset` or `options.state` could not be loaded, if so. */
   startError?: Error;
+
+  /** The built-in surfaces. */
+  surfaces(): { name: string; label: string }[];
+  /** The paper's figures. */
+  presets(): { id: string; title: string }[];
+  /** The largest mesh file `loadMesh` reads, in bytes. */
+  maxFileBytes(): number;
 
   readouts(): Readouts;
   plate(): Plate;
@@ -97,8 +109,8 @@ export class PlateSculptElement extends HTMLElement {
   readonly view: PlateSculptView | null;
 }
 
-/** Resolves once the WebAssembly module is loaded (views await it themselves). */
-export function ready(): Promise<unknown>;
+/** Resolves once the wasm module a view with these options would use is loaded (views await it themselves). */
+export function ready(options?: { webgl2?: boolean }): Promise<{ name: ModuleName }>;
 
 declare global {
   interface HTMLElementTagNameMap {

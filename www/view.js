@@ -1,7 +1,8 @@
 // PlateSculptView: one sculpting session on a canvas you own — its input
 // (gestures.js), rendering on demand, and recovery from a lost GPU device.
-// All geometry and physics run in the Rust core.
-import { ready, PlateSculpt } from './loader.js';
+// All geometry and physics run in the Rust core; the wasm module comes from
+// loader.js.
+import { load } from './loader.js';
 import { Gestures, keyAction } from './gestures.js';
 import { messageOf } from './format.js';
 
@@ -16,6 +17,7 @@ import { messageOf } from './format.js';
  */
 export class PlateSculptView extends EventTarget {
   #session;
+  #module;
   #canvas;
   #host;
   #gestures;
@@ -32,13 +34,14 @@ export class PlateSculptView extends EventTarget {
   /**
    * Starts a view on `canvas`. Options: `surface` (a built-in surface name),
    * `preset` (a figure id), `state` (a link's hash, see `shareState`),
-   * `webgl2` (force the WebGL2 backend), `host` (the element that gets
-   * `data-backend`; the canvas's parent by default).
+   * `webgl2` (the WebGL2 build and backend even where WebGPU exists), `host`
+   * (the element that gets `data-backend`; the canvas's parent by default).
    */
   static async create(canvas, options = {}) {
-    await ready();
-    const session = await PlateSculpt.create(canvas, options.surface ?? undefined, Boolean(options.webgl2));
-    const view = new PlateSculptView(canvas, session, options.host ?? canvas.parentElement);
+    const module = await load({ webgl2: Boolean(options.webgl2) });
+    // The WebGL2 build draws with WebGL2: it is loaded where WebGPU is missing, or when asked.
+    const session = await module.PlateSculpt.create(canvas, options.surface ?? undefined, module.name === 'webgl2');
+    const view = new PlateSculptView(canvas, session, options.host ?? canvas.parentElement, module);
     try {
       if (options.preset) session.loadPreset(options.preset);
       if (options.state) view.startState = session.loadState(options.state);
@@ -50,11 +53,12 @@ export class PlateSculptView extends EventTarget {
   }
 
   /** Use `PlateSculptView.create`. */
-  constructor(canvas, session, host) {
+  constructor(canvas, session, host, module) {
     super();
     this.#canvas = canvas;
     this.#session = session;
     this.#host = host;
+    this.#module = module;
     canvas.tabIndex = 0;
     const listen = (target, type, handler, options) => this.#listen(target, type, handler, options);
     this.#gestures = new Gestures(canvas, {
@@ -112,6 +116,18 @@ export class PlateSculptView extends EventTarget {
   get backend() {
     return this.#session.backend;
   }
+
+  /** Which build of the wasm module runs the view: 'webgpu' (WebGPU only) or 'webgl2'. */
+  get module() {
+    return this.#module.name;
+  }
+
+  /** The built-in surfaces as `[{ name, label }]`. */
+  surfaces() { return this.#module.PlateSculpt.surfaces(); }
+  /** The paper's figures as `[{ id, title }]`. */
+  presets() { return this.#module.PlateSculpt.presets(); }
+  /** The largest mesh file `loadMesh` reads, in bytes. */
+  maxFileBytes() { return this.#module.PlateSculpt.maxFileBytes(); }
 
   /** The built-in surface's name, or '' on a mesh file. */
   get surface() {
@@ -178,7 +194,7 @@ export class PlateSculptView extends EventTarget {
 
   /** Replaces the surface with a mesh file (a File, Blob, ArrayBuffer or Uint8Array, and its name). */
   async loadMesh(file, name = file?.name) {
-    const limit = PlateSculpt.maxFileBytes();
+    const limit = this.maxFileBytes();
     const size = file?.size ?? file?.byteLength ?? 0;
     if (size > limit) {
       throw new Error(`${name} is ${(size / 2 ** 20).toFixed(0)} MiB, more than the ${limit / 2 ** 20} MiB limit`);

@@ -20,8 +20,9 @@ const DEVICE_LOST_EVENT: &str = "plate-sculpt-device-lost";
 
 impl Graphics {
     /// Opens a device for `canvas`: WebGPU where the browser offers an
-    /// adapter (unless `force_webgl2`), else WebGL2. Its loss is announced
-    /// for session `id`.
+    /// adapter (unless `force_webgl2`), else WebGL2; without the `webgl`
+    /// feature, WebGPU or an error that says so. Its loss is announced for
+    /// session `id`.
     pub async fn new(
         canvas: &HtmlCanvasElement,
         viewport: Viewport,
@@ -33,6 +34,23 @@ impl Graphics {
         } else {
             wgpu::Backends::BROWSER_WEBGPU | wgpu::Backends::GL
         };
+        // The WebGPU-only build has no WebGL2 to fall back to: say so rather
+        // than let wgpu find no backend (www/loader.js picks the build).
+        #[cfg(not(feature = "webgl"))]
+        {
+            if force_webgl2 {
+                return Err(error(
+                    "this is the WebGPU-only build of plate-sculpt, without WebGL2; \
+                     load the WebGL2 build (pkg/plate_sculpt_webgl2.js) to use WebGL2",
+                ));
+            }
+            if !wgpu::util::is_browser_webgpu_supported().await {
+                return Err(error(
+                    "this browser offers no WebGPU adapter, and this is the WebGPU-only \
+                     build of plate-sculpt; load the WebGL2 build (pkg/plate_sculpt_webgl2.js)",
+                ));
+            }
+        }
         let instance = wgpu::util::new_instance_with_webgpu_detection(wgpu::InstanceDescriptor {
             backends,
             ..wgpu::InstanceDescriptor::new_without_display_handle()

@@ -6,6 +6,9 @@
 //! what changed. Every method either succeeds or throws an `Error` whose
 //! message is meant for the visitor, and leaves the session as it was.
 
+#[cfg(not(any(feature = "webgpu", feature = "webgl")))]
+compile_error!("the browser build needs a backend: the `webgpu` feature (the default) or `webgl`");
+
 mod graphics;
 mod headless;
 mod js;

@@ -27,24 +27,36 @@ const TYPES = {
 /**
  * Serves `root` on a free port under the URL path `prefix` (a sub-path,
  * as on a documentation site); `headers` are added to every response.
+ * `pages` maps extra paths (under the prefix) to their content, for pages a
+ * test writes itself. Every response sent is recorded in `log` (path and
+ * body), so that tests see what the browser fetched.
  */
-export async function serve(root = WWW, headers = {}, prefix = '/') {
+export async function serve(root = WWW, headers = {}, prefix = '/', pages = {}) {
+  const log = [];
   const server = http.createServer(async (request, response) => {
     const url = new URL(request.url, 'http://localhost');
     if (!url.pathname.startsWith(prefix)) {
       response.writeHead(404).end('not found');
       return;
     }
-    let file = path.join(root, decodeURIComponent(url.pathname.slice(prefix.length - 1)));
+    const relative = decodeURIComponent(url.pathname.slice(prefix.length));
+    let file = path.join(root, relative);
     if (!file.startsWith(root)) {
       response.writeHead(403).end();
       return;
     }
     try {
-      if ((await fs.stat(file)).isDirectory()) file = path.join(file, 'index.html');
-      const body = await fs.readFile(file);
+      let body;
+      if (Object.hasOwn(pages, relative)) {
+        body = Buffer.from(pages[relative]);
+        file = relative;
+      } else {
+        if ((await fs.stat(file)).isDirectory()) file = path.join(file, 'index.html');
+        body = await fs.readFile(file);
+      }
       response.writeHead(200, { 'content-type': TYPES[path.extname(file)] ?? 'application/octet-stream', ...headers });
       response.end(body);
+      log.push({ path: relative || 'index.html', body });
     } catch {
       response.writeHead(404).end('not found');
     }
@@ -52,6 +64,7 @@ export async function serve(root = WWW, headers = {}, prefix = '/') {
   await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
   return {
     url: `http://127.0.0.1:${server.address().port}${prefix}`,
+    log,
     close: () => new Promise((resolve) => server.close(resolve)),
   };
 }
@@ -61,32 +74,52 @@ const BASE_ARGS = ['--disable-quic', '--no-first-run', '--disable-background-net
 // WebGPU on the CPU through SwiftShader's Vulkan.
 const WEBGPU_ARGS = ['--enable-unsafe-webgpu', '--use-angle=swiftshader', '--enable-features=Vulkan', '--use-vulkan=swiftshader'];
 
-/** The two ways the page must work: WebGPU where the browser offers it, WebGL2 where not. */
+/**
+ * The two ways the page must work: WebGPU where the browser offers it (the
+ * WebGPU-only module), WebGL2 where not (the WebGL2 module). `wasm` is the
+ * module's file, the one the loader must pick.
+ */
 export const BACKENDS = [
-  { name: 'webgpu', args: [...BASE_ARGS, ...WEBGPU_ARGS] },
-  { name: 'webgl2', args: BASE_ARGS },
+  { name: 'webgpu', args: [...BASE_ARGS, ...WEBGPU_ARGS], module: 'webgpu', wasm: 'pkg/plate_sculpt_bg.wasm' },
+  { name: 'webgl2', args: BASE_ARGS, module: 'webgl2', wasm: 'pkg/plate_sculpt_webgl2_bg.wasm' },
 ];
+
+/** The wasm modules a page requested, as paths like 'pkg/plate_sculpt_bg.wasm'. */
+export function trackModules(page) {
+  const modules = [];
+  page.on('request', (request) => {
+    const match = new URL(request.url()).pathname.match(/pkg\/[^/]+\.wasm$/);
+    if (match) modules.push(match[0]);
+  });
+  return modules;
+}
 
 export async function launch(backend) {
   return chromium.launch({ executablePath: CHROMIUM, args: backend.args });
 }
 
 /**
- * Opens the page and waits until it has drawn a frame. Console errors and
- * uncaught exceptions are collected in `problems` (tests assert it stays empty).
+ * Opens the page and waits until it has drawn a frame (or `ready`, a
+ * selector or a function). `setup(page)` runs before the page loads. Console
+ * errors and uncaught exceptions are collected in `problems` (tests assert
+ * it stays empty), the wasm modules fetched in `modules`.
  */
-export async function openPage(browser, url, { width = 1000, height = 720, ready = '#canvas[data-frames]' } = {}) {
+export async function openPage(browser, url, { width = 1000, height = 720, ready = '#canvas[data-frames]', setup = null } = {}) {
   const page = await browser.newPage({ viewport: { width, height } });
+  // No action waits for ever.
+  page.setDefaultTimeout(30_000);
+  const modules = trackModules(page);
   const problems = [];
   page.on('console', (message) => {
     if (message.type() === 'error') problems.push(`console: ${message.text()}`);
     if (process.env.PLATE_SCULPT_CONSOLE) console.log(`[page ${message.type()}] ${message.text()}`);
   });
   page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
+  await setup?.(page);
   await page.goto(url);
   if (typeof ready === 'function') await page.waitForFunction(ready, null, { timeout: 30_000 });
   else await page.waitForSelector(ready, { timeout: 30_000 });
-  return { page, problems };
+  return { page, problems, modules, url };
 }
 
 /**
@@ -95,21 +128,24 @@ export async function openPage(browser, url, { width = 1000, height = 720, ready
  * after every test that the pages it opened logged no errors. Returns
  * `{ browser, server, open(file, options) }`; `browser` and `server` are set
  * once the block has started, and `open` is `openPage` on
- * `server.url + file`, closed and checked after the test.
+ * `server.url + file`, closed and checked after the test: no console errors,
+ * and the one wasm module it loaded is the backend's (WebGL2's where the
+ * page's address asks for it with `?webgl2`), or the ones `options.modules`
+ * lists. `pages` are extra pages to serve (see `serve`).
  */
-export function pageSuite(backend, root = WWW) {
+export function pageSuite(backend, root = WWW, pages = {}) {
   let opened = [];
   const suite = {
     browser: null,
     server: null,
-    async open(file, options) {
+    async open(file, options = {}) {
       const handle = await openPage(suite.browser, `${suite.server.url}${file}`, options);
-      opened.push(handle);
+      opened.push({ ...handle, expected: options.modules });
       return handle.page;
     },
   };
   before(async () => {
-    suite.server = await serve(root);
+    suite.server = await serve(root, {}, '/', pages);
     suite.browser = await launch(backend);
   });
   after(async () => {
@@ -121,6 +157,10 @@ export function pageSuite(backend, root = WWW) {
     opened = [];
     for (const { page } of pages) await page.close();
     for (const { problems } of pages) assert.deepEqual(problems, [], 'no console errors or page errors');
+    for (const { modules, url, expected } of pages) {
+      const wanted = expected ?? [/[?&]webgl2\b/.test(new URL(url).search) ? BACKENDS[1].wasm : backend.wasm];
+      assert.deepEqual([...new Set(modules)].sort(), modules.length ? [...wanted].sort() : [], `${url} loaded ${wanted.join(' and ')} only`);
+    }
   });
   return suite;
 }

@@ -3,7 +3,7 @@
 import { PlateSculptView, PlateSculptElement, ready, type Readouts } from '../../www/plate-sculpt.js';
 
 export async function embed(canvas: HTMLCanvasElement): Promise<number> {
-  await ready();
+  const module: 'webgpu' | 'webgl2' = (await ready()).name;
   const view = await PlateSculptView.create(canvas, { preset: 'fig3', webgl2: false });
   view.addEventListener('change', (event) => {
     const r: Readouts = event.detail;
@@ -15,10 +15,12 @@ export async function embed(canvas: HTMLCanvasElement): Promise<number> {
   const glb: Uint8Array = view.exportMesh('glb');
   const plate = view.plate();
   const axis: 'x' | 'y' | 'z' | 'normal' = plate.axis;
+  const names: string[] = view.surfaces().map((s) => s.name).concat(view.presets().map((p) => p.id));
+  const limit: number = view.maxFileBytes() + (view.module === module ? 1 : 0);
   const element = document.querySelector('plate-sculpt');
   const inner: PlateSculptView | null = element instanceof PlateSculptElement ? element.view : null;
   view.destroy();
-  return glb.length + plate.E + axis.length + (inner ? 1 : 0) + view.readouts().undo;
+  return glb.length + plate.E + axis.length + (inner ? 1 : 0) + view.readouts().undo + names.length + limit;
 }
 
 // The declarations describe the implementation: every declared member of

@@ -22,7 +22,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Build the WebAssembly module into www/pkg.
+    /// Build both WebAssembly modules (WebGPU only, and WebGL2) into www/pkg.
     Build,
     /// Build, then serve www/ over HTTP.
     Serve {
@@ -57,13 +57,13 @@ pub fn root() -> PathBuf {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Build => wasm::build().map(|_| ()),
+        Command::Build => wasm::build(),
         Command::Serve { port, host } => {
             wasm::build().and_then(|_| serve::serve(&root().join("www"), &host, port))
         }
         Command::Test => test(),
         Command::Bench => bench::run(),
-        Command::Dist => wasm::dist().and_then(|dir| size::report(&dir).map(|_| ())),
+        Command::Dist => wasm::dist().and_then(|dir| size::report(&dir)),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -102,14 +102,8 @@ fn test() -> Result<(), String> {
     wasm::build()?;
     lint::types(&root)?;
     let dist = wasm::dist()?;
-    tools::step("Size of what the page transfers (dist/)");
-    let total = size::report(&dist)?;
-    if total > size::BUDGET_GZIP_BYTES {
-        return Err(format!(
-            "the page transfers {total} bytes gzipped, over the budget of {}",
-            size::BUDGET_GZIP_BYTES
-        ));
-    }
+    tools::step("Sizes of dist/'s files");
+    size::report(&dist)?;
     let chromium = tools::ensure_chromium()?;
     let node = |args: &[&str]| {
         let mut command = std::process::Command::new("node");
@@ -127,6 +121,8 @@ fn test() -> Result<(), String> {
         "--test-concurrency=1",
         "--test-reporter=spec",
     ]))?;
+    tools::step("Budgets: what the browser fetched per page load, gzipped (dist/)");
+    tools::run(&mut node(&["budget.mjs"]))?;
     tools::step("First frame (dist/; printed, not asserted)");
     tools::run(&mut node(&["first-frame.mjs"]))?;
     tools::step("All tests passed");

@@ -1,51 +1,22 @@
-//! What a visitor downloads: the sizes of dist/'s files, raw and gzipped.
+//! The sizes of dist/'s files, raw and gzipped.
 
 use std::io::Write;
 use std::path::Path;
 
-/// The budget for everything the page transfers, gzipped.
-pub const BUDGET_GZIP_BYTES: u64 = 900 * 1000;
-
-/// What the demo page (index.html) loads.
-const PAGE: [&str; 13] = [
-    "index.html",
-    "style.css",
-    "main.js",
-    "controls.js",
-    "link.js",
-    "teaching.js",
-    "view.js",
-    "gestures.js",
-    "format.js",
-    "loader.js",
-    "favicon.svg",
-    "pkg/plate_sculpt.js",
-    "pkg/plate_sculpt_bg.wasm",
-];
-
-/// Prints each file's size and gzipped size; returns the gzipped total of
-/// what the demo page loads.
-pub fn report(dir: &Path) -> Result<u64, String> {
+/// Prints each file's size and gzipped size. The budgets are measured
+/// from what the browser fetches (tests/browser/budget.mjs), not from here.
+pub fn report(dir: &Path) -> Result<(), String> {
     let mut files = Vec::new();
     collect(dir, dir, &mut files)?;
     files.sort();
-    let (mut raw_total, mut gzip_total) = (0, 0);
-    println!("{:<32} {:>10} {:>10}", "file", "bytes", "gzipped");
+    println!("{:<40} {:>10} {:>10}", "file", "bytes", "gzipped");
     for relative in &files {
         let bytes = std::fs::read(dir.join(relative))
             .map_err(|e| format!("cannot read {relative}: {e}"))?;
         let gzipped = gzip_size(&bytes)?;
-        println!("{relative:<32} {:>10} {:>10}", bytes.len(), gzipped);
-        if PAGE.contains(&relative.as_str()) {
-            raw_total += bytes.len() as u64;
-            gzip_total += gzipped;
-        }
+        println!("{relative:<40} {:>10} {:>10}", bytes.len(), gzipped);
     }
-    println!(
-        "{:<32} {raw_total:>10} {gzip_total:>10}  (the demo page; budget {BUDGET_GZIP_BYTES} gzipped)",
-        "total"
-    );
-    Ok(gzip_total)
+    Ok(())
 }
 
 fn collect(root: &Path, dir: &Path, out: &mut Vec<String>) -> Result<(), String> {

@@ -1,25 +1,64 @@
-//! Building the WebAssembly module and its JavaScript glue, for serving
+//! Building the WebAssembly modules and their JavaScript glue, for serving
 //! (www/pkg) and for shipping (dist/, optimised).
+//!
+//! There are two builds of the same crate with the same API: WebGPU only
+//! (the default `webgpu` feature: no wgpu-core, no naga), which browsers
+//! with WebGPU load, and WebGL2 only (the `webgl` feature), the fallback.
+//! www/loader.js picks one per page.
 
 use crate::tools;
 use std::path::{Path, PathBuf};
 
-/// Builds the wasm module with the `wasm` profile and runs wasm-bindgen
-/// into www/pkg; returns the path of the .wasm file written.
+/// One build of the module: its cargo profile and feature flags, and the name
+/// wasm-bindgen gives its files (`pkg/<name>.js`, `pkg/<name>_bg.wasm`).
+#[derive(Clone, Copy)]
+pub struct Build {
+    /// What the size report calls it.
+    pub label: &'static str,
+    profile: &'static str,
+    features: &'static [&'static str],
+    /// The file names' stem.
+    pub name: &'static str,
+}
+
+/// The WebGPU-only build and the WebGL2 one.
+pub const BUILDS: [Build; 2] = [
+    Build {
+        label: "WebGPU only",
+        profile: "wasm",
+        features: &[],
+        name: "plate_sculpt",
+    },
+    Build {
+        label: "WebGL2",
+        profile: "wasm-webgl2",
+        features: &["--no-default-features", "--features", "webgl"],
+        name: "plate_sculpt_webgl2",
+    },
+];
+
+/// Builds both modules with their profiles and runs wasm-bindgen into
+/// www/pkg.
 ///
 /// The library is built as a cdylib alone (`cargo rustc --crate-type
 /// cdylib`): with both crate types, as Cargo.toml lists them for the tests,
 /// link-time optimisation does not apply, and it is worth a fifth of the
 /// module's size.
-pub fn build() -> Result<PathBuf, String> {
+pub fn build() -> Result<(), String> {
     let root = crate::root();
-    let module = compile(&root)?;
-    bindgen(&root, &module, &root.join("www/pkg"), false)
+    for build in BUILDS {
+        let module = compile(&root, build)?;
+        bindgen(&root, &module, &root.join("www/pkg"), build, false)?;
+    }
+    Ok(())
 }
 
-fn compile(root: &Path) -> Result<PathBuf, String> {
+fn compile(root: &Path, build: Build) -> Result<PathBuf, String> {
     tools::ensure_wasm_target()?;
-    tools::step("Building the WebAssembly module");
+    tools::step(&format!(
+        "Building the WebAssembly module: {} ({})",
+        build.label, build.name
+    ));
     // Panic locations name source files: shorten the paths to the crate's
     // name and the registry's crate folders, which also keeps this
     // machine's folders out of the shipped module.
@@ -64,23 +103,38 @@ fn compile(root: &Path) -> Result<PathBuf, String> {
                 "--crate-type",
                 "cdylib",
             ])
-            .args(["--target", "wasm32-unknown-unknown", "--profile", "wasm"])
+            .args([
+                "--target",
+                "wasm32-unknown-unknown",
+                "--profile",
+                build.profile,
+            ])
+            .args(build.features)
             .env_remove("RUSTFLAGS")
             .env("CARGO_ENCODED_RUSTFLAGS", all.join("\u{1f}"))
             .current_dir(root),
     )?;
-    Ok(root.join("target/wasm32-unknown-unknown/wasm/plate_sculpt.wasm"))
+    Ok(root
+        .join("target/wasm32-unknown-unknown")
+        .join(build.profile)
+        .join("plate_sculpt.wasm"))
 }
 
-fn bindgen(root: &Path, module: &Path, out_dir: &Path, strip: bool) -> Result<PathBuf, String> {
+fn bindgen(
+    root: &Path,
+    module: &Path,
+    out_dir: &Path,
+    build: Build,
+    strip: bool,
+) -> Result<PathBuf, String> {
     let wasm_bindgen = tools::ensure_wasm_bindgen(root)?;
     let mut command = std::process::Command::new(&wasm_bindgen);
-    command.args(["--target", "web"]);
+    command.args(["--target", "web", "--out-name", build.name]);
     if strip {
         command.args(["--remove-name-section", "--remove-producers-section"]);
     }
     tools::run(command.arg("--out-dir").arg(out_dir).arg(module))?;
-    let built = out_dir.join("plate_sculpt_bg.wasm");
+    let built = out_dir.join(format!("{}_bg.wasm", build.name));
     let size = std::fs::metadata(&built).map(|m| m.len()).unwrap_or(0);
     eprintln!("wrote {} ({:.2} MB)", built.display(), size as f64 / 1e6);
     Ok(built)
@@ -108,12 +162,16 @@ pub const SHIPPED: [&str; 17] = [
     "favicon.svg",
 ];
 
-/// Writes dist/: the page, its scripts and styles, and the wasm module
+/// Writes dist/: the pages, their scripts and styles, both wasm modules
 /// optimised with binaryen's wasm-opt (the npm package; Debian's wasm-opt
-/// breaks the module). Returns dist/'s path.
+/// breaks the module) and the scripts minified by terser. Returns dist/'s
+/// path.
 pub fn dist() -> Result<PathBuf, String> {
     let root = crate::root();
-    let module = compile(&root)?;
+    let modules = BUILDS
+        .iter()
+        .map(|&build| compile(&root, build).map(|module| (build, module)))
+        .collect::<Result<Vec<_>, _>>()?;
     let dist = root.join("dist");
     if dist.exists() {
         std::fs::remove_dir_all(&dist)
@@ -121,11 +179,41 @@ pub fn dist() -> Result<PathBuf, String> {
     }
     let pkg = dist.join("pkg");
     std::fs::create_dir_all(&pkg).map_err(|e| format!("cannot create {}: {e}", pkg.display()))?;
-    let bound = bindgen(&root, &module, &pkg, true)?;
     let tools_dir = root.join("xtask");
     tools::ensure_npm_packages(&tools_dir)?;
-    tools::step("Optimising the module (wasm-opt -Oz)");
-    let optimised = pkg.join("plate_sculpt_bg.opt.wasm");
+    for (build, module) in modules {
+        let bound = bindgen(&root, &module, &pkg, build, true)?;
+        tools::step(&format!(
+            "Optimising the module: {} (wasm-opt -Oz)",
+            build.label
+        ));
+        optimise(&tools_dir, &bound)?;
+    }
+    for name in SHIPPED {
+        let from = root.join("www").join(name);
+        std::fs::copy(&from, dist.join(name))
+            .map_err(|e| format!("cannot copy {}: {e}", from.display()))?;
+    }
+    tools::step("Minifying the scripts (terser)");
+    let scripts = SHIPPED
+        .iter()
+        .filter(|n| n.ends_with(".js"))
+        .map(|n| dist.join(n))
+        .chain(BUILDS.iter().map(|b| pkg.join(format!("{}.js", b.name))));
+    for script in scripts {
+        tools::run(
+            std::process::Command::new(tools_dir.join("node_modules/.bin/terser"))
+                .arg(&script)
+                .args(["--module", "--compress", "--mangle", "--output"])
+                .arg(&script),
+        )?;
+    }
+    Ok(dist)
+}
+
+/// `wasm-opt -Oz` on `module`, in place.
+fn optimise(tools_dir: &Path, module: &Path) -> Result<(), String> {
+    let optimised = module.with_extension("opt.wasm");
     tools::run(
         std::process::Command::new(tools_dir.join("node_modules/binaryen/bin/wasm-opt"))
             .args([
@@ -139,30 +227,10 @@ pub fn dist() -> Result<PathBuf, String> {
                 "--enable-reference-types",
                 "--enable-multivalue",
             ])
-            .arg(&bound)
+            .arg(module)
             .arg("-o")
             .arg(&optimised),
     )?;
-    std::fs::rename(&optimised, &bound)
-        .map_err(|e| format!("cannot move the optimised module: {e}"))?;
-    for name in SHIPPED {
-        let from = root.join("www").join(name);
-        std::fs::copy(&from, dist.join(name))
-            .map_err(|e| format!("cannot copy {}: {e}", from.display()))?;
-    }
-    tools::step("Minifying the scripts (terser)");
-    let scripts = SHIPPED
-        .iter()
-        .filter(|n| n.ends_with(".js"))
-        .map(|n| dist.join(n))
-        .chain([pkg.join("plate_sculpt.js")]);
-    for script in scripts {
-        tools::run(
-            std::process::Command::new(tools_dir.join("node_modules/.bin/terser"))
-                .arg(&script)
-                .args(["--module", "--compress", "--mangle", "--output"])
-                .arg(&script),
-        )?;
-    }
-    Ok(dist)
+    std::fs::rename(&optimised, module)
+        .map_err(|e| format!("cannot move the optimised module: {e}"))
 }
