@@ -24,6 +24,8 @@ try {
   showNoGpu(viewport, showAlert, error);
   throw error;
 }
+// `?surface=` names a surface that does not exist: the plane is shown instead.
+if (view.startError) showAlert(`Cannot show the surface "${params.get('surface')}", so here is the plane: ${view.startError.message}`);
 // For tests and the browser console.
 window.plateSculpt = view.session;
 window.plateSculptView = view;

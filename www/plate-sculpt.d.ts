@@ -23,16 +23,51 @@ export interface ViewOptions {
   webgl2?: boolean;
   /** The element that gets `data-backend` (the canvas's parent by default). */
   host?: HTMLElement;
+  /** The canvas's text alternative (the scene's sentence becomes its description). */
+  alt?: string;
 }
 
 /** `detail` of a view's `error` event. */
 export interface ViewErrorDetail {
   message: string;
   doing: string;
+  /** 'device-lost' when a lost or released device could not be replaced. */
+  type?: 'device-lost';
 }
 
 /** Which build of the wasm module runs a view. */
 export type ModuleName = 'webgpu' | 'webgl2';
+
+/** The `type` of the element's `error` event. */
+export type ElementErrorType = 'no-gpu' | 'device-lost' | 'bad-state' | 'bad-file';
+
+/** `detail` of the element's `error` event. */
+export interface ElementErrorDetail {
+  type: ElementErrorType;
+  message: string;
+}
+
+/** The element's `value`: the readouts, the plate, the scene as a link's hash, and what runs it. */
+export interface SceneValue extends Readouts {
+  plate: Plate;
+  /** A link's hash without '#' (see `shareState`; `state` attribute takes it back). */
+  state: string;
+  backend: 'webgpu' | 'webgl2';
+  module: ModuleName;
+}
+
+/** The events the element dispatches. */
+export interface ElementEventMap {
+  /** The view is running (`view` is set). */
+  ready: Event;
+  /** The first frame is drawn. */
+  load: Event;
+  error: CustomEvent<ElementErrorDetail>;
+  /** While a slider or a drag changes the scene (bubbles). */
+  input: Event;
+  /** After an edit (bubbles). */
+  change: Event;
+}
 
 /** The events a view dispatches. */
 export interface ViewEventMap {
@@ -48,12 +83,20 @@ export interface ViewEventMap {
 /** A sculpting session on a canvas you own. Editing methods throw an Error meant for the visitor and change nothing. */
 export class PlateSculptView extends EventTarget {
   static create(canvas: HTMLCanvasElement, options?: ViewOptions): Promise<PlateSculptView>;
+  /** How many views on this page hold a GPU device now. */
+  static readonly liveDevices: number;
   private constructor();
   /** The wasm session, for what this class does not wrap. */
   readonly session: PlateSculpt;
   readonly backend: 'webgpu' | 'webgl2';
   /** Which build of the wasm module runs the view. */
   readonly module: ModuleName;
+  /** True while the view holds a GPU device. */
+  readonly hasDevice: boolean;
+  /** True after `release()`, until `resume()` has a new device. */
+  readonly released: boolean;
+  /** The canvas's text alternative ('' for the scene's sentence alone). */
+  alt: string;
   /** The built-in surface's name, or '' on a mesh file. */
   readonly surface: string;
   /** The mesh file's name, or '' on a built-in surface. */
@@ -62,7 +105,7 @@ export class PlateSculptView extends EventTarget {
   readonly busy: boolean;
   /** What loading `options.state` returned, if given. */
   startState?: { warnings: string[]; views: string[] | null };
-  /** Why `options.preset` or `options.state` could not be loaded, if so. */
+  /** Why `options.surface`, `options.preset` or `options.state` could not be loaded, if so. */
   startError?: Error;
 
   /** The built-in surfaces. */
@@ -95,6 +138,12 @@ export class PlateSculptView extends EventTarget {
   exportMesh(format: MeshFormatName): Uint8Array;
   loadMesh(file: Blob | ArrayBuffer | Uint8Array, name?: string): Promise<void>;
   requestRender(): void;
+  /** A snapshot of the view, drawn for it (PNG by default). */
+  toBlob(type?: string, quality?: number): Promise<Blob>;
+  /** Frees the GPU device (and a WebGL2 context), keeps the scene. */
+  release(): void;
+  /** A new device after `release()`; the scene is drawn again. */
+  resume(): Promise<void>;
   handleKey(event: KeyboardEvent): boolean;
   destroy(): void;
 
@@ -102,11 +151,22 @@ export class PlateSculptView extends EventTarget {
   addEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions): void;
 }
 
-/** `<plate-sculpt preset="fig5c" controls="compact" height="360">`. */
+/**
+ * `<plate-sculpt preset="fig5c" controls="compact" height="360">`; attributes
+ * `preset`, `surface`, `state`, `controls`, `height`, `webgl2`, `loading`
+ * ('lazy' or 'eager'), `poster`, `alt`.
+ */
 export class PlateSculptElement extends HTMLElement {
   static readonly observedAttributes: string[];
   /** The view, once the `ready` event has fired; null before. */
   readonly view: PlateSculptView | null;
+  /** The scene (for Observable's viewof); null until the view has started. */
+  readonly value: SceneValue | null;
+  /** A snapshot of the view (PNG by default); starts or resumes it first. */
+  toBlob(type?: string, quality?: number): Promise<Blob>;
+
+  addEventListener<K extends keyof ElementEventMap>(type: K, listener: (this: PlateSculptElement, event: ElementEventMap[K]) => void, options?: boolean | AddEventListenerOptions): void;
+  addEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions): void;
 }
 
 /** Resolves once the wasm module a view with these options would use is loaded (views await it themselves). */

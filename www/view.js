@@ -1,17 +1,21 @@
 // PlateSculptView: one sculpting session on a canvas you own — its input
-// (gestures.js), rendering on demand, and recovery from a lost GPU device.
-// All geometry and physics run in the Rust core; the wasm module comes from
-// loader.js.
+// (gestures.js), rendering on demand, recovery from a lost GPU device, and
+// releasing the device while the scene is kept. All geometry and physics run
+// in the Rust core; the wasm module comes from loader.js.
 import { load } from './loader.js';
 import { Gestures, keyAction } from './gestures.js';
 import { messageOf } from './format.js';
 
+/** Views on this page that hold a GPU device now (see `PlateSculptView.liveDevices`). */
+let liveDevices = 0;
+
 /**
  * A sculpting session on a canvas. Events: `change` (after every edit;
  * `detail` is the readouts), `error` (a refused input; `detail.message` and
- * `detail.doing`), `missed` (a click beside the surface), `frame` (after each
- * drawn frame), `restoring` and `restored` (a lost GPU device replaced),
- * `camera` (after an orbit or zoom).
+ * `detail.doing`, and `detail.type` 'device-lost' when a lost device could
+ * not be replaced), `missed` (a click beside the surface), `frame` (after
+ * each drawn frame), `restoring` and `restored` (a lost GPU device
+ * replaced), `camera` (after an orbit or zoom).
  * Methods that edit throw an Error whose message is meant for the visitor,
  * and leave the session as it was.
  */
@@ -26,23 +30,36 @@ export class PlateSculptView extends EventTarget {
   #frames = 0;
   #undo = [];
   #destroyed = false;
+  #holding = false;
+  #released = false;
+  /** On WebGL2, while released: the extension that lost the context, and the event's arrival. */
+  #lostContext = null;
+  #alt = '';
   /** What loading `options.state` returned, if it was given. */
   startState = undefined;
-  /** Why `options.preset` or `options.state` could not be loaded, if so. */
+  /** Why `options.surface`, `options.preset` or `options.state` could not be loaded, if so (the view then shows the plane or what loaded before). */
   startError = undefined;
+
+  /** How many views on this page hold a GPU device now (created, not released, lost or destroyed). */
+  static get liveDevices() {
+    return liveDevices;
+  }
 
   /**
    * Starts a view on `canvas`. Options: `surface` (a built-in surface name),
    * `preset` (a figure id), `state` (a link's hash, see `shareState`),
    * `webgl2` (the WebGL2 build and backend even where WebGPU exists), `host`
-   * (the element that gets `data-backend`; the canvas's parent by default).
+   * (the element that gets `data-backend`; the canvas's parent by default),
+   * `alt` (the canvas's text alternative).
    */
   static async create(canvas, options = {}) {
     const module = await load({ webgl2: Boolean(options.webgl2) });
     // The WebGL2 build draws with WebGL2: it is loaded where WebGPU is missing, or when asked.
-    const session = await module.PlateSculpt.create(canvas, options.surface ?? undefined, module.name === 'webgl2');
+    const session = await module.PlateSculpt.create(canvas, undefined, module.name === 'webgl2');
     const view = new PlateSculptView(canvas, session, options.host ?? canvas.parentElement, module);
+    view.#alt = options.alt ?? '';
     try {
+      if (options.surface) session.setSurface(options.surface);
       if (options.preset) session.loadPreset(options.preset);
       if (options.state) view.startState = session.loadState(options.state);
     } catch (error) {
@@ -59,6 +76,7 @@ export class PlateSculptView extends EventTarget {
     this.#session = session;
     this.#host = host;
     this.#module = module;
+    this.#hold(true);
     canvas.tabIndex = 0;
     const listen = (target, type, handler, options) => this.#listen(target, type, handler, options);
     this.#gestures = new Gestures(canvas, {
@@ -80,7 +98,7 @@ export class PlateSculptView extends EventTarget {
     // The session's id is read once: during a restore it cannot be asked.
     const id = session.id;
     this.#listen(window, 'plate-sculpt-device-lost', (event) => {
-      if (event.detail === id) this.requestRender();
+      if (event.detail === id && !this.#released) this.requestRender();
     });
     // The canvas follows the page's light or dark scheme, as its CSS does.
     const dark = matchMedia('(prefers-color-scheme: dark)');
@@ -122,12 +140,38 @@ export class PlateSculptView extends EventTarget {
     return this.#module.name;
   }
 
+  /** True while the view holds a GPU device (not released, lost or destroyed). */
+  get hasDevice() {
+    return this.#holding;
+  }
+
+  /** True after `release()`, until `resume()` has a new device. */
+  get released() {
+    return this.#released;
+  }
+
+  /** The canvas's text alternative, if set ('' uses the scene's description alone). */
+  get alt() {
+    return this.#alt;
+  }
+
+  set alt(text) {
+    this.#alt = text ?? '';
+    if (!this.#destroyed) this.#label();
+  }
+
   /** The built-in surfaces as `[{ name, label }]`. */
   surfaces() { return this.#module.PlateSculpt.surfaces(); }
   /** The paper's figures as `[{ id, title }]`. */
   presets() { return this.#module.PlateSculpt.presets(); }
   /** The largest mesh file `loadMesh` reads, in bytes. */
   maxFileBytes() { return this.#module.PlateSculpt.maxFileBytes(); }
+
+  #hold(on) {
+    if (on === this.#holding) return;
+    this.#holding = on;
+    liveDevices += on ? 1 : -1;
+  }
 
   /** The built-in surface's name, or '' on a mesh file. */
   get surface() {
@@ -153,8 +197,20 @@ export class PlateSculptView extends EventTarget {
     return result;
   }
 
+  /** The canvas's text alternative: the author's `alt`, else the scene in a sentence (then its description). */
+  #label() {
+    const sentence = `${this.#session.describe()} Click to place boundary points.`;
+    if (this.#alt) {
+      this.#canvas.setAttribute('aria-label', this.#alt);
+      this.#canvas.setAttribute('aria-description', sentence);
+    } else {
+      this.#canvas.setAttribute('aria-label', sentence);
+      this.#canvas.removeAttribute('aria-description');
+    }
+  }
+
   #changed() {
-    this.#canvas.setAttribute('aria-label', `${this.#session.describe()} Click to place boundary points.`);
+    this.#label();
     this.dispatchEvent(new CustomEvent('change', { detail: this.#session.readouts() }));
     this.requestRender();
   }
@@ -166,8 +222,8 @@ export class PlateSculptView extends EventTarget {
     this.requestRender();
   }
 
-  #fail(error, doing = 'That did not work') {
-    this.dispatchEvent(new CustomEvent('error', { detail: { message: messageOf(error), doing } }));
+  #fail(error, doing = 'That did not work', type = undefined) {
+    this.dispatchEvent(new CustomEvent('error', { detail: { message: messageOf(error), doing, type } }));
   }
 
   readouts() { return this.#session.readouts(); }
@@ -205,17 +261,13 @@ export class PlateSculptView extends EventTarget {
 
   /** Asks for a frame at the next animation frame (several asks make one frame). */
   requestRender() {
-    if (this.#frameRequested || this.#restoring || this.#destroyed) return;
+    if (this.#frameRequested || this.#restoring || this.#destroyed || this.#released) return;
     this.#frameRequested = true;
     requestAnimationFrame(() => {
       this.#frameRequested = false;
-      if (this.#restoring || this.#destroyed) return;
+      if (this.#restoring || this.#destroyed || this.#released) return;
       try {
-        this.#session.render();
-        this.#host.dataset.backend = this.#session.backend;
-        this.#frames += 1;
-        // Counts drawn frames, so tests and embedders can wait for one.
-        this.#canvas.dataset.frames = String(this.#frames);
+        this.#draw();
         this.dispatchEvent(new CustomEvent('frame', { detail: this.#frames }));
       } catch (error) {
         if (this.#session.deviceLost) this.#restore();
@@ -224,21 +276,114 @@ export class PlateSculptView extends EventTarget {
     });
   }
 
+  #draw() {
+    this.#session.render();
+    this.#host.dataset.backend = this.#session.backend;
+    this.#frames += 1;
+    // Counts drawn frames, so tests and embedders can wait for one.
+    this.#canvas.dataset.frames = String(this.#frames);
+  }
+
+  /**
+   * A snapshot of the view as an image (`type` as `canvas.toBlob` takes it,
+   * PNG by default). The frame is drawn in the same task, since a WebGPU
+   * canvas is blank once its frame has been shown. Rejects while the view
+   * holds no device (released, or a lost one being replaced).
+   */
+  toBlob(type = 'image/png', quality = undefined) {
+    return new Promise((resolve, reject) => {
+      if (this.#destroyed || !this.#holding || this.#restoring) {
+        reject(new Error('the view has no graphics device now (released, restoring or destroyed)'));
+        return;
+      }
+      try {
+        this.#draw();
+      } catch (error) {
+        reject(error);
+        return;
+      }
+      this.#canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error(`the view cannot be encoded as ${type}`))), type, quality);
+    });
+  }
+
   /** A lost GPU device gets a new one; the scene lives in Rust and is kept. */
   #restore() {
     if (this.#restoring) return;
+    this.#hold(false);
     this.dispatchEvent(new CustomEvent('restoring'));
     this.#restoring = this.#session.restoreGraphics().then(
       () => {
         this.#restoring = null;
+        if (this.#destroyed) return;
+        this.#hold(true);
         this.dispatchEvent(new CustomEvent('restored'));
         this.requestRender();
       },
       (error) => {
         this.#restoring = null;
-        this.#fail(error, 'The graphics device was lost and could not be restored; reload the page');
+        this.#fail(error, 'The graphics device was lost and could not be restored; reload the page', 'device-lost');
       },
     );
+  }
+
+  /**
+   * Frees the GPU device (on WebGL2 the canvas's context too) and keeps the
+   * scene: readouts and edits go on working, nothing is drawn until
+   * `resume()`. For a view scrolled far away.
+   */
+  release() {
+    if (this.#destroyed || this.#released || this.#restoring) return;
+    this.#released = true;
+    const gl = this.#session.backend === 'webgl2' ? this.#canvas.getContext('webgl2') : null;
+    this.#session.releaseGraphics();
+    this.#hold(false);
+    // A WebGL2 context counts against the page's limit until it is lost.
+    const extension = gl?.getExtension('WEBGL_lose_context');
+    if (extension) {
+      const arrived = new Promise((resolve) => {
+        // Allowing the browser to restore it later (resume()).
+        this.#canvas.addEventListener('webglcontextlost', (event) => { event.preventDefault(); resolve(); }, { once: true });
+      });
+      extension.loseContext();
+      this.#lostContext = { extension, arrived };
+    }
+  }
+
+  /** After `release()`: a new device on the same canvas, the scene uploaded again and drawn. */
+  resume() {
+    if (this.#destroyed) return Promise.reject(new Error('this view has been destroyed'));
+    if (!this.#released) return this.#restoring ?? Promise.resolve();
+    if (this.#restoring) return this.#restoring;
+    const lost = this.#lostContext;
+    this.#restoring = (async () => {
+      if (lost) {
+        await lost.arrived;
+        // The browser allows restoring once the lost event's dispatch is over.
+        await new Promise((resolve) => setTimeout(resolve));
+        const restored = new Promise((resolve, reject) => {
+          this.#canvas.addEventListener('webglcontextrestored', resolve, { once: true });
+          setTimeout(() => reject(new Error('the browser did not give the WebGL2 context back')), 10_000);
+        });
+        lost.extension.restoreContext();
+        await restored;
+        this.#lostContext = null;
+      }
+      await this.#session.restoreGraphics();
+    })().then(
+      () => {
+        this.#restoring = null;
+        this.#released = false;
+        if (this.#destroyed) return;
+        this.#hold(true);
+        this.requestRender();
+      },
+      (error) => {
+        this.#restoring = null;
+        this.#fail(error, 'Cannot start the graphics device again', 'device-lost');
+        throw error;
+      },
+    );
+    return this.#restoring;
   }
 
   /**
@@ -283,9 +428,15 @@ export class PlateSculptView extends EventTarget {
   destroy() {
     if (this.#destroyed) return;
     this.#destroyed = true;
+    this.#hold(false);
     this.#gestures.stop();
     for (const undo of this.#undo.splice(0)) undo();
-    this.#session.destroy();
-    this.#session.free();
+    // A restore or resume in flight holds the session; it is freed after.
+    const free = () => {
+      this.#session.destroy();
+      this.#session.free();
+    };
+    if (this.#restoring) this.#restoring.then(free, free);
+    else free();
   }
 }

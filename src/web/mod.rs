@@ -30,7 +30,10 @@ use web_sys::HtmlCanvasElement;
 pub struct PlateSculpt {
     session: Session,
     canvas: HtmlCanvasElement,
-    graphics: Graphics,
+    /// None after `releaseGraphics()`, until `restoreGraphics()`.
+    graphics: Option<Graphics>,
+    /// The backend of the last device ("webgpu" or "webgl2").
+    backend: &'static str,
     force_webgl2: bool,
     /// Names this session in the device-lost event.
     id: u32,
@@ -66,7 +69,8 @@ impl PlateSculpt {
         let mut app = PlateSculpt {
             session,
             canvas,
-            graphics,
+            backend: graphics.gpu.backend_name(),
+            graphics: Some(graphics),
             force_webgl2,
             id,
         };
@@ -74,20 +78,41 @@ impl PlateSculpt {
         Ok(app)
     }
 
-    /// Replaces a lost GPU device with a new one on the same canvas and
-    /// uploads the scene again; the scene, boundary and camera are kept.
+    /// Replaces a lost or released GPU device with a new one on the same
+    /// canvas and uploads the scene again; the scene, boundary and camera
+    /// are kept.
     #[wasm_bindgen(js_name = restoreGraphics)]
     pub async fn restore_graphics(&mut self) -> Result<(), JsError> {
-        self.graphics = Graphics::new(
+        let graphics = Graphics::new(
             &self.canvas,
             self.session.viewport(),
             self.force_webgl2,
             self.id,
         )
         .await?;
+        self.backend = graphics.gpu.backend_name();
+        self.graphics = Some(graphics);
         self.session.changed_everything();
         self.sync();
         Ok(())
+    }
+
+    /// Frees the GPU device, its canvas surface and every buffer on it,
+    /// and keeps the session: edits and readouts go on working, nothing is
+    /// drawn until `restoreGraphics()` (for a view scrolled far away).
+    #[wasm_bindgen(js_name = releaseGraphics)]
+    pub fn release_graphics(&mut self) {
+        if let Some(graphics) = self.graphics.take() {
+            graphics.gpu.destroy("released by releaseGraphics()");
+        }
+    }
+
+    /// True while the session has a GPU device (not released, not lost).
+    #[wasm_bindgen(getter, js_name = hasGraphics)]
+    pub fn has_graphics(&self) -> bool {
+        self.graphics
+            .as_ref()
+            .is_some_and(|g| g.gpu.lost().is_none())
     }
 
     /// Destroys the GPU device as a driver reset would (for testing the
@@ -95,16 +120,16 @@ impl PlateSculpt {
     /// `restoreGraphics()`.
     #[wasm_bindgen(js_name = simulateDeviceLoss)]
     pub fn simulate_device_loss(&self) {
-        self.graphics
-            .gpu
-            .destroy("destroyed by simulateDeviceLoss()");
-        announce_device_lost(self.id);
+        if let Some(graphics) = &self.graphics {
+            graphics.gpu.destroy("destroyed by simulateDeviceLoss()");
+            announce_device_lost(self.id);
+        }
     }
 
     /// Frees the GPU device now (the session is unusable afterwards; call
     /// `free()` next). For pages that remove a view.
-    pub fn destroy(&self) {
-        self.graphics.gpu.destroy("destroyed by destroy()");
+    pub fn destroy(&mut self) {
+        self.release_graphics();
     }
 
     /// Where a world point appears on the canvas, in CSS pixels from its
@@ -128,10 +153,11 @@ impl PlateSculpt {
         self.id
     }
 
-    /// The graphics backend in use: "webgpu" or "webgl2".
+    /// The graphics backend in use (or last used, while released):
+    /// "webgpu" or "webgl2".
     #[wasm_bindgen(getter)]
     pub fn backend(&self) -> String {
-        self.graphics.gpu.backend_name().to_string()
+        self.backend.to_string()
     }
 
     /// The built-in surfaces as `[{ name, label }]`.
@@ -378,36 +404,41 @@ impl PlateSculpt {
         let (width, height) = viewport.device_pixels();
         self.canvas.set_width(width);
         self.canvas.set_height(height);
-        self.graphics.frames.resize((width, height));
+        if let Some(graphics) = &mut self.graphics {
+            graphics.frames.resize((width, height));
+        }
     }
 
-    /// True once the GPU device has been lost; call `restoreGraphics()`.
-    /// The scene itself is kept.
+    /// True once the GPU device has been lost (or released); call
+    /// `restoreGraphics()`. The scene itself is kept.
     #[wasm_bindgen(getter, js_name = deviceLost)]
     pub fn device_lost(&self) -> bool {
-        self.graphics.gpu.lost().is_some()
+        !self.has_graphics()
     }
 
-    /// Draws one frame. Throws if the device is lost (see `deviceLost`) or
-    /// reported an error.
+    /// Draws one frame. Throws if the device is lost or released (see
+    /// `deviceLost`) or reported an error.
     pub fn render(&mut self) -> Result<(), JsError> {
+        let Some(graphics) = &mut self.graphics else {
+            return Err(error(
+                "the graphics device was released; call restoreGraphics() first",
+            ));
+        };
         // wgpu-core (WebGL2) reports a lost device when it is polled.
-        let _ = self.graphics.gpu.device.poll(wgpu::PollType::Poll);
-        if let Some(why) = self.graphics.gpu.lost() {
+        let _ = graphics.gpu.device.poll(wgpu::PollType::Poll);
+        if let Some(why) = graphics.gpu.lost() {
             return Err(error(format!("the graphics device was lost ({why})")));
         }
-        let frame = match self.graphics.frames.acquire() {
+        let frame = match graphics.frames.acquire() {
             Ok(frame) => frame,
             Err(SurfaceError::Skipped) => return Ok(()),
             Err(e) => return Err(error(e)),
         };
-        self.graphics
+        graphics
             .renderer
             .render(frame.texture(), &self.session.view());
-        self.graphics
-            .frames
-            .present(frame, &self.graphics.gpu.queue);
-        match self.graphics.gpu.take_error() {
+        graphics.frames.present(frame, &graphics.gpu.queue);
+        match graphics.gpu.take_error() {
             Some(message) => Err(error(format!("graphics error: {message}"))),
             None => Ok(()),
         }
@@ -426,8 +457,12 @@ impl PlateSculpt {
         result
     }
 
+    /// Uploads what the session changed; without a device the changes
+    /// wait (`restoreGraphics` uploads everything anyway).
     fn sync(&mut self) {
-        draw::sync(&mut self.graphics.renderer, &mut self.session);
+        if let Some(graphics) = &mut self.graphics {
+            draw::sync(&mut graphics.renderer, &mut self.session);
+        }
     }
 }
 

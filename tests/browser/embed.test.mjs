@@ -227,7 +227,7 @@ for (const backend of BACKENDS) {
 }
 
 describe('a browser without WebGPU or WebGL2', () => {
-  it('says so in place of the canvas', async () => {
+  it('says so in place of the canvas; an element keeps its poster and fires error no-gpu', async () => {
     const server = await serve(ROOT);
     const browser = await chromium.launch({
       executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
@@ -240,6 +240,24 @@ describe('a browser without WebGPU or WebGL2', () => {
       assert.match(await page.locator('.no-gpu').textContent(), /The 3D view cannot start/);
       assert.match(await page.locator('[role=alert]').textContent(), /cannot start/);
       assert.equal(await page.locator('#canvas').count(), 0, 'the message takes the place of the canvas');
+      // An element keeps its poster, says why below it, and tells the page.
+      const embed = await browser.newPage();
+      await embed.addInitScript(() => {
+        window.errors = [];
+        document.addEventListener('error', (e) => { if (e.target.id === 'first') window.errors.push(e.detail); }, true);
+      });
+      await embed.goto(`${server.url}embed.html`);
+      const first = embed.locator('#first');
+      await first.locator('.no-gpu').waitFor({ timeout: 30_000 });
+      assert.match(await first.locator('.no-gpu').textContent(), /The 3D view cannot start/);
+      assert.match(await first.locator('[role=alert]').textContent(), /cannot start/);
+      assert.equal(await first.locator('.poster').isVisible(), true, 'the poster stays');
+      assert.ok(await first.locator('.poster').evaluate((img) => img.complete && img.naturalWidth > 0), 'and is loaded');
+      assert.equal(await first.locator('.poster').getAttribute('alt'), await embed.getAttribute('#first', 'alt'), 'with the alt text');
+      const errors = await embed.evaluate(() => window.errors);
+      assert.equal(errors.length, 1);
+      assert.equal(errors[0].type, 'no-gpu');
+      assert.match(errors[0].message, /The 3D view cannot start/);
     } finally {
       await browser.close();
       await server.close();

@@ -142,7 +142,7 @@ fn bindgen(
 
 /// The files of www/ that make the product (the benchmark page, the gallery
 /// and the README's screenshot stay behind).
-pub const SHIPPED: [&str; 17] = [
+pub const SHIPPED: [&str; 19] = [
     "index.html",
     "embed.html",
     "embed.js",
@@ -160,6 +160,9 @@ pub const SHIPPED: [&str; 17] = [
     "style.css",
     "plate-sculpt.css",
     "favicon.svg",
+    // embed.html's posters.
+    "figures/fig5c.png",
+    "figures/fig3.png",
 ];
 
 /// Writes dist/: the pages, their scripts and styles, both wasm modules
@@ -189,6 +192,8 @@ pub fn dist() -> Result<PathBuf, String> {
         ));
         optimise(&tools_dir, &bound)?;
     }
+    std::fs::create_dir_all(dist.join("figures"))
+        .map_err(|e| format!("cannot create dist/figures: {e}"))?;
     for name in SHIPPED {
         let from = root.join("www").join(name);
         std::fs::copy(&from, dist.join(name))

@@ -1,0 +1,221 @@
+// Lazy elements, on WebGPU and on WebGL2: a lecture's notes with twelve
+// <plate-sculpt> figures. Below the fold an element fetches nothing (not
+// even its poster) and holds no GPU device; scrolling to it starts it;
+// scrolled far away it releases its device and gets a new one, scene kept,
+// when it comes back. The devices are counted twice: by the view's own
+// counter and by wrapping the browser's GPU API (WebGPU devices made and
+// destroyed, WebGL2 contexts made, lost and restored), so that WebGL2's
+// per-page context limit is never approached.
+import { describe, it } from 'node:test';
+import assert from 'node:assert/strict';
+import { PNG } from 'pngjs';
+import { BACKENDS, WWW, openPage, trackModules, launch, serve } from './harness.mjs';
+import { after, before, afterEach } from 'node:test';
+
+const ROOT = process.env.PLATE_SCULPT_DIST ?? WWW;
+const PRESETS = ['fig3', 'fig4b', 'fig4c', 'fig4d', 'fig4e', 'fig5b', 'fig5c', 'fig5d', 'fig6a', 'fig6b', 'fig6e', 'fig3'];
+const COUNT = PRESETS.length;
+
+/** A poster per figure (its own colour, so each is a file of its own). */
+const poster = (n) => `<svg xmlns="http://www.w3.org/2000/svg" width="320" height="180"><rect width="320" height="180" fill="hsl(${n * 30} 60% 70%)"/><text x="20" y="100" font-size="40">Figure ${n}</text></svg>`;
+
+/**
+ * Twelve figures, each in a section taller than the viewport (prose around
+ * it), the last one `loading="eager"`: a docs page as a lecture writes it.
+ */
+function lecture() {
+  const prose = '<p>The plate is clamped along the boundary of the region and loaded uniformly; the region is mapped to the unit disk, where the deflection is m (ρ² − 1)².</p>'.repeat(6);
+  const sections = PRESETS.map((preset, i) => {
+    const n = i + 1;
+    const eager = n === COUNT ? ' loading="eager"' : '';
+    return `<section><h2>Figure ${n}</h2>${prose}
+<plate-sculpt id="f${n}" preset="${preset}" height="260" poster="posters/${n}.svg" alt="Figure ${n}: ${preset}"${eager}></plate-sculpt>${prose}</section>`;
+  });
+  return `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>Lecture notes</title>
+<link rel="icon" href="favicon.svg" type="image/svg+xml">
+<link rel="stylesheet" href="lecture.css">
+<script type="module" src="plate-sculpt.js"></script></head>
+<body>${sections.join('\n')}</body></html>`;
+}
+
+const PAGES = {
+  'lecture.html': lecture(),
+  'lecture.css': 'body { max-width: 720px; margin: 0 auto; font: 16px/1.6 sans-serif; } section { min-height: 1100px; }',
+  ...Object.fromEntries(Array.from({ length: COUNT }, (_, i) => [`posters/${i + 1}.svg`, poster(i + 1)])),
+};
+
+/**
+ * Counts what the page holds on the GPU, from the browser's own API: WebGPU
+ * devices made minus destroyed, WebGL2 contexts made minus lost plus
+ * restored. Installed before the page's scripts run.
+ */
+function countGpu() {
+  window.gpuCount = { webgpu: 0, webgl2: 0 };
+  if (window.GPUAdapter) {
+    const request = GPUAdapter.prototype.requestDevice;
+    GPUAdapter.prototype.requestDevice = async function (...args) {
+      const device = await request.apply(this, args);
+      window.gpuCount.webgpu += 1;
+      const destroy = device.destroy;
+      let destroyed = false;
+      device.destroy = function () {
+        if (!destroyed) window.gpuCount.webgpu -= 1;
+        destroyed = true;
+        return destroy.call(this);
+      };
+      return device;
+    };
+  }
+  const contexts = new WeakSet();
+  const getContext = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (type, ...args) {
+    const context = getContext.call(this, type, ...args);
+    if (type === 'webgl2' && context && !contexts.has(context)) {
+      contexts.add(context);
+      window.gpuCount.webgl2 += 1;
+      this.addEventListener('webglcontextlost', () => { window.gpuCount.webgl2 -= 1; });
+      this.addEventListener('webglcontextrestored', () => { window.gpuCount.webgl2 += 1; });
+    }
+    return context;
+  };
+}
+
+/** What the page holds: the views' counter, the API's count, and which elements hold a device. */
+async function held(page) {
+  return page.evaluate(async () => {
+    const { PlateSculptView } = await import(new URL('view.js', location.href).href);
+    const elements = [...document.querySelectorAll('plate-sculpt')];
+    return {
+      live: PlateSculptView.liveDevices,
+      api: window.gpuCount,
+      holding: elements.filter((e) => e.view?.hasDevice).map((e) => Number(e.id.slice(1))),
+      started: elements.filter((e) => e.view).map((e) => Number(e.id.slice(1))),
+    };
+  });
+}
+
+/** The element's canvas as decoded pixels. */
+async function pixels(page, n) {
+  return PNG.sync.read(await page.locator(`#f${n}`).locator('canvas').screenshot());
+}
+
+/** The share of pixels that differ between two same-sized pictures. */
+function changed(a, b) {
+  let count = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    if (Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]) > 30) count++;
+  }
+  return count / (a.width * a.height);
+}
+
+/** The element's canvas as pixels: the share that is not the background (the corner's colour). */
+async function drawnShare(page, n) {
+  const png = await pixels(page, n);
+  const [r, g, b] = [png.data[0], png.data[1], png.data[2]];
+  let other = 0;
+  for (let i = 0; i < png.data.length; i += 4) {
+    if (Math.abs(png.data[i] - r) + Math.abs(png.data[i + 1] - g) + Math.abs(png.data[i + 2] - b) > 30) other++;
+  }
+  return other / (png.width * png.height);
+}
+
+const frames = (page, n) => page.evaluate((i) => Number(document.getElementById(`f${i}`).shadowRoot.querySelector('canvas').dataset.frames ?? 0), n);
+
+/** Scrolls figure `n` to the middle of the viewport; once there it has drawn (again, if it had no device). */
+async function scrollTo(page, n) {
+  const holding = await page.evaluate((i) => Boolean(document.getElementById(`f${i}`).view?.hasDevice), n);
+  const before = holding ? 0 : await frames(page, n);
+  await page.evaluate((i) => document.getElementById(`f${i}`).scrollIntoView({ block: 'center' }), n);
+  await page.waitForFunction(([i, f]) => Number(document.getElementById(`f${i}`).shadowRoot.querySelector('canvas').dataset.frames ?? 0) > f, [n, before], { timeout: 30_000 });
+}
+
+for (const backend of BACKENDS) {
+  describe(`twelve lazy elements on ${backend.name}`, () => {
+    let server;
+    let browser;
+    let opened = [];
+    before(async () => {
+      server = await serve(ROOT, {}, '/', PAGES);
+      browser = await launch(backend);
+    });
+    after(async () => {
+      await browser?.close();
+      await server?.close();
+    });
+    afterEach(async () => {
+      for (const { page } of opened) await page.close();
+      for (const { problems } of opened) assert.deepEqual(problems, [], 'no console errors or page errors');
+      opened = [];
+    });
+
+    async function open() {
+      server.log.length = 0;
+      const page = await browser.newPage({ viewport: { width: 1000, height: 720 } });
+      await page.addInitScript(countGpu);
+      const problems = [];
+      page.on('console', (m) => { if (m.type() === 'error') problems.push(m.text()); });
+      page.on('pageerror', (e) => problems.push(e.message));
+      const modules = trackModules(page);
+      opened.push({ page, problems });
+      await page.goto(`${server.url}lecture.html`);
+      await page.waitForFunction(() => Number(document.getElementById('f1').shadowRoot.querySelector('canvas').dataset.frames) > 0, null, { timeout: 30_000 });
+      // The eager last one starts at once too.
+      await page.waitForFunction((n) => document.getElementById(`f${n}`).view?.hasDevice, COUNT, { timeout: 30_000 });
+      return { page, modules };
+    }
+
+    it('below the fold, elements have fetched nothing and hold no device', async (t) => {
+      const { page, modules } = await open();
+      const state = await held(page);
+      t.diagnostic(`at load: started ${state.started.join(', ')}; holding ${state.holding.join(', ')}; live ${state.live}; API ${JSON.stringify(state.api)}`);
+      assert.ok(state.started.includes(1) && state.started.includes(COUNT), 'the first (in view) and the eager last one started');
+      assert.ok(state.started.length <= 3, `only the elements near the viewport and the eager one started: ${state.started}`);
+      for (let n = 3; n < COUNT; n++) assert.ok(!state.started.includes(n), `figure ${n} has not started`);
+      assert.deepEqual(state.holding, state.started);
+      assert.equal(state.live, state.started.length);
+      assert.equal(state.api[backend.name], state.live, 'the browser holds as many devices as the views say');
+      const fetched = server.log.map((r) => r.path);
+      const posters = fetched.filter((p) => p.startsWith('posters/')).sort();
+      for (let n = 3; n < COUNT; n++) assert.ok(!posters.includes(`posters/${n}.svg`), `figure ${n}'s poster was not fetched`);
+      assert.deepEqual([...new Set(modules)], [backend.wasm], 'one module, fetched once');
+      assert.equal(modules.length, 1);
+    });
+
+    it('scrolling through all twelve draws each; far ones release their device and get it back with their scene', async (t) => {
+      const { page } = await open();
+      // A change to figure 1 that is not in its preset: the force.
+      await page.evaluate(() => {
+        const slider = document.getElementById('f1').shadowRoot.querySelector('input[type=range]');
+        slider.value = '-150';
+        slider.dispatchEvent(new Event('input'));
+      });
+      await page.waitForFunction(() => document.getElementById('f1').value.m < 0);
+      await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+      const m1 = await page.evaluate(() => document.getElementById('f1').value.m);
+      const shot = await pixels(page, 1);
+      let most = 0;
+      for (let n = 1; n <= COUNT; n++) {
+        await scrollTo(page, n);
+        const share = await drawnShare(page, n);
+        assert.ok(share > 0.05, `figure ${n} drew its surface (${(100 * share).toFixed(0)} % of the canvas)`);
+        const state = await held(page);
+        assert.equal(state.api[backend.name], state.live, `at figure ${n}: the browser holds as many devices as the views say`);
+        assert.ok(state.holding.includes(n), `figure ${n} holds a device while seen`);
+        most = Math.max(most, state.live);
+      }
+      const end = await held(page);
+      t.diagnostic(`at most ${most} devices at once; at the end holding ${end.holding.join(', ')} (live ${end.live}, API ${JSON.stringify(end.api)})`);
+      assert.ok(most <= 5, `at most five devices at once, not twelve: ${most}`);
+      for (let n = 1; n <= COUNT - 4; n++) assert.ok(!end.holding.includes(n), `figure ${n}, far above, released its device`);
+      // Back to the first: a new device, and the scene as it was left.
+      await scrollTo(page, 1);
+      assert.equal(await page.evaluate(() => document.getElementById('f1').value.m), m1, 'figure 1 kept its force');
+      const again = await pixels(page, 1);
+      assert.ok(changed(shot, again) < 0.02, `and drew it as before (${(100 * changed(shot, again)).toFixed(2)} % of pixels differ)`);
+      const back = await held(page);
+      assert.ok(back.holding.includes(1));
+      assert.equal(back.api[backend.name], back.live);
+    });
+  });
+}
