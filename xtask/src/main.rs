@@ -4,6 +4,7 @@
 
 mod bench;
 mod lint;
+mod package;
 mod serve;
 mod size;
 mod tools;
@@ -41,8 +42,9 @@ enum Command {
     /// Measure: the native benchmarks (criterion) and the same steps in
     /// headless Chromium; prints ns/vertex for both.
     Bench,
-    /// Write dist/: an optimised static folder to copy to any web server;
-    /// prints every file's size, raw and gzipped.
+    /// Write dist/: an optimised static folder to copy to any web server,
+    /// and dist/package/, the npm package; prints every file's size, raw
+    /// and gzipped.
     Dist,
 }
 

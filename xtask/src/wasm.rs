@@ -1,5 +1,5 @@
 //! Building the WebAssembly modules and their JavaScript glue, for serving
-//! (www/pkg) and for shipping (dist/, optimised).
+//! (www/pkg) and for shipping (dist/, optimised, with dist/package/).
 //!
 //! There are two builds of the same crate with the same API: WebGPU only
 //! (the default `webgpu` feature: no wgpu-core, no naga), which browsers
@@ -167,8 +167,8 @@ pub const SHIPPED: [&str; 19] = [
 
 /// Writes dist/: the pages, their scripts and styles, both wasm modules
 /// optimised with binaryen's wasm-opt (the npm package; Debian's wasm-opt
-/// breaks the module) and the scripts minified by terser. Returns dist/'s
-/// path.
+/// breaks the module), the scripts minified by terser, and the npm package
+/// (dist/package/). Returns dist/'s path.
 pub fn dist() -> Result<PathBuf, String> {
     let root = crate::root();
     let modules = BUILDS
@@ -213,6 +213,7 @@ pub fn dist() -> Result<PathBuf, String> {
                 .arg(&script),
         )?;
     }
+    crate::package::write(&root, &dist)?;
     Ok(dist)
 }
 
