@@ -18,11 +18,14 @@ const attempt = (what, action) => attemptWith(showAlert, what, action);
 const params = new URLSearchParams(location.search);
 let view;
 try {
-  view = await PlateSculptView.create(canvas, { surface: params.get('surface') ?? undefined, webgl2: params.has('webgl2'), host: viewport });
+  // `?webgl2` is read by the loader, which then loads the WebGL2 build.
+  view = await PlateSculptView.create(canvas, { surface: params.get('surface') ?? undefined, host: viewport });
 } catch (error) {
   showNoGpu(viewport, showAlert, error);
   throw error;
 }
+// `?surface=` names a surface that does not exist: the plane is shown instead.
+if (view.startError) showAlert(`Cannot show the surface "${params.get('surface')}", so here is the plane: ${view.startError.message}`);
 // For tests and the browser console.
 window.plateSculpt = view.session;
 window.plateSculptView = view;

@@ -4,6 +4,7 @@
 
 mod bench;
 mod lint;
+mod package;
 mod serve;
 mod size;
 mod tools;
@@ -22,7 +23,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Build the WebAssembly module into www/pkg.
+    /// Build both WebAssembly modules (WebGPU only, and WebGL2) into www/pkg.
     Build,
     /// Build, then serve www/ over HTTP.
     Serve {
@@ -41,8 +42,9 @@ enum Command {
     /// Measure: the native benchmarks (criterion) and the same steps in
     /// headless Chromium; prints ns/vertex for both.
     Bench,
-    /// Write dist/: an optimised static folder to copy to any web server;
-    /// prints every file's size, raw and gzipped.
+    /// Write dist/: an optimised static folder to copy to any web server,
+    /// and dist/package/, the npm package; prints every file's size, raw
+    /// and gzipped.
     Dist,
 }
 
@@ -57,13 +59,13 @@ pub fn root() -> PathBuf {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Build => wasm::build().map(|_| ()),
+        Command::Build => wasm::build(),
         Command::Serve { port, host } => {
             wasm::build().and_then(|_| serve::serve(&root().join("www"), &host, port))
         }
         Command::Test => test(),
         Command::Bench => bench::run(),
-        Command::Dist => wasm::dist().and_then(|dir| size::report(&dir).map(|_| ())),
+        Command::Dist => wasm::dist().and_then(|dir| size::report(&dir)),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -102,14 +104,8 @@ fn test() -> Result<(), String> {
     wasm::build()?;
     lint::types(&root)?;
     let dist = wasm::dist()?;
-    tools::step("Size of what the page transfers (dist/)");
-    let total = size::report(&dist)?;
-    if total > size::BUDGET_GZIP_BYTES {
-        return Err(format!(
-            "the page transfers {total} bytes gzipped, over the budget of {}",
-            size::BUDGET_GZIP_BYTES
-        ));
-    }
+    tools::step("Sizes of dist/'s files");
+    size::report(&dist)?;
     let chromium = tools::ensure_chromium()?;
     let node = |args: &[&str]| {
         let mut command = std::process::Command::new("node");
@@ -127,6 +123,8 @@ fn test() -> Result<(), String> {
         "--test-concurrency=1",
         "--test-reporter=spec",
     ]))?;
+    tools::step("Budgets: what the browser fetched per page load, gzipped (dist/)");
+    tools::run(&mut node(&["budget.mjs"]))?;
     tools::step("First frame (dist/; printed, not asserted)");
     tools::run(&mut node(&["first-frame.mjs"]))?;
     tools::step("All tests passed");
