@@ -25,6 +25,19 @@ export function bindControls(view, { attempt, showAlert }) {
   }
   $('axis').addEventListener('change', applyForce);
 
+  // The region: model, disk map, mirror, refinement.
+  $('model').addEventListener('change', () => attempt('Cannot use this model', () => view.setModel($('model').value)));
+  $('map').addEventListener('change', () => attempt('Cannot use this disk map', () => view.setMap($('map').value)));
+  const applyMirror = () => {
+    const on = $('mirror').checked;
+    if (attempt('Cannot mirror the region', () => { view.setMirror(on ? $('mirror-plane').value : null); return true; }) === undefined) {
+      $('mirror').checked = Boolean(view.mirror);
+    }
+  };
+  $('mirror').addEventListener('change', applyMirror);
+  $('mirror-plane').addEventListener('change', () => { if ($('mirror').checked) applyMirror(); });
+  $('refine').addEventListener('change', () => attempt('Cannot change the refinement', () => view.setRefine($('refine').checked ? 'auto' : 'off')));
+
   // Surfaces and the paper's figures.
   const surfaceSelect = $('surface');
   for (const { name, label } of view.surfaces()) surfaceSelect.append(new Option(label, name));
@@ -121,6 +134,11 @@ export function showParameters(view) {
     $(`${id}-value`).value = String(value);
   }
   $('axis').value = p.axis;
+  const { model, map } = view.choices();
+  $('model').value = model;
+  $('map').value = map;
+  $('mirror').checked = Boolean(view.mirror);
+  if (view.mirror) $('mirror-plane').value = view.mirror;
   showSurface(view);
 }
 

@@ -26,6 +26,9 @@ function observer(key, margin) {
   return observers[key];
 }
 
+/** The attributes that set how a region deforms: the model, the disk map, the mirror. */
+const REGION_ATTRIBUTES = ['model', 'map', 'mirror'];
+
 /** The `type` of the element's `error` event. */
 const ERROR = { noGpu: 'no-gpu', deviceLost: 'device-lost', badState: 'bad-state', badFile: 'bad-file' };
 
@@ -39,10 +42,13 @@ const ERROR = { noGpu: 'no-gpu', deviceLost: 'device-lost', badState: 'bad-state
  * alternative). Events: `ready`, `load`, `error` (`detail.type`,
  * `detail.message`), `input` and `change` (bubbling). The `view` property
  * is the `PlateSculptView` once `ready` has fired; `value` is the scene's
- * readouts, plate and link state.
+ * readouts, plate and link state. `model` ("paper", "size-aware", "exact"),
+ * `map` ("auto", "radial", "harmonic") and `mirror` ("x", "y", "z", or
+ * present and empty for the surface's own plane) set how a region deforms.
  */
+
 export class PlateSculptElement extends HTMLElement {
-  static observedAttributes = ['preset', 'state', 'height', 'alt', 'poster', 'loading'];
+  static observedAttributes = ['preset', 'state', 'height', 'alt', 'poster', 'loading', 'model', 'map', 'mirror'];
   #view = null;
   #root;
   #starting = null;
@@ -107,9 +113,24 @@ export class PlateSculptElement extends HTMLElement {
     if (name === 'poster') this.#showPoster(Boolean(after) && !this.#loaded);
     // (Before connectedCallback, as when the element is upgraded, it starts there.)
     if (name === 'loading' && this.#el('canvas') && this.#eager()) this.#activate();
+    if (REGION_ATTRIBUTES.includes(name) && this.#view && before !== after) {
+      // Removing `mirror` turns the mirror off; an empty one is the surface's own plane.
+      if (name === 'mirror' && after === null) this.#tryState(() => this.#view.setMirror(null));
+      else this.#tryState(() => this.#applyRegion());
+      return;
+    }
     if (!this.#view || !after || before === after) return;
     if (name === 'preset') this.#tryState(() => this.#view.loadPreset(after));
     if (name === 'state') this.#tryState(() => this.#view.loadState(after));
+  }
+
+  /** The `model`, `map` and `mirror` attributes on the view (a present, empty `mirror`: the surface's own plane). */
+  #applyRegion() {
+    const model = this.getAttribute('model');
+    const map = this.getAttribute('map');
+    if (model) this.#view.setModel(model);
+    if (map) this.#view.setMap(map);
+    if (this.hasAttribute('mirror')) this.#view.setMirror(this.getAttribute('mirror'));
   }
 
   /**
@@ -353,6 +374,13 @@ export class PlateSculptElement extends HTMLElement {
       this.dispatchEvent(new Event('load'));
     });
     view.addEventListener('missed', () => { this.#el('.status').textContent = 'That click missed the surface.'; });
+    if (REGION_ATTRIBUTES.some((a) => this.hasAttribute(a))) {
+      try {
+        this.#applyRegion();
+      } catch (error) {
+        view.startError ??= error;
+      }
+    }
     this.#update(view.readouts());
     this.#value = this.#snapshot();
     this.dispatchEvent(new CustomEvent('ready'));

@@ -14,6 +14,8 @@ export function fillReadouts(root, r) {
     const value = r[element.dataset.readout];
     if (typeof value === 'number') element.textContent = plain(value);
     else if (typeof value === 'string') element.textContent = value;
+    // Not known yet (an exact readout before its solve): shown as nothing.
+    else if (value === null) element.textContent = '';
   }
 }
 

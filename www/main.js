@@ -46,13 +46,19 @@ const views = {
   profile: $('show-profile'),
   formulas: $('show-formulas'),
   colours: $('show-colours'),
+  difference: $('show-difference'),
 };
 const roomy = matchMedia('(min-width: 721px)').matches;
 for (const key of ['mapping', 'profile', 'formulas']) views[key].checked = roomy;
 const shownViews = () => Object.keys(views).filter((k) => views[k].checked).join(',');
+/** The colour map shows the displacement, or the difference from the exact plate. */
+const applyColours = () => {
+  view.setDifference(views.difference.checked);
+  view.setColourMap(views.colours.checked || views.difference.checked);
+};
 const showViews = (names) => {
   for (const [key, box] of Object.entries(views)) box.checked = names.includes(key);
-  view.setColourMap(views.colours.checked);
+  applyColours();
 };
 /** The profile's vertical scale: steady while sliders move, reset with the boundary. */
 let profileRange = 0;
@@ -62,13 +68,19 @@ function updateTeaching(r) {
   $('mapping-view').hidden = !views.mapping.checked;
   $('profile-view').hidden = !views.profile.checked;
   $('formulas').hidden = !views.formulas.checked;
-  $('legend').hidden = !views.colours.checked;
-  $('legend-max').textContent = `|m| = ${plain(Math.abs(r.m))}`;
+  const coloured = views.colours.checked || views.difference.checked;
+  $('legend').hidden = !coloured;
+  // The colour map's top: |m| for the paper's weights, the largest
+  // displacement for another model's, the exact plate's for the difference.
+  $('legend-max').textContent = views.difference.checked
+    ? (r.exact === null ? 'solving the exact plate…' : `|paper − exact| = ${plain(Math.abs(r.exact))}`)
+    : r.shown === 'paper' ? `|m| = ${plain(Math.abs(r.m))}` : `max = ${plain(r.max)}`;
   // A new boundary (or surface) gets a new scale.
   const boundary = `${r.points}:${r.closed}:${r.region}:${view.surface}:${view.meshName}:${r.undo}`;
   if (boundary !== lastBoundary) profileRange = 0;
   lastBoundary = boundary;
-  profileRange = Math.max(profileRange, 1.25 * Math.abs(r.m), 1e-3);
+  // The exact plate's curve may rise far above m (a large region) or stay low.
+  profileRange = Math.max(profileRange, 1.25 * Math.max(Math.abs(r.m), r.max, Math.abs(r.exact ?? 0)), 1e-3);
   const fetch = (get) => {
     try {
       return get();
@@ -90,6 +102,10 @@ function updateReadouts(r = view.readouts()) {
   enableButtons(r);
   $('warnings').textContent = r.warnings.join(' ');
   $('units').textContent = r.units;
+  $('estimate-note').textContent = r.estimateNote ? `The size-aware estimate: ${r.estimateNote}.` : '';
+  $('exact-at').textContent = r.exactAt ? `at (${r.exactAt.map((c) => plain(c)).join(', ')})` : '';
+  if (!r.solving) $('solving').hidden = true;
+  if (r.failure) showAlert(`The solve failed: ${r.failure}`);
   status.textContent = statusSentence(r, { meshName: view.meshName });
   updateTeaching(r);
 }
@@ -104,10 +120,16 @@ view.addEventListener('change', (event) => {
 view.addEventListener('camera', link.follow);
 for (const box of Object.values(views)) {
   box.addEventListener('change', () => {
-    attempt('Cannot show the colours', () => view.setColourMap(views.colours.checked));
+    attempt('Cannot show the colours', applyColours);
     link.follow();
   });
 }
+view.addEventListener('progress', (event) => {
+  const { fraction, label } = /** @type {CustomEvent} */ (event).detail;
+  $('solving').hidden = false;
+  $('solve-progress').value = fraction;
+  $('solve-step').textContent = `Solving: ${label}…`;
+});
 bindControls(view, { attempt, showAlert });
 
 link.load();

@@ -99,14 +99,29 @@ export function drawMapping(canvas, view, m) {
   }
   ctx.setLineDash([]);
 
+  // The rays: straight for the paper's radial map, bent by the harmonic one.
   view.rays.forEach((ray, i) => {
     ctx.strokeStyle = RAY_COLOURS[i % RAY_COLOURS.length];
     ctx.lineWidth = 1.5;
-    polyline([view.centre, ray.chart], chart);
+    polyline(view.rayCurves[i]?.length > 1 ? view.rayCurves[i] : [view.centre, ray.chart], chart);
     ctx.stroke();
     polyline([[0, 0], ray.disk], disk);
     ctx.stroke();
   });
+
+  // The radial map's creases: its slope jumps across the rays to the corners.
+  if (view.creases.length) {
+    ctx.save();
+    ctx.strokeStyle = colours.fg;
+    ctx.globalAlpha = 0.55;
+    ctx.lineWidth = 1;
+    ctx.setLineDash([1, 3]);
+    for (const corner of view.creases) {
+      polyline([view.centre, corner], chart);
+      ctx.stroke();
+    }
+    ctx.restore();
+  }
 
   ctx.strokeStyle = colours.fg;
   ctx.lineWidth = 2;
@@ -134,7 +149,7 @@ export function drawMapping(canvas, view, m) {
   ctx.fillStyle = colours.muted;
   ctx.font = '12px system-ui, sans-serif';
   ctx.textAlign = 'center';
-  ctx.fillText('chart (s, t)', half / 2, height - 6);
+  ctx.fillText(view.creases.length ? 'chart (s, t): dotted, the creases' : `chart (s, t), ${view.map} map`, half / 2, height - 6);
   ctx.fillText('unit disk', half + half / 2, height - 6);
 }
 
@@ -179,15 +194,29 @@ export function drawProfile(canvas, profile, m, range) {
   ctx.textAlign = 'center';
   ctx.fillText('O', x(profile.centre), height - 6);
 
+  const curve = (weights) => {
+    ctx.beginPath();
+    weights.forEach((w, i) => {
+      const [px, py] = [x(d[i]), y(w * m)];
+      if (i === 0) ctx.moveTo(px, py);
+      else ctx.lineTo(px, py);
+    });
+    ctx.stroke();
+  };
   ctx.strokeStyle = m >= 0 ? '#c4541a' : '#2f6fb3';
   ctx.lineWidth = 2;
-  ctx.beginPath();
-  profile.weight.forEach((w, i) => {
-    const [px, py] = [x(d[i]), y(w * m)];
-    if (i === 0) ctx.moveTo(px, py);
-    else ctx.lineTo(px, py);
-  });
-  ctx.stroke();
+  curve(profile.weight);
+  // The exact plate beside the paper's, once solved.
+  if (profile.exact) {
+    ctx.strokeStyle = colours.fg;
+    ctx.lineWidth = 1.5;
+    ctx.setLineDash([6, 3]);
+    curve(profile.exact);
+    ctx.setLineDash([]);
+    ctx.textAlign = 'right';
+    ctx.fillStyle = colours.muted;
+    ctx.fillText('solid: the paper, dashed: the exact plate', width - pad.right, pad.top + 10);
+  }
 }
 
 /** The formula panel's two lines, with the current numbers substituted. */

@@ -5,6 +5,7 @@
 import { load } from './loader.js';
 import { Gestures, keyAction } from './gestures.js';
 import { messageOf } from './format.js';
+import { Solver } from './solver.js';
 
 /** Views on this page that hold a GPU device now (see `PlateSculptView.liveDevices`). */
 let liveDevices = 0;
@@ -15,7 +16,9 @@ let liveDevices = 0;
  * `detail.doing`, and `detail.type` 'device-lost' when a lost device could
  * not be replaced), `missed` (a click beside the surface), `frame` (after
  * each drawn frame), `restoring` and `restored` (a lost GPU device
- * replaced), `camera` (after an orbit or zoom).
+ * replaced), `camera` (after an orbit or zoom), `progress` (a solve in its
+ * worker: `detail.fraction` and `detail.label`), `solved` (a solve's answer
+ * taken: the exact plate, a harmonic map).
  * Methods that edit throw an Error whose message is meant for the visitor,
  * and leave the session as it was.
  */
@@ -35,6 +38,8 @@ export class PlateSculptView extends EventTarget {
   /** On WebGL2, while released: the extension that lost the context, and the event's arrival. */
   #lostContext = null;
   #alt = '';
+  /** The solver worker, started on the first solve. */
+  #solver = new Solver();
   /** What loading `options.state` returned, if it was given. */
   startState = undefined;
   /** Why `options.surface`, `options.preset` or `options.state` could not be loaded, if so (the view then shows the plane or what loaded before). */
@@ -211,8 +216,52 @@ export class PlateSculptView extends EventTarget {
 
   #changed() {
     this.#label();
-    this.dispatchEvent(new CustomEvent('change', { detail: this.#session.readouts() }));
+    const readouts = this.#session.readouts();
+    this.dispatchEvent(new CustomEvent('change', { detail: readouts }));
     this.requestRender();
+    this.#solve(readouts);
+  }
+
+  /**
+   * Hands what the region needs solved (the exact plate, a harmonic map) to
+   * the worker, one job at a time; a newer region's job cancels an older
+   * one's. The canvas's host says `data-solving="1"` meanwhile.
+   */
+  #solve(readouts) {
+    if (this.#destroyed) return;
+    const jobs = this.#session.jobs();
+    const running = this.#solver.running;
+    if (!jobs.length) {
+      // A new boundary or surface: what runs is for a region that is gone.
+      if (running) this.#solver.cancel();
+      if (!readouts.solving) delete this.#host.dataset.solving;
+      return;
+    }
+    const job = jobs[0];
+    if (running && running.generation === job.generation && running.part === job.part) return;
+    this.#host.dataset.solving = '1';
+    this.#solver
+      .run(job, (fraction, label) => this.dispatchEvent(new CustomEvent('progress', { detail: { fraction, label } })))
+      .then(
+        (answer) => {
+          if (this.#destroyed) return;
+          // A newer region's readouts stay; this one's answer is dropped by the core.
+          this.#session.finishSolve(answer);
+          this.dispatchEvent(new CustomEvent('solved'));
+          this.#changed();
+        },
+        (error) => {
+          if (this.#destroyed || error.cancelled) return;
+          this.#session.failSolve(job.generation, job.part, messageOf(error));
+          this.#fail(error, 'Cannot solve the region');
+          this.#changed();
+        },
+      );
+  }
+
+  /** True while a solve runs in the worker. */
+  get solving() {
+    return this.#solver.running !== null;
   }
 
   /** A camera move: no edit, only a redraw and the `camera` event. */
@@ -246,6 +295,20 @@ export class PlateSculptView extends EventTarget {
   redo() { return this.#edit((s) => s.redo()); }
   reset() { return this.#edit((s) => s.reset()); }
   setColourMap(on) { return this.#edit((s) => s.setColourMap(on)); }
+  /** 'paper', 'size-aware' or 'exact' (solved in a worker). */
+  setModel(name) { return this.#edit((s) => s.setModel(name)); }
+  /** 'auto', 'radial' or 'harmonic'. */
+  setMap(name) { return this.#edit((s) => s.setMap(name)); }
+  /** 'x', 'y', 'z', '' (the surface's own plane) or null (off). */
+  setMirror(axis) { return this.#edit((s) => s.setMirror(axis)); }
+  /** Colours by the difference from the exact plate (solved in a worker). */
+  setDifference(on) { return this.#edit((s) => s.setDifference(on)); }
+  /** 'auto', 'off' or a vertex count. */
+  setRefine(refine) { return this.#edit((s) => s.setRefine(String(refine))); }
+  /** `{ model, map }` asked for. */
+  choices() { return this.#session.choices(); }
+  /** The mirror plane's axis, or ''. */
+  get mirror() { return this.#session.mirror; }
   exportMesh(format) { return this.#session.exportMesh(format); }
 
   /** Replaces the surface with a mesh file (a File, Blob, ArrayBuffer or Uint8Array, and its name). */
@@ -430,6 +493,7 @@ export class PlateSculptView extends EventTarget {
     this.#destroyed = true;
     this.#hold(false);
     this.#gestures.stop();
+    this.#solver.destroy();
     for (const undo of this.#undo.splice(0)) undo();
     // A restore or resume in flight holds the session; it is freed after.
     const free = () => {

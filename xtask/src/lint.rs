@@ -29,15 +29,15 @@ pub fn rust(root: &Path) -> Result<(), String> {
             .current_dir(root),
     )?;
     tools::ensure_wasm_target()?;
-    // Both browser builds: WebGPU only (the default), and WebGL2 only.
-    for features in [&[][..], &["--no-default-features", "--features", "webgl"]] {
+    // Every browser build: the page's WebGPU-only and WebGL2 modules, and
+    // the solver worker's.
+    for (features, name) in [
+        (&["--no-default-features", "--features", "webgpu"][..], "webgpu"),
+        (&["--no-default-features", "--features", "webgl"], "webgl"),
+        (&["--no-default-features", "--features", "worker"], "worker"),
+    ] {
         tools::step(&format!(
-            "Lint: cargo clippy (wasm32{}, all targets, warnings are errors)",
-            if features.is_empty() {
-                ""
-            } else {
-                " with webgl"
-            }
+            "Lint: cargo clippy (wasm32 with {name}, all targets, warnings are errors)"
         ));
         tools::run(
             tools::cargo()

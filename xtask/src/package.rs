@@ -6,13 +6,15 @@
 use std::path::Path;
 
 /// What the package holds, as paths in dist/ (and in the package).
-const FILES: [&str; 13] = [
+const FILES: [&str; 17] = [
     "plate-sculpt.js",
     "element.js",
     "view.js",
     "loader.js",
     "gestures.js",
     "format.js",
+    "solver.js",
+    "solver-worker.js",
     "plate-sculpt.css",
     "plate-sculpt.d.ts",
     "pkg/plate_sculpt.js",
@@ -20,6 +22,8 @@ const FILES: [&str; 13] = [
     "pkg/plate_sculpt.d.ts",
     "pkg/plate_sculpt_webgl2.js",
     "pkg/plate_sculpt_webgl2_bg.wasm",
+    "pkg/plate_sculpt_solver.js",
+    "pkg/plate_sculpt_solver_bg.wasm",
 ];
 
 /// Writes `dist/package/` from the files already in `dist`.

@@ -17,27 +17,53 @@ pub struct Build {
     pub label: &'static str,
     profile: &'static str,
     features: &'static [&'static str],
+    /// Extra compiler flags (the solver's SIMD).
+    rustflags: &'static [&'static str],
+    /// wasm-opt's level: -Oz for the pages, -O3 for the solver.
+    opt: &'static str,
     /// The file names' stem.
     pub name: &'static str,
 }
 
-/// The WebGPU-only build and the WebGL2 one.
+/// The page's modules: the WebGPU-only build and the WebGL2 one.
 pub const BUILDS: [Build; 2] = [
     Build {
         label: "WebGPU only",
         profile: "wasm",
-        features: &[],
+        features: &["--no-default-features", "--features", "webgpu"],
+        rustflags: &[],
+        opt: "-Oz",
         name: "plate_sculpt",
     },
     Build {
         label: "WebGL2",
         profile: "wasm-webgl2",
         features: &["--no-default-features", "--features", "webgl"],
+        rustflags: &[],
+        opt: "-Oz",
         name: "plate_sculpt_webgl2",
     },
 ];
 
-/// Builds both modules with their profiles and runs wasm-bindgen into
+/// The solver worker's module (the `worker` feature: the solves, no
+/// renderer), fetched by www/solver-worker.js the first time a region needs
+/// a solve. Built with SIMD (every browser with WebGPU or WebGL2 here runs
+/// it; it speeds the factorisation by about a tenth).
+pub const SOLVER: Build = Build {
+    label: "solver worker",
+    profile: "wasm-solver",
+    features: &["--no-default-features", "--features", "worker"],
+    rustflags: &["-Ctarget-feature=+simd128"],
+    opt: "-O3",
+    name: "plate_sculpt_solver",
+};
+
+/// Every module: the pages' and the solver's.
+pub fn all_builds() -> impl Iterator<Item = Build> {
+    BUILDS.into_iter().chain([SOLVER])
+}
+
+/// Builds the modules with their profiles and runs wasm-bindgen into
 /// www/pkg.
 ///
 /// The library is built as a cdylib alone (`cargo rustc --crate-type
@@ -46,7 +72,7 @@ pub const BUILDS: [Build; 2] = [
 /// module's size.
 pub fn build() -> Result<(), String> {
     let root = crate::root();
-    for build in BUILDS {
+    for build in all_builds() {
         let module = compile(&root, build)?;
         bindgen(&root, &module, &root.join("www/pkg"), build, false)?;
     }
@@ -93,6 +119,7 @@ fn compile(root: &Path, build: Build) -> Result<PathBuf, String> {
         .map(|f| f.split_whitespace().map(String::from).collect())
         .unwrap_or_default();
     all.extend(flags);
+    all.extend(build.rustflags.iter().map(|f| f.to_string()));
     tools::run(
         tools::cargo()
             .args([
@@ -142,7 +169,7 @@ fn bindgen(
 
 /// The files of www/ that make the product (the benchmark page, the gallery
 /// and the README's screenshot stay behind).
-pub const SHIPPED: [&str; 19] = [
+pub const SHIPPED: [&str; 21] = [
     "index.html",
     "embed.html",
     "embed.js",
@@ -157,6 +184,8 @@ pub const SHIPPED: [&str; 19] = [
     "gestures.js",
     "format.js",
     "loader.js",
+    "solver.js",
+    "solver-worker.js",
     "style.css",
     "plate-sculpt.css",
     "favicon.svg",
@@ -171,9 +200,8 @@ pub const SHIPPED: [&str; 19] = [
 /// (dist/package/). Returns dist/'s path.
 pub fn dist() -> Result<PathBuf, String> {
     let root = crate::root();
-    let modules = BUILDS
-        .iter()
-        .map(|&build| compile(&root, build).map(|module| (build, module)))
+    let modules = all_builds()
+        .map(|build| compile(&root, build).map(|module| (build, module)))
         .collect::<Result<Vec<_>, _>>()?;
     let dist = root.join("dist");
     if dist.exists() {
@@ -187,10 +215,10 @@ pub fn dist() -> Result<PathBuf, String> {
     for (build, module) in modules {
         let bound = bindgen(&root, &module, &pkg, build, true)?;
         tools::step(&format!(
-            "Optimising the module: {} (wasm-opt -Oz)",
-            build.label
+            "Optimising the module: {} (wasm-opt {})",
+            build.label, build.opt
         ));
-        optimise(&tools_dir, &bound)?;
+        optimise(&tools_dir, &bound, build.opt)?;
     }
     std::fs::create_dir_all(dist.join("figures"))
         .map_err(|e| format!("cannot create dist/figures: {e}"))?;
@@ -204,7 +232,7 @@ pub fn dist() -> Result<PathBuf, String> {
         .iter()
         .filter(|n| n.ends_with(".js"))
         .map(|n| dist.join(n))
-        .chain(BUILDS.iter().map(|b| pkg.join(format!("{}.js", b.name))));
+        .chain(all_builds().map(|b| pkg.join(format!("{}.js", b.name))));
     for script in scripts {
         tools::run(
             std::process::Command::new(tools_dir.join("node_modules/.bin/terser"))
@@ -217,13 +245,14 @@ pub fn dist() -> Result<PathBuf, String> {
     Ok(dist)
 }
 
-/// `wasm-opt -Oz` on `module`, in place.
-fn optimise(tools_dir: &Path, module: &Path) -> Result<(), String> {
+/// `wasm-opt` at `level` on `module`, in place.
+fn optimise(tools_dir: &Path, module: &Path, level: &str) -> Result<(), String> {
     let optimised = module.with_extension("opt.wasm");
     tools::run(
         std::process::Command::new(tools_dir.join("node_modules/binaryen/bin/wasm-opt"))
             .args([
-                "-Oz",
+                level,
+                "--enable-simd",
                 "--enable-bulk-memory",
                 "--enable-nontrapping-float-to-int",
                 "--enable-sign-ext",
