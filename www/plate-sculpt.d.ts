@@ -78,6 +78,8 @@ export interface ViewEventMap {
   camera: CustomEvent<undefined>;
   restoring: CustomEvent<undefined>;
   restored: CustomEvent<undefined>;
+  progress: CustomEvent<{ fraction: number; label: string }>;
+  solved: CustomEvent<undefined>;
 }
 
 /** A sculpting session on a canvas you own. Editing methods throw an Error meant for the visitor and change nothing. */
@@ -135,6 +137,24 @@ export class PlateSculptView extends EventTarget {
   redo(): boolean;
   reset(): number;
   setColourMap(on: boolean): void;
+  /** The deformation shown and applied; 'exact' is solved in a worker. */
+  setModel(name: 'paper' | 'size-aware' | 'exact'): void;
+  /** The disk map: radial where it can ('auto'), the paper's rays, or harmonic. */
+  setMap(name: 'auto' | 'radial' | 'harmonic'): void;
+  /** The mirror across x = 0, y = 0 or z = 0 ('' the surface's own plane), or off (null). */
+  setMirror(axis: 'x' | 'y' | 'z' | '' | null): void;
+  /** Colours by |w_paper − w_exact| instead of the displacement (the exact plate is solved). */
+  setDifference(on: boolean): void;
+  /** How small regions on a mesh are refined. */
+  setRefine(refine: 'auto' | 'off' | number): void;
+  /** Vertices of a built-in surface region's solve mesh, from the next close. */
+  setSolveVertices(vertices: number): void;
+  /** The model and the disk map asked for. */
+  choices(): { model: string; map: string };
+  /** The mirror plane's axis, or '' with the mirror off. */
+  readonly mirror: string;
+  /** True while a solve runs in the worker. */
+  readonly solving: boolean;
   exportMesh(format: MeshFormatName): Uint8Array;
   loadMesh(file: Blob | ArrayBuffer | Uint8Array, name?: string): Promise<void>;
   requestRender(): void;
@@ -154,7 +174,9 @@ export class PlateSculptView extends EventTarget {
 /**
  * `<plate-sculpt preset="fig5c" controls="compact" height="360">`; attributes
  * `preset`, `surface`, `state`, `controls`, `height`, `webgl2`, `loading`
- * ('lazy' or 'eager'), `poster`, `alt`.
+ * ('lazy' or 'eager'), `poster`, `alt`, `model` ('paper', 'size-aware',
+ * 'exact'), `map` ('auto', 'radial', 'harmonic'), `mirror` ('x', 'y', 'z',
+ * or empty for the surface's own plane).
  */
 export class PlateSculptElement extends HTMLElement {
   static readonly observedAttributes: string[];

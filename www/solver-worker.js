@@ -6,14 +6,16 @@
 import init, { solve } from './pkg/plate_sculpt_solver.js';
 
 const ready = init();
+/** The worker's global scope (TypeScript's DOM types describe a window). */
+const scope = /** @type {any} */ (self);
 
 addEventListener('message', async (event) => {
   const { id, job } = event.data;
   try {
     await ready;
-    const answer = solve(job, (fraction, label) => postMessage({ id, progress: fraction, label }));
-    postMessage({ id, answer }, [answer.buffer]);
+    const answer = solve(job, (fraction, label) => scope.postMessage({ id, progress: fraction, label }));
+    scope.postMessage({ id, answer }, [answer.buffer]);
   } catch (error) {
-    postMessage({ id, error: error?.message ?? String(error) });
+    scope.postMessage({ id, error: error?.message ?? String(error) });
   }
 });

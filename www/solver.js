@@ -6,11 +6,19 @@
 
 /** Runs solve jobs in a worker; `onProgress(fraction, label)` reports. */
 export class Solver {
+  /** @type {Worker | null} */
   #worker = null;
+  /** @type {{ id: number, generation: number, part: number, reject: (error: Error) => void } | null} */
   #running = null;
   #ids = 0;
 
-  /** Runs `job` (`{ generation, part, job: Uint8Array }` from the session's jobs()); resolves with the answer's bytes. */
+  /**
+   * Runs `job` (`{ generation, part, job: Uint8Array }` from the session's
+   * jobs()); resolves with the answer's bytes.
+   * @param {{ generation: number, part: number, job: Uint8Array }} job
+   * @param {(fraction: number, label: string) => void} [onProgress]
+   * @returns {Promise<Uint8Array>}
+   */
   run(job, onProgress = () => {}) {
     if (this.#running) this.cancel();
     const worker = this.#start();
@@ -50,9 +58,7 @@ export class Solver {
     const { reject } = this.#running;
     this.#running = null;
     this.#stop();
-    const error = new Error('the solve was cancelled');
-    error.cancelled = true;
-    reject(error);
+    reject(Object.assign(new Error('the solve was cancelled'), { cancelled: true }));
   }
 
   /** Stops the worker for good (the view is going away). */

@@ -303,6 +303,8 @@ export class PlateSculptView extends EventTarget {
   setMirror(axis) { return this.#edit((s) => s.setMirror(axis)); }
   /** Colours by the difference from the exact plate (solved in a worker). */
   setDifference(on) { return this.#edit((s) => s.setDifference(on)); }
+  /** Vertices of a built-in surface region's solve mesh, from the next close (default 20000). */
+  setSolveVertices(n) { this.#session.setSolveVertices(n); }
   /** 'auto', 'off' or a vertex count. */
   setRefine(refine) { return this.#edit((s) => s.setRefine(String(refine))); }
   /** `{ model, map }` asked for. */

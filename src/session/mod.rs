@@ -612,6 +612,12 @@ impl Session {
         self.teaching = None;
     }
 
+    /// Vertices of a chart region's solve mesh (the exact plate, the
+    /// harmonic map), from the next solve: 64 to a million.
+    pub fn set_solve_vertices(&mut self, vertices: u32) {
+        self.scene.set_solve_vertices(vertices);
+    }
+
     /// How small regions on a mesh are refined: "auto", "off" or a vertex
     /// count (from the next close).
     pub fn set_refine(&mut self, refine: &str) -> Result<(), SessionError> {

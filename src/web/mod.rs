@@ -404,6 +404,14 @@ impl PlateSculpt {
         self.edit(|s| s.set_difference(on))
     }
 
+    /// Vertices of the solve mesh of a region on a built-in surface (the
+    /// exact plate, the harmonic map), from the next close: 64 to a million
+    /// (default 20000).
+    #[wasm_bindgen(js_name = setSolveVertices)]
+    pub fn set_solve_vertices(&mut self, vertices: u32) {
+        self.session.set_solve_vertices(vertices);
+    }
+
     /// How small regions on a mesh are refined: "auto", "off" or a vertex count.
     #[wasm_bindgen(js_name = setRefine)]
     pub fn set_refine(&mut self, refine: &str) -> Result<(), JsError> {

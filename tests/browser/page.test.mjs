@@ -29,7 +29,10 @@ for (const backend of BACKENDS) {
       assert.deepEqual(shot.at(12, 12), [231, 235, 240]);
       const centre = shot.at(shot.width / 2, shot.height / 2);
       assert.ok(difference(shot, { at: () => [231, 235, 240] }, shot.width / 2, shot.height / 2) > 30, `plane drawn at the centre: ${centre}`);
-      assert.deepEqual(await readoutTexts(page), { D: '0.915751', m: '1.70625', max: '0', region: '0' });
+      // Before a region, the exact plate's readouts are empty.
+      assert.deepEqual(await readoutTexts(page), {
+        D: '0.915751', m: '1.70625', max: '0', region: '0', map: '', paper: '0', exact: '', ratio: '', shape: '', estimate: '',
+      });
     });
 
     it('a clicked triangle closed with Enter bulges with m = 1.70625', async () => {

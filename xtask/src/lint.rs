@@ -32,7 +32,10 @@ pub fn rust(root: &Path) -> Result<(), String> {
     // Every browser build: the page's WebGPU-only and WebGL2 modules, and
     // the solver worker's.
     for (features, name) in [
-        (&["--no-default-features", "--features", "webgpu"][..], "webgpu"),
+        (
+            &["--no-default-features", "--features", "webgpu"][..],
+            "webgpu",
+        ),
         (&["--no-default-features", "--features", "webgl"], "webgl"),
         (&["--no-default-features", "--features", "worker"], "worker"),
     ] {
