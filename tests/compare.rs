@@ -283,3 +283,59 @@ fn a_mirror_deforms_the_image_too() {
     assert!(!overlapping.status.success());
     assert!(String::from_utf8_lossy(&overlapping.stderr).contains("overlap"));
 }
+
+#[test]
+fn the_us_display_image_has_no_flipped_triangle() {
+    use glam::{DVec2, Vec2};
+    use plate_sculpt::geometry::surfaces::BuiltinSurface;
+    use plate_sculpt::scene::{MapKind, Scene};
+    let mut scene = Scene::new(BuiltinSurface::Plane, 96);
+    for (s, t) in [
+        (-1.5, -1.5),
+        (1.5, -1.5),
+        (1.5, 1.5),
+        (0.5, 1.5),
+        (0.5, -0.5),
+        (-0.5, -0.5),
+        (-0.5, 1.5),
+        (-1.5, 1.5),
+    ] {
+        scene.add_chart_point(DVec2::new(s, t)).unwrap();
+    }
+    scene.close().unwrap();
+    let region = scene.region().unwrap();
+    let part = &region.parts()[0];
+    assert_eq!(part.kind, MapKind::Harmonic);
+    let uv = &part.harmonic.as_ref().unwrap().targets;
+    let mut at = vec![None; scene.mesh().vertex_count()];
+    for (k, &v) in part.targets.iter().enumerate() {
+        at[v as usize] = Some(uv[k]);
+    }
+    // Every display triangle with its three corners inside keeps the
+    // orientation its chart triangle has: the image does not fold.
+    let chart: &[Vec2] = scene.mesh().chart().unwrap();
+    let (mut checked, mut flipped) = (0, 0);
+    for t in scene.mesh().triangles() {
+        let (Some(a), Some(b), Some(c)) = (at[t[0] as usize], at[t[1] as usize], at[t[2] as usize])
+        else {
+            continue;
+        };
+        let [p, q, r] = t.map(|v| chart[v as usize].as_dvec2());
+        let chart_sign = (q - p).perp_dot(r - p).signum();
+        let image = (b - a).perp_dot(c - a);
+        checked += 1;
+        if image * chart_sign <= 0.0 {
+            flipped += 1;
+        }
+    }
+    assert!(checked > 1000, "{checked} triangles inside");
+    assert_eq!(flipped, 0, "flipped image triangles");
+    // Positive everywhere inside, nothing on the boundary.
+    let samples = region.weights().samples();
+    for (k, &v) in part.targets.iter().enumerate() {
+        assert!(
+            uv[k].length() < 1.0 && samples[v as usize].weight > 0.0,
+            "vertex {v}"
+        );
+    }
+}

@@ -3,9 +3,11 @@
 // handed in by the runner as window.benchBunny, and a million-vertex mesh
 // in each format) and a region's weights on them; undo of a deformation of
 // about 100k vertices; and a slider change (setForce + readouts) on 1k- and
-// 1M-vertex meshes. Results go to #results as JSON; `cargo xtask bench`
+// 1M-vertex meshes; the exact plate of 16k, 65k and 250k solve vertices in
+// the solver's worker. Results go to #results as JSON; `cargo xtask bench`
 // reads them.
 import { load } from './loader.js';
+import { Solver } from './solver.js';
 
 // The module this browser gets (the WebGPU-only build where WebGPU works);
 // set before the measurements run.
@@ -111,6 +113,52 @@ function slider(app, quads) {
   return { vertices: (quads + 1) ** 2, region: app.readouts().region, usPerChange: us };
 }
 
+/**
+ * The exact plate in the solver's Web Worker, as the page runs it: a disk
+ * of radius 2.5 on the plane with about `vertices` solve vertices; the job
+ * comes from the session, the time from the worker's own clock (its answer's
+ * `exact.seconds`: triangulation, assembly, ordering, factorisation, solve,
+ * reading at the display vertices) and, round trip, from this page's.
+ * Median of `repeats` after one run that starts the worker and compiles its
+ * module.
+ */
+async function exact(app, vertices, repeats) {
+  const disk = Array.from({ length: 128 }, (_, k) => {
+    const t = (2 * Math.PI * k) / 128;
+    return `${(2.5 * Math.cos(t)).toFixed(5)},${(2.5 * Math.sin(t)).toFixed(5)}`;
+  }).join(';');
+  app.setSurface('plane', 160);
+  app.setSolveVertices(vertices);
+  app.loadState(`surface=plane&pts=${disk}&closed=1&model=exact`);
+  const [job] = app.jobs();
+  const solver = new Solver();
+  const worker = [];
+  const roundTrip = [];
+  const finish = [];
+  let solveVertices = 0;
+  for (let i = 0; i <= repeats; i++) {
+    const start = performance.now();
+    const answer = await solver.run(job);
+    const taken = performance.now();
+    app.finishSolve(answer);
+    const done = performance.now();
+    const r = app.readouts();
+    // The first run starts the worker and compiles its module.
+    if (i === 0) continue;
+    worker.push(r.exactSeconds * 1000);
+    roundTrip.push(taken - start);
+    finish.push(done - taken);
+    solveVertices = r.exactVertices;
+  }
+  solver.destroy();
+  return {
+    vertices: solveVertices,
+    workerMs: median(worker),
+    roundTripMs: median(roundTrip),
+    finishMs: median(finish),
+  };
+}
+
 const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('canvas'));
 const out = document.getElementById('results');
 try {
@@ -128,6 +176,11 @@ try {
   const app = await PlateSculpt.create(canvas, 'plane');
   results.backend = app.backend;
   results.slider = { '1k': slider(app, 31), '1M': slider(app, 999) };
+  results.exact = {
+    '16k': await exact(app, 16_000, 5),
+    '65k': await exact(app, 65_000, 3),
+    '250k': await exact(app, 250_000, 1),
+  };
   out.textContent = JSON.stringify(results, null, 2);
   out.dataset.done = 'true';
 } catch (error) {

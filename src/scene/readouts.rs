@@ -164,6 +164,16 @@ impl Readouts {
             ),
             ("exactAt", Value::Point(self.exact.map(|e| e.at))),
             (
+                "exactVertices",
+                self.exact
+                    .map_or(Value::Missing, |e| Value::Count(e.vertices)),
+            ),
+            (
+                "exactSeconds",
+                self.exact
+                    .map_or(Value::Missing, |e| Value::Number(e.seconds)),
+            ),
+            (
                 "failure",
                 self.failure.clone().map_or(Value::Missing, Value::Text),
             ),

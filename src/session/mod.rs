@@ -699,6 +699,7 @@ impl Session {
     fn replace_scene(&mut self, mut scene: Scene, pose: CameraPose, overlay: OverlayOptions) {
         scene.set_solve_mode(self.scene.solve_mode());
         scene.set_refine(self.scene.refine());
+        scene.set_solve_vertices(self.scene.solve_vertices());
         self.scene = scene;
         self.mesh_generation = self.scene.mesh_generation();
         self.show_camera(pose);

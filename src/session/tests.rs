@@ -190,6 +190,7 @@ fn the_viewport_stays_usable_whatever_the_page_says() {
 }
 
 /// The U from the plane's chart: not star-shaped from its centroid.
+#[cfg(feature = "solver")]
 const U: [(f64, f64); 8] = [
     (-1.5, -1.5),
     (1.5, -1.5),

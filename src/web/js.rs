@@ -19,7 +19,8 @@ export interface Readouts {
   map: 'radial' | 'harmonic' | null; regions: number[]; solving: boolean;
   paper: number; estimate: number | null; estimateNote: string | null;
   exact: number | null; exactCentre: number | null; ratio: number | null; shape: number | null;
-  exactAt: [number, number, number] | null; failure: string | null;
+  exactAt: [number, number, number] | null; exactVertices: number | null; exactSeconds: number | null;
+  failure: string | null;
 }
 /** The plate parameters as the sliders show them. */
 export interface Plate { E: number; nu: number; h: number; q: number; axis: 'x' | 'y' | 'z' | 'normal'; }

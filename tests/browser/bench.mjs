@@ -26,6 +26,10 @@ try {
     for (const [name, ms] of Object.entries(results.meshes.weights)) console.log(`  region weights ${name.padEnd(6)} ${ms.toFixed(2).padStart(8)} ms`);
     console.log(`  undo + redo of 100k of 1M vertices ${results.meshes.undoRedo100k.toFixed(1)} ms`);
   }
+  console.log('exact plate in the solver worker (median; worker = its own clock, round trip = posted to answered):');
+  for (const [name, r] of Object.entries(results.exact)) {
+    console.log(`  ${name.padEnd(6)} ${String(r.vertices).padStart(8)} solve vertices  worker ${r.workerMs.toFixed(0).padStart(6)} ms  round trip ${r.roundTripMs.toFixed(0).padStart(6)} ms  answer taken ${r.finishMs.toFixed(1).padStart(6)} ms`);
+  }
   console.log('slider change (setForce + readouts, wasm):');
   for (const [name, r] of Object.entries(results.slider)) {
     console.log(`  ${name.padEnd(14)} ${String(r.vertices).padStart(8)} vertices  ${r.usPerChange.toFixed(2).padStart(8)} µs per change (region ${r.region})`);

@@ -21,6 +21,7 @@ pub fn run() -> Result<(), String> {
     tools::run(
         tools::cargo()
             .args(["bench", "--bench", "weights", "--bench", "mesh"])
+            .args(["--bench", "exact", "--bench", "harmonic"])
             .env("PLATE_SCULPT_BUNNY", &bunny)
             .current_dir(&root),
     )?;
@@ -42,8 +43,21 @@ pub fn run() -> Result<(), String> {
             ns / vertices
         );
     }
+    println!(
+        "the exact plate, a disk (native, median of mesh + assemble + analyse + factor + solve):"
+    );
+    for name in ["16k", "65k", "250k"] {
+        let mesh = median_ns(&criterion.join("exact-mesh/disk").join(name))?;
+        let solve = median_ns(&criterion.join("exact-solve/disk").join(name))?;
+        println!(
+            "  {name:<6} triangulate {:>7.1} ms  solve {:>7.1} ms  total {:>7.1} ms",
+            mesh / 1e6,
+            solve / 1e6,
+            (mesh + solve) / 1e6
+        );
+    }
     println!("slider change (Scene::set_plate + readouts, native, median):");
-    for name in ["1k", "1M"] {
+    for name in ["1k", "1k-exact", "1M", "1M-exact"] {
         let ns = median_ns(&criterion.join("slider").join(name))?;
         println!("  {name:<14} {ns:>8.1} ns per change");
     }
