@@ -15,6 +15,12 @@ pub fn rust(root: &Path) -> Result<(), String> {
             .args(["fmt", "--all", "--check"])
             .current_dir(root),
     )?;
+    // The fuzz crate is a workspace of its own (built by cargo fuzz alone).
+    tools::run(
+        tools::cargo()
+            .args(["fmt", "--check", "--manifest-path", "tests/fuzz/Cargo.toml"])
+            .current_dir(root),
+    )?;
     tools::step("Lint: cargo clippy (native, all targets, warnings are errors)");
     tools::run(
         tools::cargo()

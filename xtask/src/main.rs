@@ -1,8 +1,10 @@
-//! `cargo xtask build | serve | test`: the project's own build steps, which
-//! install what they need (wasm target, the wasm-bindgen CLI at the version
-//! in Cargo.lock, npm packages, Debian's Chromium) before using it.
+//! `cargo xtask build | serve | test | bench | dist | fuzz`: the project's
+//! own build steps, which install what they need (wasm target, the
+//! wasm-bindgen CLI at the version in Cargo.lock, npm packages, Debian's
+//! Chromium, the nightly toolchain and cargo-fuzz) before using it.
 
 mod bench;
+mod fuzz;
 mod lint;
 mod serve;
 mod size;
@@ -35,8 +37,8 @@ enum Command {
     },
     /// Run every test: the lint gate (rustfmt, clippy natively and for
     /// wasm32, the TypeScript check of www/), Rust (unit, integration, CLI,
-    /// benchmarks once) and the browser tests in headless Chromium on
-    /// WebGPU and WebGL2.
+    /// benchmarks once), a few seconds of every fuzz target and the browser
+    /// tests in headless Chromium on WebGPU and WebGL2.
     Test,
     /// Measure: the native benchmarks (criterion) and the same steps in
     /// headless Chromium; prints ns/vertex for both.
@@ -44,6 +46,22 @@ enum Command {
     /// Write dist/: an optimised static folder to copy to any web server;
     /// prints every file's size, raw and gzipped.
     Dist,
+    /// Fuzz the file readers, the link parser and the scene's edits
+    /// (cargo fuzz on nightly, both installed when missing).
+    Fuzz {
+        /// Seconds each target runs (0: each input of the corpora once).
+        #[arg(long, default_value_t = 20)]
+        seconds: u64,
+        /// Targets run at the same time.
+        #[arg(long, default_value_t = 1)]
+        parallel: usize,
+        /// Stop each target after this many executions if sooner.
+        #[arg(long)]
+        runs: Option<u64>,
+        /// One target (obj, stl_ascii, stl_binary, ply_ascii, ply_binary_le,
+        /// ply_binary_be, glb, link, scene); all when left out.
+        target: Option<String>,
+    },
 }
 
 /// The workspace root (the parent of this crate's directory).
@@ -64,6 +82,20 @@ fn main() -> ExitCode {
         Command::Test => test(),
         Command::Bench => bench::run(),
         Command::Dist => wasm::dist().and_then(|dir| size::report(&dir).map(|_| ())),
+        Command::Fuzz {
+            seconds,
+            parallel,
+            runs,
+            target,
+        } => fuzz::run(
+            &root(),
+            &fuzz::Options {
+                seconds,
+                parallel,
+                runs,
+                target,
+            },
+        ),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -98,6 +130,17 @@ fn test() -> Result<(), String> {
         tools::cargo()
             .args(["test", "--workspace", "--doc"])
             .current_dir(&root),
+    )?;
+    // A few seconds each: the seeds, the regressions and what the fuzzer
+    // finds from them in that time (the campaign is docs/hardening.md's).
+    fuzz::run(
+        &root,
+        &fuzz::Options {
+            seconds: fuzz::SMOKE_SECONDS,
+            parallel: 2,
+            runs: None,
+            target: None,
+        },
     )?;
     wasm::build()?;
     lint::types(&root)?;

@@ -1,0 +1,209 @@
+//! Allocation bombs: files whose headers claim far more than they hold, or
+//! that make a little data count many times, each refused with its message
+//! and without reserving what it claims. The peak is measured by a counting
+//! allocator (tests/fuzz/src/alloc.rs, this binary's global allocator) and
+//! asserted with a generous bound; the times are measured and written in
+//! docs/hardening.md, not asserted.
+
+#[path = "fuzz/src/alloc.rs"]
+#[allow(dead_code)]
+mod alloc;
+
+use alloc::Counting;
+use plate_sculpt::io;
+use std::sync::{Mutex, MutexGuard};
+use std::time::Instant;
+
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+/// One test at a time, from its first allocation to its last, so that
+/// each peak is its own (the counter sees every thread's allocations).
+static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
+
+/// Holds the other tests back until the guard is dropped.
+fn alone() -> MutexGuard<'static, ()> {
+    ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+const MIB: usize = 1 << 20;
+
+/// Imports `bytes` as `name`: the message (or the counts, if accepted), the
+/// peak of memory above what was live before, and the time taken.
+fn measure(bytes: &[u8], name: &str) -> (Result<String, String>, usize, f64) {
+    let live = Counting::live();
+    Counting::reset_peak();
+    let start = Instant::now();
+    let outcome = io::import(bytes, name).map(|i| {
+        format!(
+            "{} vertices, {} triangles",
+            i.mesh.vertex_count(),
+            i.mesh.triangle_count()
+        )
+    });
+    let seconds = start.elapsed().as_secs_f64();
+    let peak = Counting::peak().saturating_sub(live);
+    println!(
+        "{name}: {} bytes, {:.3} s, peak {:.1} MiB: {}",
+        bytes.len(),
+        seconds,
+        peak as f64 / MIB as f64,
+        match &outcome {
+            Ok(counts) => counts.clone(),
+            Err(e) => e.to_string(),
+        }
+    );
+    (outcome.map_err(|e| e.to_string()), peak, seconds)
+}
+
+/// Asserts that `bytes` is refused with `message` within `mib` MiB.
+#[track_caller]
+fn refused(bytes: &[u8], name: &str, message: &str, mib: usize) {
+    let (outcome, peak, _) = measure(bytes, name);
+    assert_eq!(outcome, Err(message.to_string()));
+    assert!(
+        peak <= mib * MIB,
+        "{name} took {:.1} MiB to refuse",
+        peak as f64 / MIB as f64
+    );
+}
+
+fn ply_header(format: &str, vertices: u64, vertex_type: &str, faces: u64, index: &str) -> Vec<u8> {
+    format!(
+        "ply\nformat {format} 1.0\nelement vertex {vertices}\nproperty {vertex_type} x\n\
+         property {vertex_type} y\nproperty {vertex_type} z\nelement face {faces}\n\
+         property list uchar {index} vertex_indices\nend_header\n"
+    )
+    .into_bytes()
+}
+
+/// A binary little-endian triangle (three float vertices, one face) after
+/// `header`, with `index` as the face's last corner.
+fn ply_triangle(mut bytes: Vec<u8>, index: u32) -> Vec<u8> {
+    for c in [0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0] {
+        bytes.extend_from_slice(&c.to_le_bytes());
+    }
+    bytes.push(3);
+    for i in [0, 1, index] {
+        bytes.extend_from_slice(&i.to_le_bytes());
+    }
+    bytes
+}
+
+/// A GLB of `json` (padded) and `bin`.
+fn glb(json: &str, bin: &[u8]) -> Vec<u8> {
+    let mut json = json.as_bytes().to_vec();
+    while json.len() % 4 != 0 {
+        json.push(b' ');
+    }
+    let total = 12 + 8 + json.len() + 8 + bin.len();
+    let mut out = Vec::with_capacity(total);
+    out.extend_from_slice(b"glTF");
+    out.extend_from_slice(&2u32.to_le_bytes());
+    out.extend_from_slice(&(total as u32).to_le_bytes());
+    out.extend_from_slice(&(json.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"JSON");
+    out.extend_from_slice(&json);
+    out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"BIN\0");
+    out.extend_from_slice(bin);
+    out
+}
+
+#[test]
+fn a_ply_announcing_four_billion_vertices() {
+    let _alone = alone();
+    let bytes = ply_triangle(
+        ply_header("binary_little_endian", 4_000_000_000, "float", 1, "uint"),
+        2,
+    );
+    refused(
+        &bytes,
+        "billions.ply",
+        "billions.ply ends early: its header announces 4000000000 vertices (48000000000 bytes) \
+         but only 49 bytes are left for them",
+        1,
+    );
+}
+
+#[test]
+fn an_ascii_ply_announcing_two_billion_faces() {
+    let _alone = alone();
+    let mut bytes = ply_header("ascii", 3, "float", 2_000_000_000, "int");
+    bytes.extend_from_slice(b"0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    refused(
+        &bytes,
+        "faces.ply",
+        "faces.ply ends early: its header announces 2000000000 faces but only 9 bytes are left for them",
+        1,
+    );
+}
+
+#[test]
+fn a_binary_stl_counting_two_to_the_31_triangles() {
+    let _alone = alone();
+    let mut bytes = vec![b' '; 80];
+    bytes.extend_from_slice(&(1u32 << 31).to_le_bytes());
+    bytes.extend_from_slice(&[0; 50]);
+    refused(
+        &bytes,
+        "count.stl",
+        "count.stl ends early: its header announces 2147483648 triangles (107374182484 bytes) \
+         but the file has 134 bytes",
+        1,
+    );
+}
+
+#[test]
+fn a_glb_accessor_of_a_billion_vertices_in_36_bytes() {
+    let _alone = alone();
+    let json = r#"{"asset":{"version":"2.0"},"buffers":[{"byteLength":36}],
+        "bufferViews":[{"buffer":0,"byteLength":36}],
+        "accessors":[{"bufferView":0,"componentType":5126,"count":1000000000,"type":"VEC3"}],
+        "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}]}"#;
+    refused(
+        &glb(json, &[0; 36]),
+        "billion.glb",
+        "billion.glb is not a valid GLB file: accessor 0 needs 12000000000 bytes of buffer view 0, \
+         which has 36",
+        1,
+    );
+}
+
+#[test]
+fn an_obj_face_of_1_2_million_corners() {
+    let _alone = alone();
+    // Three vertices, and one face through vertices 1 to 1 200 000.
+    let mut obj = String::from("v 0 0 0\nv 1 0 0\nv 0 1 0\nf");
+    for i in 1..=1_200_000 {
+        obj += &format!(" {i}");
+    }
+    obj.push('\n');
+    refused(
+        obj.as_bytes(),
+        "corners.obj",
+        "corners.obj: face 1 refers to vertex 4 but the file has 3 vertices",
+        128,
+    );
+}
+
+#[test]
+fn an_index_of_four_billion() {
+    let _alone = alone();
+    let bytes = ply_triangle(
+        ply_header("binary_little_endian", 3, "float", 1, "uint"),
+        4_000_000_000,
+    );
+    refused(
+        &bytes,
+        "index.ply",
+        "index.ply: face 1 refers to vertex 4000000000 but the file has 3 vertices",
+        1,
+    );
+    refused(
+        b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4000000000\n",
+        "index.obj",
+        "index.obj: face 1 refers to vertex 4000000000 but the file has 3 vertices",
+        1,
+    );
+}
