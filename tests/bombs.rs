@@ -10,7 +10,7 @@
 mod alloc;
 
 use alloc::Counting;
-use plate_sculpt::io;
+use plate_sculpt::io::{self, MAX_LISTED_VERTICES, MAX_TRIANGLES};
 use std::sync::{Mutex, MutexGuard};
 use std::time::Instant;
 
@@ -205,5 +205,95 @@ fn an_index_of_four_billion() {
         "index.obj",
         "index.obj: face 1 refers to vertex 4000000000 but the file has 3 vertices",
         1,
+    );
+}
+
+// The bombs below were found by trying as an attacker would, beyond the six
+// above: each held far more than 2 GiB before the readers counted what a file
+// lists, not only what it claims.
+
+#[test]
+fn a_ply_of_one_byte_coordinates_lists_too_many_vertices() {
+    let _alone = alone();
+    // 3 bytes a vertex: 256 MiB would list 89 million vertices, 1 GiB of
+    // positions (2.4 GiB while the array grows); one more than the limit
+    // is refused before any is read.
+    let n = MAX_LISTED_VERTICES + 1;
+    let mut bytes = ply_header("binary_little_endian", n as u64, "uchar", 1, "uint");
+    bytes.resize(bytes.len() + 3 * n, 0);
+    bytes.push(3);
+    for i in [0u32, 1, 2] {
+        bytes.extend_from_slice(&i.to_le_bytes());
+    }
+    refused(
+        &bytes,
+        "bytes.ply",
+        &format!(
+            "bytes.ply lists more than {MAX_LISTED_VERTICES} vertices (before equal ones are joined), \
+             the most this program reads"
+        ),
+        1,
+    );
+}
+
+#[test]
+fn a_glb_strip_of_byte_indices_is_refused_before_it_is_read() {
+    let _alone = alone();
+    // One byte an index, a triangle an index: 256 MiB would make 268 million
+    // triangles (4.3 GiB of indices and corners) before the count was checked.
+    let indices = MAX_TRIANGLES + 3;
+    let json = format!(
+        r#"{{"asset":{{"version":"2.0"}},"buffers":[{{"byteLength":{total}}}],
+        "bufferViews":[{{"buffer":0,"byteLength":36}},{{"buffer":0,"byteOffset":36,"byteLength":{indices}}}],
+        "accessors":[{{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}},
+                     {{"bufferView":1,"componentType":5121,"count":{indices},"type":"SCALAR"}}],
+        "meshes":[{{"primitives":[{{"attributes":{{"POSITION":0}},"indices":1,"mode":5}}]}}]}}"#,
+        total = 36 + indices
+    );
+    let mut bin = vec![0u8; 36 + indices];
+    bin[12..16].copy_from_slice(&1.0f32.to_le_bytes());
+    refused(
+        &glb(&json, &bin),
+        "strip.glb",
+        &format!(
+            "strip.glb has more than {MAX_TRIANGLES} triangles, the most this program handles"
+        ),
+        1,
+    );
+}
+
+#[test]
+fn a_glb_whose_primitives_all_use_one_accessor() {
+    let _alone = alone();
+    // 120 000 vertices (1.4 MiB) used by 101 primitives would list 12.1
+    // million; each primitive counts, and the one past the limit is refused.
+    let vertices = 120_000;
+    let primitive = r#"{"attributes":{"POSITION":0},"indices":1}"#;
+    let primitives = vec![primitive; 101].join(",");
+    let json = format!(
+        r#"{{"asset":{{"version":"2.0"}},"buffers":[{{"byteLength":{total}}}],
+        "bufferViews":[{{"buffer":0,"byteLength":{positions}}},{{"buffer":0,"byteOffset":{positions},"byteLength":12}}],
+        "accessors":[{{"bufferView":0,"componentType":5126,"count":{vertices},"type":"VEC3"}},
+                     {{"bufferView":1,"componentType":5125,"count":3,"type":"SCALAR"}}],
+        "meshes":[{{"primitives":[{primitives}]}}]}}"#,
+        positions = 12 * vertices,
+        total = 12 * vertices + 12
+    );
+    let mut bin = vec![0u8; 12 * vertices + 12];
+    for (v, chunk) in bin[..12 * vertices].chunks_exact_mut(12).enumerate() {
+        chunk[..4].copy_from_slice(&(v as f32).to_le_bytes());
+    }
+    for (i, chunk) in bin[12 * vertices..].chunks_exact_mut(4).enumerate() {
+        chunk.copy_from_slice(&(i as u32).to_le_bytes());
+    }
+    // What 100 primitives hold: 12 million positions, 137 MiB, and a little more.
+    refused(
+        &glb(&json, &bin),
+        "shared.glb",
+        &format!(
+            "shared.glb lists more than {MAX_LISTED_VERTICES} vertices (before equal ones are joined), \
+             the most this program reads"
+        ),
+        400,
     );
 }

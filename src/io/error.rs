@@ -100,6 +100,18 @@ pub enum ImportError {
         /// The most vertices accepted.
         limit: usize,
     },
+    /// More vertices listed than
+    /// [`MAX_LISTED_VERTICES`](super::MAX_LISTED_VERTICES), counted before
+    /// welding.
+    #[error(
+        "{file} lists more than {limit} vertices (before equal ones are joined), the most this program reads"
+    )]
+    TooManyListedVertices {
+        /// The file's name.
+        file: String,
+        /// The most vertices read.
+        limit: usize,
+    },
     /// More triangles than [`MAX_TRIANGLES`](super::MAX_TRIANGLES), counted
     /// after splitting polygons.
     #[error("{file} has more than {limit} triangles, the most this program handles")]
@@ -125,6 +137,7 @@ impl ImportError {
             | ImportError::IndexOutOfRange { file, .. }
             | ImportError::NoFaces { file }
             | ImportError::TooManyVertices { file, .. }
+            | ImportError::TooManyListedVertices { file, .. }
             | ImportError::TooManyTriangles { file, .. } => file,
         }
     }
@@ -160,6 +173,7 @@ pub(crate) enum Problem {
     },
     NoFaces,
     TooManyVertices,
+    TooManyListedVertices,
     TooManyTriangles,
 }
 
@@ -193,6 +207,10 @@ impl Problem {
             Problem::TooManyVertices => ImportError::TooManyVertices {
                 file,
                 limit: super::MAX_VERTICES,
+            },
+            Problem::TooManyListedVertices => ImportError::TooManyListedVertices {
+                file,
+                limit: super::MAX_LISTED_VERTICES,
             },
             Problem::TooManyTriangles => ImportError::TooManyTriangles {
                 file,

@@ -9,7 +9,7 @@
 use super::MAX_TRIANGLES;
 use super::error::Problem;
 use super::json::Json;
-use super::weld::{RawMesh, check_finite};
+use super::weld::{RawMesh, check_finite, check_listed};
 use crate::geometry::mesh::Mesh;
 use glam::{Mat4, Quat, Vec3};
 
@@ -182,8 +182,8 @@ impl<'a> Gltf<'a> {
             .and_then(|a| a.get("POSITION"))
             .and_then(Json::as_usize)
             .ok_or_else(|| invalid("a primitive has no POSITION attribute"))?;
-        let positions = self.positions(position)?;
         let base = mesh.positions.len();
+        let positions = self.positions(position, base)?;
         let identity = transform == Mat4::IDENTITY;
         for (i, p) in positions.into_iter().enumerate() {
             check_finite(p, "vertex", base + i + 1)?;
@@ -202,7 +202,11 @@ impl<'a> Gltf<'a> {
                 let a = a
                     .as_usize()
                     .ok_or_else(|| invalid("a primitive's indices are not an index"))?;
-                self.indices(a)?
+                // No more indices than the triangles left make: a strip of
+                // byte indices would otherwise list 3 × 256 million corners.
+                let left = MAX_TRIANGLES.saturating_sub(mesh.triangles.len());
+                let most = if mode == 4 { 3 * left + 2 } else { left + 2 };
+                self.indices(a, most)?
             }
             None => (0..count as u32).collect(),
         };
@@ -325,8 +329,11 @@ impl<'a> Gltf<'a> {
         })
     }
 
-    fn positions(&self, a: usize) -> Result<Vec<Vec3>, Problem> {
+    /// The positions of accessor `a`, refused if they would take the
+    /// vertices listed past [`MAX_LISTED_VERTICES`](super::MAX_LISTED_VERTICES).
+    fn positions(&self, a: usize, listed: usize) -> Result<Vec<Vec3>, Problem> {
         let (data, stride, count, accessor) = self.accessor(a, 12)?;
+        check_listed(listed, count)?;
         let component = accessor.get("componentType").and_then(Json::as_usize);
         let kind = accessor.get("type").and_then(Json::as_str);
         if component != Some(FLOAT) || kind != Some("VEC3") {
@@ -345,7 +352,8 @@ impl<'a> Gltf<'a> {
             .collect())
     }
 
-    fn indices(&self, a: usize) -> Result<Vec<u32>, Problem> {
+    /// The indices of accessor `a`, refused if there are more than `most`.
+    fn indices(&self, a: usize, most: usize) -> Result<Vec<u32>, Problem> {
         let accessor = self.index("accessors", a)?;
         let size = match accessor.get("componentType").and_then(Json::as_usize) {
             Some(UNSIGNED_BYTE) => 1,
@@ -358,6 +366,9 @@ impl<'a> Gltf<'a> {
             }
         };
         let (data, stride, count, _) = self.accessor(a, size)?;
+        if count > most {
+            return Err(Problem::TooManyTriangles);
+        }
         Ok((0..count)
             .map(|i| {
                 let at = i * stride;

@@ -64,6 +64,16 @@ pub const MAX_VERTICES: usize = 2_000_000;
 /// for 30 million triangles, more memory than a tab has.
 pub const MAX_TRIANGLES: usize = 2 * MAX_VERTICES;
 
+/// The most vertices a file may list before equal ones are welded: 12
+/// million, the corners of [`MAX_TRIANGLES`] triangles listed one by one as
+/// STL does.
+///
+/// Without it a file could list far more vertices than it has distinct
+/// ones and make the reader hold them all: a PLY of one-byte coordinates
+/// lists 89 million vertices in 256 MiB (over 2 GiB of positions), and a
+/// GLB whose primitives all use one large accessor lists it again for each.
+pub const MAX_LISTED_VERTICES: usize = 3 * MAX_TRIANGLES;
+
 /// A mesh file format this module reads and writes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum MeshFormat {

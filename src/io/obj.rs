@@ -71,7 +71,7 @@ pub(crate) fn read(bytes: &[u8]) -> Result<RawMesh, Problem> {
                 }
                 let p = Vec3::from_array(xyz);
                 check_finite(p, "vertex", mesh.positions.len() + 1)?;
-                mesh.positions.push(p);
+                mesh.push_position(p)?;
             }
             Some(b"f") => {
                 faces += 1;

@@ -5,7 +5,7 @@
 
 use super::error::Problem;
 use super::text::{Words, parse_f32, parse_i64, quote};
-use super::weld::{RawMesh, check_finite};
+use super::weld::{RawMesh, check_finite, check_listed};
 use super::{MAX_TRIANGLES, MAX_VERTICES};
 use crate::geometry::mesh::Mesh;
 use glam::Vec3;
@@ -420,6 +420,7 @@ fn read_data(header: &Header, mut values: impl Values) -> Result<RawMesh, Proble
                     "its vertex element has no x, y and z properties".into(),
                 ));
             };
+            check_listed(0, element.count)?;
             mesh.positions.reserve(element.count.min(MAX_VERTICES * 4));
             for i in 0..element.count {
                 let mut p = Vec3::ZERO;

@@ -162,7 +162,7 @@ fn read_ascii(bytes: &[u8]) -> Result<RawMesh, Problem> {
                         let p = Vec3::from_array(xyz);
                         check_finite(p, "triangle", facets)?;
                         corners.push(mesh.positions.len() as u32);
-                        mesh.positions.push(p);
+                        mesh.push_position(p)?;
                     }
                     Some(b"endloop") => break,
                     Some(word) => {

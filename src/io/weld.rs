@@ -2,7 +2,7 @@
 //! triangles into them), and the welding of corners that share a position.
 
 use super::error::Problem;
-use super::{MAX_TRIANGLES, MAX_VERTICES};
+use super::{MAX_LISTED_VERTICES, MAX_TRIANGLES, MAX_VERTICES};
 use glam::Vec3;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hash, Hasher};
@@ -16,6 +16,14 @@ pub(crate) struct RawMesh {
 }
 
 impl RawMesh {
+    /// Adds a vertex, unless the file has already listed
+    /// [`MAX_LISTED_VERTICES`].
+    pub fn push_position(&mut self, p: Vec3) -> Result<(), Problem> {
+        check_listed(self.positions.len(), 1)?;
+        self.positions.push(p);
+        Ok(())
+    }
+
     /// Adds a polygon of three or more corners as a fan around its first
     /// corner (right for the convex polygons OBJ and PLY writers emit).
     pub fn push_polygon(&mut self, corners: &[u32]) -> Result<(), Problem> {
@@ -25,6 +33,16 @@ impl RawMesh {
         for pair in corners[1..].windows(2) {
             self.triangles.push([corners[0], pair[0], pair[1]]);
         }
+        Ok(())
+    }
+}
+
+/// Fails unless `more` vertices can follow the `listed` ones within
+/// [`MAX_LISTED_VERTICES`].
+pub(crate) fn check_listed(listed: usize, more: usize) -> Result<(), Problem> {
+    if more > MAX_LISTED_VERTICES.saturating_sub(listed) {
+        Err(Problem::TooManyListedVertices)
+    } else {
         Ok(())
     }
 }
