@@ -297,3 +297,51 @@ fn a_glb_whose_primitives_all_use_one_accessor() {
         400,
     );
 }
+
+/// Positions whose welding keys all hash alike under the reader's hash
+/// (the multiply-xor of its three coordinate words, then MurmurHash3's
+/// finaliser): for any z there is one (x, y) that gives the same word.
+fn colliding_positions(n: usize) -> Vec<[f32; 3]> {
+    const C1: u64 = 0x9e37_79b9_7f4a_7c15;
+    const C2: u64 = 0xc2b2_ae3d_27d4_eb4f;
+    // C1 is odd, so it has an inverse modulo 2^64 (Newton's iteration).
+    let mut inverse: u64 = 1;
+    for _ in 0..6 {
+        inverse = inverse.wrapping_mul(2u64.wrapping_sub(C1.wrapping_mul(inverse)));
+    }
+    let finite = |bits: u32| (bits >> 23) & 0xff != 0xff && bits & 0x7fff_ffff != 0;
+    let target = 0x0123_4567_89ab_cdef_u64;
+    let mut out = Vec::with_capacity(n);
+    let mut z = 1.0f32.to_bits();
+    while out.len() < n {
+        z += 1;
+        let xy = (target ^ u64::from(z).wrapping_mul(C2)).wrapping_mul(inverse);
+        let (x, y) = (xy as u32, (xy >> 32) as u32);
+        if finite(x) && finite(y) {
+            out.push([f32::from_bits(x), f32::from_bits(y), f32::from_bits(z)]);
+        }
+    }
+    out
+}
+
+#[test]
+fn colliding_positions_weld_in_linear_time() {
+    let _alone = alone();
+    // 200 000 of them took 36 s with the hash, and would take hours in a
+    // test build: this test would hang, not fail.
+    for n in [200_000] {
+        let mut bytes = ply_header("binary_little_endian", n as u64, "float", 1, "uint");
+        for p in colliding_positions(n) {
+            for c in p {
+                bytes.extend_from_slice(&c.to_le_bytes());
+            }
+        }
+        bytes.push(3);
+        for i in [0u32, 1, 2] {
+            bytes.extend_from_slice(&i.to_le_bytes());
+        }
+        let (outcome, _, seconds) = measure(&bytes, "collisions.ply");
+        assert_eq!(outcome, Ok(format!("{n} vertices, 1 triangles")));
+        println!("{n} colliding vertices: {seconds:.3} s");
+    }
+}

@@ -4,8 +4,6 @@
 use super::error::Problem;
 use super::{MAX_LISTED_VERTICES, MAX_TRIANGLES, MAX_VERTICES};
 use glam::Vec3;
-use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hash, Hasher};
 
 /// A file's vertices and triangles before welding. The readers check
 /// finiteness and index ranges themselves, in their own numbering.
@@ -68,27 +66,46 @@ pub(crate) struct Welded {
 
 /// Merges vertices with exactly equal positions (bit for bit, with -0.0 equal
 /// to 0.0), keeping the first of each; vertices no face uses stay.
+///
+/// Equal positions are found by sorting, not hashing: any fixed hash lets a
+/// file list positions that all collide (they can be computed for the hash
+/// this used before, and 40 000 of them took 1.4 s, 2 million an hour),
+/// while a sort costs n log n whatever the file holds.
 pub(crate) fn weld(raw: RawMesh) -> Result<Welded, Problem> {
     if raw.triangles.is_empty() {
         return Err(Problem::NoFaces);
     }
-    let mut first: HashMap<Key, u32, BuildHasherDefault<KeyHasher>> =
-        HashMap::with_capacity_and_hasher(
-            raw.positions.len().min(MAX_VERTICES),
-            Default::default(),
-        );
+    // Each vertex as its key's bits above its index: sorted, equal
+    // positions lie together, the first listed first.
+    let mut order: Vec<u128> = raw
+        .positions
+        .iter()
+        .enumerate()
+        .map(|(i, &p)| Key::of(p).bits() << 32 | i as u128)
+        .collect();
+    order.sort_unstable();
+    // The first vertex at each vertex's position...
+    let mut new_index = vec![0u32; raw.positions.len()];
+    for run in order.chunk_by(|a, b| a >> 32 == b >> 32) {
+        let first = run[0] as u32;
+        for &v in run {
+            new_index[v as u32 as usize] = first;
+        }
+    }
+    drop(order);
+    // ...becomes, in the order they are listed, the number of its position.
     let mut positions = Vec::with_capacity(raw.positions.len().min(MAX_VERTICES));
-    let mut new_index = Vec::with_capacity(raw.positions.len());
-    for &p in &raw.positions {
-        let next = positions.len() as u32;
-        let index = *first.entry(Key::of(p)).or_insert(next);
-        if index == next {
+    for (v, &p) in raw.positions.iter().enumerate() {
+        let first = new_index[v] as usize;
+        if first == v {
             if positions.len() == MAX_VERTICES {
                 return Err(Problem::TooManyVertices);
             }
+            new_index[v] = positions.len() as u32;
             positions.push(p);
+        } else {
+            new_index[v] = new_index[first];
         }
-        new_index.push(index);
     }
     // The readers check indices; this keeps a miss an error, not a panic.
     let vertices = raw.positions.len();
@@ -119,45 +136,11 @@ impl Key {
     fn of(p: Vec3) -> Self {
         Key(p.to_array().map(|c| if c == 0.0 { 0 } else { c.to_bits() }))
     }
-}
 
-impl Hash for Key {
-    // One well-mixed word instead of std's SipHash over 12 bytes: welding a
-    // million-vertex file spends most of its time here. The files are the
-    // user's own, so there is no adversary to fear collisions from.
-    fn hash<H: Hasher>(&self, state: &mut H) {
-        let [x, y, z] = self.0.map(u64::from);
-        let mut h = (x | y << 32).wrapping_mul(0x9e37_79b9_7f4a_7c15)
-            ^ z.wrapping_mul(0xc2b2_ae3d_27d4_eb4f);
-        // MurmurHash3's finaliser: every input bit reaches every output bit,
-        // so grid coordinates that differ in few bits still spread out.
-        h ^= h >> 33;
-        h = h.wrapping_mul(0xff51_afd7_ed55_8ccd);
-        h ^= h >> 33;
-        h = h.wrapping_mul(0xc4ce_b9fe_1a85_ec53);
-        h ^= h >> 33;
-        state.write_u64(h);
-    }
-}
-
-/// Passes on the one word [`Key`] writes.
-#[derive(Default)]
-struct KeyHasher(u64);
-
-impl Hasher for KeyHasher {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-
-    fn write(&mut self, bytes: &[u8]) {
-        // Only `write_u64` is used; this keeps any other use well defined.
-        for &b in bytes {
-            self.0 = (self.0.rotate_left(8) ^ u64::from(b)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
-        }
-    }
-
-    fn write_u64(&mut self, word: u64) {
-        self.0 = word;
+    /// The three words in one number, x highest.
+    fn bits(self) -> u128 {
+        let [x, y, z] = self.0.map(u128::from);
+        x << 64 | y << 32 | z
     }
 }
 
