@@ -4,13 +4,16 @@
 //! allocator (tests/fuzz/src/alloc.rs, this binary's global allocator) and
 //! asserted with a generous bound; the times are measured and written in
 //! docs/hardening.md, not asserted.
+//!
+//! `cargo test --release --test bombs -- --ignored --nocapture` also reads
+//! the largest files the limits accept and prints their peaks.
 
 #[path = "fuzz/src/alloc.rs"]
 #[allow(dead_code)]
 mod alloc;
 
 use alloc::Counting;
-use plate_sculpt::io::{self, MAX_LISTED_VERTICES, MAX_TRIANGLES};
+use plate_sculpt::io::{self, MAX_LISTED_VERTICES, MAX_TRIANGLES, MeshFormat};
 use std::sync::{Mutex, MutexGuard};
 use std::time::Instant;
 
@@ -298,6 +301,69 @@ fn a_glb_whose_primitives_all_use_one_accessor() {
     );
 }
 
+/// A grid of `side` × `side` vertices (not flat, so that no two triangles
+/// lie in one plane), two triangles a cell.
+fn grid(side: u32) -> plate_sculpt::geometry::mesh::Mesh {
+    use glam::Vec3;
+    let mut positions = Vec::new();
+    for j in 0..side {
+        for i in 0..side {
+            positions.push(Vec3::new(i as f32, j as f32, ((i * j) % 7) as f32));
+        }
+    }
+    let mut triangles = Vec::new();
+    for j in 0..side - 1 {
+        for i in 0..side - 1 {
+            let v = j * side + i;
+            triangles.push([v, v + 1, v + side + 1]);
+            triangles.push([v, v + side + 1, v + side]);
+        }
+    }
+    plate_sculpt::geometry::mesh::Mesh::new(positions, triangles, None).unwrap()
+}
+
+/// The peak of importing the largest files the limits accept: STL, PLY
+/// and GLB of a grid of almost `MAX_VERTICES` vertices and `MAX_TRIANGLES`
+/// triangles (STL 190 MiB, its 12 million corners welded), OBJ of the
+/// largest grid under 256 MiB, and an OBJ that lists `MAX_LISTED_VERTICES`
+/// vertices, all alike, and `MAX_TRIANGLES` faces.
+#[test]
+#[ignore = "reads files of hundreds of MiB; run with --release --ignored --nocapture"]
+fn the_largest_accepted_files() {
+    let _alone = alone();
+    let largest = grid(1414);
+    let obj_grid = grid(1264);
+    let mut files: Vec<(String, Vec<u8>, &str)> = Vec::new();
+    for format in [MeshFormat::Stl, MeshFormat::Ply, MeshFormat::Glb] {
+        let name = format!("largest.{}", format.extension());
+        files.push((
+            name,
+            io::export(&largest, format),
+            "1999396 vertices, 3993138 triangles",
+        ));
+    }
+    files.push((
+        "largest.obj".into(),
+        io::export(&obj_grid, MeshFormat::Obj),
+        "1597696 vertices, 3190338 triangles",
+    ));
+    let mut listed = "v 0 0 0\n".repeat(MAX_LISTED_VERTICES);
+    listed += &"f 1 1 1\n".repeat(MAX_TRIANGLES);
+    files.push((
+        "listed.obj".into(),
+        listed.into_bytes(),
+        "1 vertices, 4000000 triangles",
+    ));
+    drop((largest, obj_grid));
+    for (name, bytes, counts) in files {
+        let (outcome, peak, seconds) = measure(&bytes, &name);
+        assert_eq!(outcome, Ok(counts.to_string()), "{name}");
+        let mib = bytes.len() as f64 / MIB as f64;
+        println!("{name}: {mib:.1} MiB file, {:.3} s/MiB", seconds / mib);
+        assert!(peak < 2048 * MIB, "{name}: {peak} bytes");
+    }
+}
+
 /// Positions whose welding keys all hash alike under the reader's hash
 /// (the multiply-xor of its three coordinate words, then MurmurHash3's
 /// finaliser): for any z there is one (x, y) that gives the same word.
@@ -343,5 +409,34 @@ fn colliding_positions_weld_in_linear_time() {
         let (outcome, _, seconds) = measure(&bytes, "collisions.ply");
         assert_eq!(outcome, Ok(format!("{n} vertices, 1 triangles")));
         println!("{n} colliding vertices: {seconds:.3} s");
+    }
+}
+
+#[test]
+fn a_glb_of_many_primitives_and_members() {
+    let _alone = alone();
+    // 40 000 members and 20 000 primitives (1.3 MB) took 5.5 s when every
+    // primitive scanned the members again, and 4 MB would take minutes.
+    for (junk, primitives) in [(100_000, 50_000)] {
+        let members: String = (0..junk).map(|i| format!("\"k{i}\":0,")).collect();
+        let primitive = r#"{"attributes":{"POSITION":0},"indices":1}"#;
+        let json = format!(
+            r#"{{{members}"asset":{{"version":"2.0"}},"buffers":[{{"byteLength":48}}],
+            "bufferViews":[{{"buffer":0,"byteLength":36}},{{"buffer":0,"byteOffset":36,"byteLength":12}}],
+            "accessors":[{{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}},
+                         {{"bufferView":1,"componentType":5125,"count":3,"type":"SCALAR"}}],
+            "meshes":[{{"primitives":[{}]}}]}}"#,
+            vec![primitive; primitives].join(",")
+        );
+        let mut bin = vec![0u8; 48];
+        bin[12..16].copy_from_slice(&1.0f32.to_le_bytes());
+        bin[28..32].copy_from_slice(&1.0f32.to_le_bytes());
+        for (i, c) in bin[36..].chunks_exact_mut(4).enumerate() {
+            c.copy_from_slice(&(i as u32).to_le_bytes());
+        }
+        let bytes = glb(&json, &bin);
+        let (outcome, _, seconds) = measure(&bytes, "members.glb");
+        assert_eq!(outcome, Ok(format!("3 vertices, {primitives} triangles")));
+        println!("{} bytes: {seconds:.3} s", bytes.len());
     }
 }

@@ -12,6 +12,9 @@ use super::json::Json;
 use super::weld::{RawMesh, check_finite, check_listed};
 use crate::geometry::mesh::Mesh;
 use glam::{Mat4, Quat, Vec3};
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::rc::Rc;
 
 const MAGIC: &[u8; 4] = b"glTF";
 const JSON_CHUNK: u32 = 0x4e4f_534a;
@@ -90,11 +93,10 @@ pub(crate) fn read(bytes: &[u8]) -> Result<RawMesh, Problem> {
             required.as_str().unwrap_or("?")
         )));
     }
-    let file = Gltf { doc: &doc, bin };
+    let file = Gltf::new(&doc, bin);
     let mut mesh = RawMesh::default();
     for (m, transform) in file.placed_meshes()? {
-        let primitives = file.index("meshes", m)?.get("primitives");
-        for primitive in primitives.map_or(&[][..], Json::items) {
+        for &primitive in file.primitives(m)?.iter() {
             file.read_primitive(primitive, transform, &mut mesh)?;
         }
     }
@@ -104,27 +106,135 @@ pub(crate) fn read(bytes: &[u8]) -> Result<RawMesh, Problem> {
     Ok(mesh)
 }
 
+/// A glTF document and its BIN chunk, with what has been read of it.
+///
+/// Every object is read once: the top-level arrays, each mesh's triangle
+/// primitives, each accessor and each buffer view are kept once found.
+/// Otherwise a file whose many primitives share an object with many members
+/// (or sit beside many top-level members) makes the reader scan those
+/// members again for every primitive: 1.3 MB took 5.5 s, and the time
+/// grows with the square of the size.
 struct Gltf<'a> {
     doc: &'a Json,
     bin: Option<&'a [u8]>,
+    /// The top-level arrays, by name.
+    lists: Vec<(&'a str, &'a [Json])>,
+    /// The triangle primitives of the meshes read so far.
+    meshes: RefCell<HashMap<usize, Rc<[Primitive]>>>,
+    /// The accessors read so far.
+    accessors: RefCell<HashMap<usize, Accessor<'a>>>,
+    /// The buffer views read so far.
+    views: RefCell<HashMap<usize, View<'a>>>,
+}
+
+/// A primitive that makes triangles (mode 4, 5 or 6).
+#[derive(Debug, Clone, Copy)]
+struct Primitive {
+    mode: usize,
+    position: usize,
+    indices: Option<usize>,
+}
+
+/// An accessor's members.
+#[derive(Debug, Clone, Copy)]
+struct Accessor<'a> {
+    count: usize,
+    offset: usize,
+    view: usize,
+    component: Option<usize>,
+    kind: Option<&'a str>,
+}
+
+/// A buffer view's bytes and stride.
+#[derive(Debug, Clone, Copy)]
+struct View<'a> {
+    data: &'a [u8],
+    stride: Option<usize>,
 }
 
 impl<'a> Gltf<'a> {
+    fn new(doc: &'a Json, bin: Option<&'a [u8]>) -> Self {
+        let lists = [
+            "accessors",
+            "bufferViews",
+            "buffers",
+            "meshes",
+            "nodes",
+            "scenes",
+        ]
+        .into_iter()
+        .map(|name| (name, doc.get(name).map_or(&[][..], Json::items)))
+        .collect();
+        Gltf {
+            doc,
+            bin,
+            lists,
+            meshes: RefCell::default(),
+            accessors: RefCell::default(),
+            views: RefCell::default(),
+        }
+    }
+
+    /// The top-level array `list` (empty if the file has none).
+    fn list(&self, list: &str) -> &'a [Json] {
+        self.lists
+            .iter()
+            .find(|(name, _)| *name == list)
+            .map_or(&[][..], |(_, items)| items)
+    }
+
     /// Element `i` of the top-level array `list` ("accessors", "nodes", …).
     fn index(&self, list: &str, i: usize) -> Result<&'a Json, Problem> {
-        self.doc
-            .get(list)
-            .and_then(|l| l.items().get(i))
+        self.list(list)
+            .get(i)
             .ok_or_else(|| invalid(format!("it refers to {list} {i}, which it does not have")))
+    }
+
+    /// The primitives of mesh `m` that make triangles: points and lines
+    /// make no surface.
+    fn primitives(&self, m: usize) -> Result<Rc<[Primitive]>, Problem> {
+        if let Some(known) = self.meshes.borrow().get(&m) {
+            return Ok(known.clone());
+        }
+        let mut found = Vec::new();
+        for primitive in self
+            .index("meshes", m)?
+            .get("primitives")
+            .map_or(&[][..], Json::items)
+        {
+            let mode = primitive.get("mode").and_then(Json::as_usize).unwrap_or(4);
+            if !(4..=6).contains(&mode) {
+                continue;
+            }
+            let position = primitive
+                .get("attributes")
+                .and_then(|a| a.get("POSITION"))
+                .and_then(Json::as_usize)
+                .ok_or_else(|| invalid("a primitive has no POSITION attribute"))?;
+            let indices = match primitive.get("indices") {
+                Some(a) => Some(
+                    a.as_usize()
+                        .ok_or_else(|| invalid("a primitive's indices are not an index"))?,
+                ),
+                None => None,
+            };
+            found.push(Primitive {
+                mode,
+                position,
+                indices,
+            });
+        }
+        let found: Rc<[Primitive]> = found.into();
+        self.meshes.borrow_mut().insert(m, found.clone());
+        Ok(found)
     }
 
     /// Every mesh a node of the default scene places, with the node's world
     /// transform; every mesh untransformed when there is no scene.
     fn placed_meshes(&self) -> Result<Vec<(usize, Mat4)>, Problem> {
-        let nodes = self.doc.get("nodes").map_or(&[][..], Json::items);
-        let scenes = self.doc.get("scenes").map_or(&[][..], Json::items);
-        if scenes.is_empty() {
-            let meshes = self.doc.get("meshes").map_or(0, |m| m.items().len());
+        let nodes = self.list("nodes");
+        if self.list("scenes").is_empty() {
+            let meshes = self.list("meshes").len();
             return Ok((0..meshes).map(|m| (m, Mat4::IDENTITY)).collect());
         }
         let scene = self.doc.get("scene").and_then(Json::as_usize).unwrap_or(0);
@@ -168,20 +278,15 @@ impl<'a> Gltf<'a> {
 
     fn read_primitive(
         &self,
-        primitive: &Json,
+        primitive: Primitive,
         transform: Mat4,
         mesh: &mut RawMesh,
     ) -> Result<(), Problem> {
-        let mode = primitive.get("mode").and_then(Json::as_usize).unwrap_or(4);
-        if !(4..=6).contains(&mode) {
-            // Points and lines make no surface.
-            return Ok(());
-        }
-        let position = primitive
-            .get("attributes")
-            .and_then(|a| a.get("POSITION"))
-            .and_then(Json::as_usize)
-            .ok_or_else(|| invalid("a primitive has no POSITION attribute"))?;
+        let Primitive {
+            mode,
+            position,
+            indices,
+        } = primitive;
         let base = mesh.positions.len();
         let positions = self.positions(position, base)?;
         let identity = transform == Mat4::IDENTITY;
@@ -197,11 +302,8 @@ impl<'a> Gltf<'a> {
             mesh.positions.push(p);
         }
         let count = mesh.positions.len() - base;
-        let indices = match primitive.get("indices") {
+        let indices = match indices {
             Some(a) => {
-                let a = a
-                    .as_usize()
-                    .ok_or_else(|| invalid("a primitive's indices are not an index"))?;
                 // No more indices than the triangles left make: a strip of
                 // byte indices would otherwise list 3 × 256 million corners.
                 let left = MAX_TRIANGLES.saturating_sub(mesh.triangles.len());
@@ -249,13 +351,11 @@ impl<'a> Gltf<'a> {
         Ok(())
     }
 
-    /// The bytes of accessor `a`'s elements: the view's data from the
-    /// accessor's offset, the stride, the count, and the accessor itself.
-    fn accessor(
-        &self,
-        a: usize,
-        element_size: usize,
-    ) -> Result<(&'a [u8], usize, usize, &'a Json), Problem> {
+    /// Accessor `a`'s members, read once.
+    fn accessor_members(&self, a: usize) -> Result<Accessor<'a>, Problem> {
+        if let Some(&known) = self.accessors.borrow().get(&a) {
+            return Ok(known);
+        }
         let accessor = self.index("accessors", a)?;
         if accessor.get("sparse").is_some() {
             return Err(Problem::Unsupported(format!("sparse accessor {a}")));
@@ -264,6 +364,11 @@ impl<'a> Gltf<'a> {
             .get("count")
             .and_then(Json::as_usize)
             .ok_or_else(|| invalid(format!("accessor {a} has no count")))?;
+        // glTF asks for at least one; an empty one placed many times would
+        // cost time and add nothing.
+        if count == 0 {
+            return Err(invalid(format!("accessor {a} has a count of 0")));
+        }
         let offset = accessor
             .get("byteOffset")
             .and_then(Json::as_usize)
@@ -273,14 +378,45 @@ impl<'a> Gltf<'a> {
                 "accessor {a} has no buffer view"
             )));
         };
-        let v = v
+        let view = v
             .as_usize()
             .ok_or_else(|| invalid(format!("accessor {a}'s buffer view is not an index")))?;
+        let found = Accessor {
+            count,
+            offset,
+            view,
+            component: accessor.get("componentType").and_then(Json::as_usize),
+            kind: accessor.get("type").and_then(Json::as_str),
+        };
+        self.accessors.borrow_mut().insert(a, found);
+        Ok(found)
+    }
+
+    /// Buffer view `v`'s bytes and stride, read once.
+    fn buffer_view(&self, v: usize) -> Result<View<'a>, Problem> {
+        if let Some(&known) = self.views.borrow().get(&v) {
+            return Ok(known);
+        }
         let view = self.index("bufferViews", v)?;
-        let stride = view
-            .get("byteStride")
-            .and_then(Json::as_usize)
-            .unwrap_or(element_size);
+        let found = View {
+            data: self.view(v, view)?,
+            stride: view.get("byteStride").and_then(Json::as_usize),
+        };
+        self.views.borrow_mut().insert(v, found);
+        Ok(found)
+    }
+
+    /// The bytes of accessor `a`'s elements: the view's data from the
+    /// accessor's offset, the stride, the count, and the accessor itself.
+    fn accessor(
+        &self,
+        a: usize,
+        element_size: usize,
+    ) -> Result<(&'a [u8], usize, usize, Accessor<'a>), Problem> {
+        let accessor = self.accessor_members(a)?;
+        let (count, offset, v) = (accessor.count, accessor.offset, accessor.view);
+        let view = self.buffer_view(v)?;
+        let stride = view.stride.unwrap_or(element_size);
         // Elements may not overlap (and a zero stride would let a tiny view
         // announce billions of them).
         if stride < element_size {
@@ -288,14 +424,11 @@ impl<'a> Gltf<'a> {
                 "buffer view {v} has a stride of {stride} bytes, less than an element's {element_size}"
             )));
         }
-        let data = self.view(v, view)?;
+        let data = view.data;
         // Checked: the sizes come from the file and wasm32's usize is small.
-        let needed = match count {
-            0 => Some(0),
-            n => stride
-                .checked_mul(n - 1)
-                .and_then(|s| s.checked_add(offset)?.checked_add(element_size)),
-        };
+        let needed = stride
+            .checked_mul(count - 1)
+            .and_then(|s| s.checked_add(offset)?.checked_add(element_size));
         let data = needed
             .filter(|&needed| needed <= data.len())
             .and_then(|_| data.get(offset..))
@@ -334,9 +467,7 @@ impl<'a> Gltf<'a> {
     fn positions(&self, a: usize, listed: usize) -> Result<Vec<Vec3>, Problem> {
         let (data, stride, count, accessor) = self.accessor(a, 12)?;
         check_listed(listed, count)?;
-        let component = accessor.get("componentType").and_then(Json::as_usize);
-        let kind = accessor.get("type").and_then(Json::as_str);
-        if component != Some(FLOAT) || kind != Some("VEC3") {
+        if accessor.component != Some(FLOAT) || accessor.kind != Some("VEC3") {
             return Err(Problem::Unsupported(format!(
                 "positions that are not three floats (accessor {a})"
             )));
@@ -354,8 +485,7 @@ impl<'a> Gltf<'a> {
 
     /// The indices of accessor `a`, refused if there are more than `most`.
     fn indices(&self, a: usize, most: usize) -> Result<Vec<u32>, Problem> {
-        let accessor = self.index("accessors", a)?;
-        let size = match accessor.get("componentType").and_then(Json::as_usize) {
+        let size = match self.accessor_members(a)?.component {
             Some(UNSIGNED_BYTE) => 1,
             Some(UNSIGNED_SHORT) => 2,
             Some(UNSIGNED_INT) => 4,
@@ -559,6 +689,13 @@ mod tests {
         assert_eq!(
             read(&glb(&short_view, &triangle_bin())).unwrap_err(),
             Problem::Invalid("accessor 0 needs 36 bytes of buffer view 0, which has 30".into())
+        );
+        let empty = TRIANGLE
+            .replace(r#""count":3,"type":"VEC3""#, r#""count":0,"type":"VEC3""#)
+            .replace("NODES", "");
+        assert_eq!(
+            read(&glb(&empty, &triangle_bin())).unwrap_err(),
+            Problem::Invalid("accessor 0 has a count of 0".into())
         );
         let mut bad_index = triangle_bin();
         bad_index[38] = 7;
