@@ -42,15 +42,20 @@ impl SculptedSurface {
 
     /// Records that `mesh` (the tessellation, `moved` vertices just moved)
     /// now holds `applied` deformations.
+    ///
+    /// Each offset is the vertex's position less the one the tessellation
+    /// gave it, so a vertex moved back (undo, reset) has exactly no offset,
+    /// and the surface is exactly the one a replay of the steps still
+    /// applied gives.
     pub fn follow(&mut self, mesh: &Mesh, moved: &[u32], applied: usize) {
-        let chart = mesh.chart().unwrap_or_default();
+        let side = self.quads + 1;
         let offsets = self
             .offsets
             .get_or_insert_with(|| vec![Vec3::ZERO; mesh.vertex_count()]);
         for &v in moved {
-            let c = chart[v as usize];
-            let rest = self.base.point(DVec2::new(c.x as f64, c.y as f64));
-            offsets[v as usize] = (mesh.positions()[v as usize].as_dvec3() - rest).as_vec3();
+            let (i, j) = (v as usize % side, v as usize / side);
+            let rest = self.base.grid_position(self.quads, i, j);
+            offsets[v as usize] = mesh.positions()[v as usize] - rest;
         }
         self.applied = applied;
     }

@@ -155,6 +155,24 @@ impl BuiltinSurface {
         }
     }
 
+    /// The position [`BuiltinSurface::tessellate`] gives vertex (i, j) of
+    /// its grid of `n` quads per side, bit for bit (a sphere's pole rows
+    /// are each one point: their first vertex's).
+    pub(crate) fn grid_position(self, n: usize, i: usize, j: usize) -> glam::Vec3 {
+        let (lo, hi) = self.domain();
+        let [wrap_s, wrap_t] = self.periods().map(|p| p.is_some());
+        let pole = self == Self::Sphere && (j == 0 || j == n);
+        let i = if pole { 0 } else { i };
+        let st = lo + (hi - lo) * DVec2::new(i as f64, j as f64) / n as f64;
+        // The far edge of a periodic coordinate is the near edge again:
+        // evaluate there so the two copies are bit-identical.
+        let at = DVec2::new(
+            if wrap_s && i == n { lo.x } else { st.x },
+            if wrap_t && j == n { lo.y } else { st.y },
+        );
+        self.point(at).as_vec3()
+    }
+
     /// A grid of `resolution` × `resolution` quads, two triangles each, over
     /// the domain, with (s, t) as the chart. Resolution is clamped to
     /// 1 to [`MAX_RESOLUTION`].
@@ -175,13 +193,7 @@ impl BuiltinSurface {
         for j in 0..side {
             for i in 0..side {
                 let st = lo + (hi - lo) * DVec2::new(i as f64, j as f64) / n as f64;
-                // The far edge of a periodic coordinate is the near edge again:
-                // evaluate there so the two copies are bit-identical.
-                let at = DVec2::new(
-                    if wrap_s && i == n { lo.x } else { st.x },
-                    if wrap_t && j == n { lo.y } else { st.y },
-                );
-                positions.push(self.point(at).as_vec3());
+                positions.push(self.grid_position(n, i, j));
                 chart.push(Vec2::new(st.x as f32, st.y as f32));
             }
         }
