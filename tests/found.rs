@@ -5,6 +5,7 @@ use glam::{DVec2, DVec3};
 use plate_sculpt::geometry::surfaces::BuiltinSurface;
 use plate_sculpt::plate::{Load, Material};
 use plate_sculpt::scene::Scene;
+use plate_sculpt::session::{Session, Viewport};
 
 /// Applies a small triangle round the dome's middle with the force q_z.
 fn apply_triangle(scene: &mut Scene, q: f64) {
@@ -40,4 +41,28 @@ fn a_step_undone_leaves_no_trace_on_the_surface() {
     let mut replay = Scene::new(BuiltinSurface::Dome, 24);
     apply_triangle(&mut replay, 95.83781658927502);
     assert!(bits(&scene) == bits(&replay));
+}
+
+/// Copy link dropped the grid: a scene opened at 16 quads per side came
+/// back at 160, with other readouts (1 vertex inside the region, then 34).
+#[test]
+fn a_shared_link_keeps_its_grid() {
+    let viewport = Viewport::new(640.0, 480.0, 1.0);
+    let link = "surface=plane&res=16&pts=0,0.376;0.245,0;-0.001,0&closed=1";
+    let mut first = Session::new(BuiltinSurface::Plane, viewport);
+    first.load_state(link).unwrap();
+    assert_eq!(first.readouts().region_vertices, 1);
+    let shared = first.share_state("");
+    assert_eq!(
+        shared,
+        "surface=plane&res=16&pts=0,0.376;0.245,0;-0.001,0&closed=1&E=10000&nu=0.3&h=0.1&q=100\
+         &dir=z&cam=-0.5,0.62,1&views="
+    );
+    let mut second = Session::new(BuiltinSurface::Plane, viewport);
+    second.load_state(&shared).unwrap();
+    assert_eq!(second.readouts(), first.readouts());
+    // At the default grid the link says nothing of it.
+    let mut default = Session::new(BuiltinSurface::Plane, viewport);
+    default.load_state("surface=dome").unwrap();
+    assert!(!default.share_state("").contains("res="));
 }

@@ -35,6 +35,11 @@ impl SculptedSurface {
         self.base
     }
 
+    /// Quads per side of the tessellation.
+    pub fn quads(&self) -> usize {
+        self.quads
+    }
+
     /// How many deformations are applied.
     pub fn applied(&self) -> usize {
         self.applied

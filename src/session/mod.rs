@@ -414,12 +414,20 @@ impl Session {
         let m = self.scene.material();
         let (lo, hi) = self.scene.mesh().bounds();
         let framed = OrbitCamera::framing(lo, hi).distance;
+        // A surface at another grid than the default says so, or the link
+        // would open it at the default one, with other readouts.
+        let resolution = self
+            .scene
+            .sculpted()
+            .filter(|_| self.preset.is_none())
+            .map(|s| s.quads() as u32)
+            .filter(|&quads| quads != DEFAULT_RESOLUTION);
         SceneSpec {
             preset: self.preset.clone(),
             surface: builtin
                 .filter(|_| self.preset.is_none())
                 .map(|s| s.name().to_string()),
-            resolution: None,
+            resolution,
             boundary: SpecBoundary::Chart(if builtin.is_some() {
                 self.scene.points().iter().filter_map(|p| p.chart).collect()
             } else {
