@@ -28,6 +28,19 @@ pub enum MeshRegionError {
         "the boundary does not cut the surface in two there, so it has no inside; draw a loop round a patch of the surface"
     )]
     DoesNotSeparate,
+    /// An edge of the boundary has more than two triangles (a duplicated
+    /// face, or a face hanging off the surface).
+    #[error(
+        "the mesh branches along the boundary: {0} of its edges have more than two triangles (duplicated or \
+         extra faces), so the boundary has no one inside there; draw it elsewhere or repair the mesh"
+    )]
+    NonManifold(usize),
+    /// Neighbouring triangles of the region are wound in opposite ways.
+    #[error(
+        "the mesh's triangles are not wound consistently in the region ({0} pairs of neighbours face opposite \
+         ways), so its normals are not defined there; repair the mesh (orient its faces) first"
+    )]
+    InconsistentWinding(usize),
     /// The region's projection overlaps itself.
     #[error(
         "seen along its average direction, the region folds over itself ({0} of its triangles face away), so it \
@@ -272,7 +285,10 @@ pub fn region(
             }
         }
     }
-    // Every cut edge must have the region on exactly one side.
+    // Every cut edge must have the region on exactly one side, and only
+    // two triangles at all.
+    let mut branching = 0;
+    let mut one_sided = true;
     for &(x, y) in &cut {
         let sides = mesh
             .triangles_around(x)
@@ -288,9 +304,46 @@ pub fn region(
         }
         // One side in, one out: ins == 2 (the loop runs through the
         // region) and ins + outs > 2 (a non-manifold edge) both fail here.
-        if ins != 1 || ins + outs > 2 {
-            return Err(MeshRegionError::DoesNotSeparate);
+        if ins + outs > 2 {
+            branching += 1;
+        } else if ins != 1 {
+            one_sided = false;
         }
+    }
+    if branching > 0 {
+        return Err(MeshRegionError::NonManifold(branching));
+    }
+    if !one_sided {
+        return Err(MeshRegionError::DoesNotSeparate);
+    }
+    // Neighbours inside must run along their shared edge in opposite
+    // directions; otherwise the folds below would be counted wrongly and
+    // the normals cancel.
+    let directed = |g: u32, x: u32, y: u32| {
+        let [a, b, c] = triangles[g as usize];
+        [(a, b), (b, c), (c, a)].contains(&(x, y))
+    };
+    // A duplicate of a face runs the same way, and is no winding fault.
+    let corners = |g: u32| {
+        let mut t = triangles[g as usize];
+        t.sort_unstable();
+        t
+    };
+    let mut opposed = 0;
+    for &f in &faces {
+        let [a, b, c] = triangles[f as usize];
+        for (x, y) in [(a, b), (b, c), (c, a)] {
+            opposed += mesh
+                .triangles_around(x)
+                .iter()
+                .filter(|&&g| {
+                    g != f && inside[g as usize] && directed(g, x, y) && corners(g) != corners(f)
+                })
+                .count();
+        }
+    }
+    if opposed > 0 {
+        return Err(MeshRegionError::InconsistentWinding(opposed / 2));
     }
     let mut chart = vec![Vec2::splat(f32::INFINITY); positions.len()];
     let band = boundary
