@@ -38,19 +38,7 @@ fn every_seed_passes_its_targets_checks_and_every_file_seed_is_read() {
         for (name, bytes) in &seeds {
             oracle::run(target, bytes);
             // The file seeds are all good files: each is read.
-            let file = match target {
-                "obj" => Some((bytes.clone(), "seed.obj")),
-                "stl_ascii" => Some((oracle::stl_ascii_file(bytes), "seed.stl")),
-                "stl_binary" => Some((oracle::stl_binary_file(bytes), "seed.stl")),
-                "ply_ascii" => Some((oracle::ply_file("ascii", bytes), "seed.ply")),
-                "ply_binary_le" => {
-                    Some((oracle::ply_file("binary_little_endian", bytes), "seed.ply"))
-                }
-                "ply_binary_be" => Some((oracle::ply_file("binary_big_endian", bytes), "seed.ply")),
-                "glb" => Some((oracle::glb_file(bytes), "seed.glb")),
-                _ => None,
-            };
-            if let Some((file, as_name)) = file {
+            if let Some((file, as_name)) = oracle::file(target, bytes) {
                 if let Err(e) = plate_sculpt::io::import(&file, as_name) {
                     panic!("the {target} seed {name} is refused: {e}");
                 }
@@ -95,5 +83,63 @@ fn links_that_are_refused_say_so_in_the_links_terms() {
         let err = plate_sculpt::scene::SceneSpec::from_link(link).unwrap_err();
         assert_eq!(err.to_string(), says);
         oracle::check_link(link);
+    }
+}
+
+/// How fast the readers and the link parser are on a campaign's corpora
+/// (every input of `target/fuzz/corpus/TARGET`, or of the folder in
+/// `PLATE_SCULPT_FUZZ_CORPUS`): each input's best of three, the slowest one
+/// and the most seconds per MiB (counting inputs under 1 KiB as 1 KiB), for
+/// docs/hardening.md. Measured, not asserted; run with
+/// `cargo test --release --test fuzz_replay -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs a campaign's corpora; prints timings"]
+fn time_the_campaign_corpora() {
+    let root = std::env::var_os("PLATE_SCULPT_FUZZ_CORPUS").map_or_else(
+        || Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fuzz/corpus"),
+        std::path::PathBuf::from,
+    );
+    let best_of_three = |work: &dyn Fn()| {
+        (0..3)
+            .map(|_| {
+                let start = std::time::Instant::now();
+                work();
+                start.elapsed().as_secs_f64()
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    for target in oracle::BYTE_TARGETS {
+        let Ok(entries) = std::fs::read_dir(root.join(target)) else {
+            continue;
+        };
+        let (mut count, mut bytes, mut slowest, mut per_mib) = (0, 0, (0.0, 0), (0.0, 0));
+        for entry in entries {
+            let data = std::fs::read(entry.unwrap().path()).unwrap();
+            let seconds = match oracle::file(target, &data) {
+                Some((file, name)) => best_of_three(&|| {
+                    let _ = plate_sculpt::io::import(&file, name);
+                }),
+                None => best_of_three(&|| {
+                    let _ =
+                        plate_sculpt::scene::SceneSpec::from_link(&String::from_utf8_lossy(&data));
+                }),
+            };
+            count += 1;
+            bytes += data.len();
+            if seconds > slowest.0 {
+                slowest = (seconds, data.len());
+            }
+            let rate = seconds / (data.len().max(1024) as f64 / (1 << 20) as f64);
+            if rate > per_mib.0 {
+                per_mib = (rate, data.len());
+            }
+        }
+        println!(
+            "{target}: {count} inputs, {bytes} bytes; slowest {:.3} ms ({} bytes); at most {:.3} s/MiB ({} bytes)",
+            slowest.0 * 1e3,
+            slowest.1,
+            per_mib.0,
+            per_mib.1
+        );
     }
 }

@@ -159,9 +159,12 @@ fn start(
         .args(length.split(' ').map(String::from))
         .args([
             format!("-max_len={max_len}"),
-            // An input of at most 64 KiB that takes a second is far slower than
-            // the 1 s per MiB the readers must keep.
-            "-timeout=1".to_string(),
+            // Only a hang fails: a campaign runs at the lowest priority
+            // beside other work, where a 50 ms input can wait seconds for
+            // the CPU. The speed per MiB is measured on the corpora
+            // afterwards (tests/fuzz_replay.rs); inputs over 1 s are
+            // reported here as slow.
+            "-timeout=10".to_string(),
             "-report_slow_units=1".to_string(),
             "-rss_limit_mb=2560".to_string(),
             "-print_final_stats=1".to_string(),

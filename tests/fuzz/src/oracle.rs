@@ -32,17 +32,26 @@ pub const BYTE_TARGETS: [&str; 8] = [
 
 /// Runs one input of the byte-level target `target` through its checks.
 pub fn run(target: &str, data: &[u8]) {
-    match target {
-        "obj" => check_file(data, "fuzz.obj"),
-        "stl_ascii" => check_file(&stl_ascii_file(data), "fuzz.stl"),
-        "stl_binary" => check_file(&stl_binary_file(data), "fuzz.stl"),
-        "ply_ascii" => check_file(&ply_file("ascii", data), "fuzz.ply"),
-        "ply_binary_le" => check_file(&ply_file("binary_little_endian", data), "fuzz.ply"),
-        "ply_binary_be" => check_file(&ply_file("binary_big_endian", data), "fuzz.ply"),
-        "glb" => check_file(&glb_file(data), "fuzz.glb"),
-        "link" => check_link(&String::from_utf8_lossy(data)),
-        other => panic!("no fuzz target is called {other}"),
+    match file(target, data) {
+        Some((bytes, name)) => check_file(&bytes, name),
+        None if target == "link" => check_link(&String::from_utf8_lossy(data)),
+        None => panic!("no fuzz target is called {target}"),
     }
+}
+
+/// The file a reader target makes of its input, and the name it reads it
+/// under; None for the link target (and names of no target).
+pub fn file(target: &str, data: &[u8]) -> Option<(Vec<u8>, &'static str)> {
+    Some(match target {
+        "obj" => (data.to_vec(), "fuzz.obj"),
+        "stl_ascii" => (stl_ascii_file(data), "fuzz.stl"),
+        "stl_binary" => (stl_binary_file(data), "fuzz.stl"),
+        "ply_ascii" => (ply_file("ascii", data), "fuzz.ply"),
+        "ply_binary_le" => (ply_file("binary_little_endian", data), "fuzz.ply"),
+        "ply_binary_be" => (ply_file("binary_big_endian", data), "fuzz.ply"),
+        "glb" => (glb_file(data), "fuzz.glb"),
+        _ => return None,
+    })
 }
 
 /// ASCII STL: the input, after "solid" unless it starts with it (so that
