@@ -4,7 +4,7 @@
 use glam::{DVec2, DVec3};
 use plate_sculpt::geometry::surfaces::BuiltinSurface;
 use plate_sculpt::plate::{Load, Material};
-use plate_sculpt::scene::Scene;
+use plate_sculpt::scene::{Scene, SceneError};
 use plate_sculpt::session::{Session, Viewport};
 
 /// Applies a small triangle round the dome's middle with the force q_z.
@@ -65,4 +65,25 @@ fn a_shared_link_keeps_its_grid() {
     let mut default = Session::new(BuiltinSurface::Plane, viewport);
     default.load_state("surface=dome").unwrap();
     assert!(!default.share_state("").contains("res="));
+}
+
+/// A chart point on an imported mesh (which has no chart) was refused only
+/// after the closed region had been dropped and the points cleared: an edit
+/// refused must leave the scene as it was (the scene fuzz target's rule).
+#[test]
+fn a_chart_point_refused_on_a_mesh_keeps_its_region() {
+    let mesh = BuiltinSurface::Plane.tessellate(8);
+    let bytes = plate_sculpt::io::export(&mesh, plate_sculpt::io::MeshFormat::Ply);
+    let imported = plate_sculpt::io::import(&bytes, "plane.ply").unwrap();
+    let mut scene = Scene::imported(imported, "plane.ply");
+    for p in [[-2.0, -1.5, 0.0], [2.0, -1.5, 0.0], [0.0, 2.0, 0.0]] {
+        scene.add_point_near(glam::Vec3::from_array(p)).unwrap();
+    }
+    scene.close().unwrap();
+    assert_eq!(
+        scene.add_chart_point(DVec2::new(0.5, 0.5)),
+        Err(SceneError::NoChart)
+    );
+    assert!(scene.region().is_some());
+    assert_eq!(scene.points().len(), 3);
 }

@@ -245,16 +245,17 @@ impl Scene {
 
     /// Adds a boundary point given by its chart coordinates (built-in surfaces).
     pub fn add_chart_point(&mut self, chart: DVec2) -> Result<(), SceneError> {
+        // Refused before anything changes: a closed region stays closed.
+        if let Source::Imported { .. } = self.source {
+            return Err(SceneError::NoChart);
+        }
         if self.open() {
             self.outline.clear();
         }
-        match &self.source {
-            Source::Builtin(surface) => {
-                self.outline.push_chart(surface, chart);
-                Ok(())
-            }
-            Source::Imported { .. } => Err(SceneError::NoChart),
+        if let Source::Builtin(surface) = &self.source {
+            self.outline.push_chart(surface, chart);
         }
+        Ok(())
     }
 
     /// Adds the surface point closest to `point` (the command line's snapping).
