@@ -68,10 +68,13 @@ pub fn run(root: &Path, options: &Options) -> Result<(), String> {
             })?],
             None => TARGETS.to_vec(),
         };
+    let started = std::time::Instant::now();
     ensure_nightly()?;
     ensure_cargo_fuzz()?;
+    let installed = started.elapsed();
     tools::step("Fuzz targets: build (cargo fuzz, nightly, no sanitizer)");
     tools::run(&mut fuzz_command(root, "build"))?;
+    let built = started.elapsed();
     let fuzz = root.join("target/fuzz");
     for dir in ["corpus", "artifacts", "logs"] {
         std::fs::create_dir_all(fuzz.join(dir)).map_err(|e| format!("cannot create {dir}: {e}"))?;
@@ -99,6 +102,12 @@ pub fn run(root: &Path, options: &Options) -> Result<(), String> {
             }
         }
     }
+    eprintln!(
+        "fuzz: {:.0} s installing, {:.0} s building, {:.0} s fuzzing",
+        installed.as_secs_f64(),
+        (built - installed).as_secs_f64(),
+        (started.elapsed() - built).as_secs_f64()
+    );
     if failures.is_empty() {
         Ok(())
     } else {
