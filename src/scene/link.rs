@@ -16,8 +16,12 @@
 //!
 //! Unknown keys and unknown view names are ignored with a warning; any
 //! other problem (a bad number, a repeated key, a stray character, a link
-//! over 4096 characters) refuses the whole link with a message, so that the
+//! over 16384 characters) refuses the whole link with a message, so that the
 //! page can load its default scene instead of half of one.
+//!
+//! Numbers are read as [`SceneSpec::to_link`] writes them, to 7
+//! significant digits, so that an accepted link is exactly the scene its
+//! own link (the page's Copy link) gives again.
 
 use super::spec::{ForceSpec, SceneSpec, SpecBoundary};
 use crate::geometry::surfaces::{BuiltinSurface, MAX_RESOLUTION};
@@ -25,8 +29,10 @@ use crate::plate::ForceDirection;
 use glam::DVec2;
 use std::fmt::Write;
 
-/// The longest hash accepted.
-pub const MAX_LENGTH: usize = 4096;
+/// The longest hash accepted: more than [`SceneSpec::to_link`] writes for
+/// any spec (at most [`MAX_POINTS`] points of 31 characters and about a
+/// thousand for the rest), so that every link the page shares is read back.
+pub const MAX_LENGTH: usize = 16384;
 /// The most boundary points a link carries.
 pub const MAX_POINTS: usize = 256;
 /// The teaching views a link can name.
@@ -41,7 +47,7 @@ pub const MAX_COORDINATE: f64 = 1e6;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum LinkError {
     /// Longer than [`MAX_LENGTH`].
-    #[error("the link's scene is too long ({0} characters; at most 4096)")]
+    #[error("the link's scene is too long ({0} characters; at most 16384)")]
     TooLong(usize),
     /// A character outside the format's alphabet.
     #[error("the link's scene has an unexpected character at position {0}")]
@@ -269,8 +275,12 @@ fn number(key: &'static str, value: &str) -> Result<f64, LinkError> {
             .all(|b| b.is_ascii_digit() || b"-.".contains(&b));
     match value.parse::<f64>() {
         // Beyond f32's range the value would become infinite on the GPU (a
-        // camera angle of 1e39 put NaN into the eye position).
-        Ok(v) if plain && v.abs() <= f32::MAX as f64 => Ok(v),
+        // camera angle of 1e39 put NaN into the eye position). Taken as the
+        // link writes it: with more digits a region could hold a vertex that
+        // its own link, rounded, puts on the boundary.
+        Ok(v) if plain && v.abs() <= f32::MAX as f64 => {
+            Ok(short(v).parse().expect("short writes a plain decimal"))
+        }
         Ok(v) if plain && v.is_finite() => Err(bad(key, format!("{} is too large", clip(value)))),
         _ => Err(bad(key, format!("\"{}\" is not a number", clip(value)))),
     }
@@ -367,7 +377,7 @@ mod tests {
         refused("dir=sideways", "x, y, z or normal");
         refused("surface=<script>", "unexpected character");
         refused("preset", "key=value");
-        refused(&"q=1&".repeat(2000), "too long");
+        refused(&"q=1&".repeat(5000), "too long");
         let many: Vec<String> = (0..300).map(|i| format!("{i},0")).collect();
         refused(&format!("pts={}", many.join(";")), "at most 256");
         refused("pts=0,0;1e7,0;0,1", "bad pts");
@@ -388,6 +398,46 @@ mod tests {
         // A large but representable angle is accepted (and wrapped by the camera).
         let (spec, _) = SceneSpec::from_link("cam=100000000,0.5,1").unwrap();
         assert_eq!(spec.camera, Some([1e8, 0.5, 1.0]));
+    }
+
+    #[test]
+    fn the_longest_link_a_spec_makes_is_read_back() {
+        // 15 characters, the most a coordinate takes.
+        let wide = -0.000_001_234_567_8;
+        let scene = SceneSpec {
+            preset: Some("a".repeat(32)),
+            surface: Some("b".repeat(32)),
+            resolution: Some(1024),
+            boundary: SpecBoundary::Chart(vec![DVec2::splat(wide); MAX_POINTS]),
+            closed: true,
+            material: [Some(-(f32::MAX as f64)); 3],
+            force: ForceSpec::Along {
+                q: Some(-(f32::MAX as f64)),
+                direction: Some(ForceDirection::Normal),
+            },
+            camera: Some([-(f32::MAX as f64), -(f32::MAX as f64), f32::MAX as f64]),
+            views: Some(VIEWS.to_vec()),
+        };
+        let link = scene.to_link();
+        assert_eq!(link.len(), 8_643);
+        let (back, warnings) = SceneSpec::from_link(&link).unwrap();
+        assert!(warnings.is_empty());
+        assert_eq!(back.to_link(), link);
+    }
+
+    #[test]
+    fn more_digits_than_a_link_writes_are_rounded_to_its_seven() {
+        // Found by fuzzing: at 12 quads per side the vertex (1, 0.5) lies
+        // 5.5e-8 inside this triangle, and on the edge of the one its own
+        // link (1.00000011 rounded to 1) gave, which then had no vertex.
+        let (spec, _) = SceneSpec::from_link("pts=0,0;1,0;1.00000011,1&closed=1").unwrap();
+        assert_eq!(
+            spec.boundary,
+            SpecBoundary::Chart(vec![DVec2::ZERO, DVec2::X, DVec2::ONE])
+        );
+        let (spec, _) = SceneSpec::from_link("E=12345.678&cam=0.12345678,0,1").unwrap();
+        assert_eq!(spec.material[0], Some(12345.68));
+        assert_eq!(spec.camera, Some([0.1234568, 0.0, 1.0]));
     }
 
     #[test]
