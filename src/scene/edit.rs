@@ -83,6 +83,9 @@ impl Refine {
     /// looks smooth at the page's size (about 40 vertices across).
     pub const AUTO_VERTICES: usize = 1500;
 
+    /// The most vertices a region may be refined to.
+    pub const MAX_VERTICES: usize = 1_000_000;
+
     /// The vertex count a region is refined to, if any.
     pub fn target(self) -> Option<usize> {
         match self {
@@ -111,7 +114,7 @@ impl std::str::FromStr for Refine {
             "auto" => Ok(Refine::Auto),
             "off" => Ok(Refine::Off),
             n => match n.parse::<usize>() {
-                Ok(n) if (1..=1_000_000).contains(&n) => Ok(Refine::Vertices(n)),
+                Ok(n) if (1..=Self::MAX_VERTICES).contains(&n) => Ok(Refine::Vertices(n)),
                 _ => Err(UnknownName::new(
                     "refinement",
                     text,
@@ -321,16 +324,17 @@ impl Scene {
 
     /// Adds a boundary point given by its chart coordinates (built-in surfaces).
     pub fn add_chart_point(&mut self, chart: DVec2) -> Result<(), SceneError> {
+        // Refused before anything changes: a closed region stays closed.
+        if let Source::Imported { .. } = self.source {
+            return Err(SceneError::NoChart);
+        }
         if self.open() {
             self.outline.clear();
         }
-        match &self.source {
-            Source::Builtin(surface) => {
-                self.outline.push_chart(surface, chart);
-                Ok(())
-            }
-            Source::Imported { .. } => Err(SceneError::NoChart),
+        if let Source::Builtin(surface) = &self.source {
+            self.outline.push_chart(surface, chart);
         }
+        Ok(())
     }
 
     /// Adds the surface point closest to `point` (the command line's snapping).
@@ -819,7 +823,10 @@ impl Scene {
 
     /// Sets how small regions on a mesh are refined (from the next close).
     pub fn set_refine(&mut self, refine: Refine) {
-        self.refine = refine;
+        self.refine = match refine {
+            Refine::Vertices(n) => Refine::Vertices(n.clamp(1, Refine::MAX_VERTICES)),
+            other => other,
+        };
     }
 
     /// Undoes every applied deformation: back to the loaded mesh (redo

@@ -228,18 +228,9 @@ impl Scene {
         let Some(part) = region.parts.get_mut(solution.part as usize) else {
             return Ok(false);
         };
-        let n = part.targets.len();
-        if solution
-            .harmonic
-            .as_ref()
-            .is_some_and(|h| h.targets.len() != n)
-            || solution
-                .exact
-                .as_ref()
-                .is_some_and(|e| e.targets.len() != n)
-        {
+        if !answers_part(&solution, part.targets.len()) {
             return Err(SceneError::Solve(
-                "the solver answered for a different set of vertices".into(),
+                "the solver's answer does not fit the region (other vertices, or numbers that are not finite)".into(),
             ));
         }
         let field = SolvedField {
@@ -377,4 +368,100 @@ pub(super) fn overlap(a: &[u32], b: &[u32]) -> usize {
         }
     }
     shared
+}
+
+/// Whether a solution fits a part of `targets` vertices: one value per
+/// target and per field vertex, triangles within the field, finite numbers
+/// (an answer from elsewhere is checked before any of it is indexed).
+fn answers_part(solution: &RegionSolution, targets: usize) -> bool {
+    let field = &solution.field;
+    let n = field.chart.len();
+    let finite2 = |v: &[DVec2]| v.iter().all(|p| p.is_finite());
+    let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+    let mesh_ok = finite2(&field.chart)
+        && field
+            .triangles
+            .iter()
+            .all(|t| t.iter().all(|&i| (i as usize) < n));
+    let harmonic_ok = solution.harmonic.as_ref().is_none_or(|h| {
+        h.targets.len() == targets
+            && h.field.len() == n
+            && finite2(&h.targets)
+            && finite2(&h.field)
+            && h.centre.is_finite()
+            && h.centre_chart.is_finite()
+    });
+    let exact_ok = solution.exact.as_ref().is_none_or(|e| {
+        e.targets.len() == targets
+            && e.field.len() == n
+            && finite(&e.targets)
+            && finite(&e.field)
+            && e.max.is_finite()
+            && e.max_at.is_finite()
+            && e.max_chart.is_finite()
+    });
+    mesh_ok && harmonic_ok && exact_ok
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::surfaces::BuiltinSurface;
+    use crate::solve::job::{ExactAnswer, Field};
+    use glam::DVec3;
+
+    /// A deferred scene with a closed triangle waiting for its exact plate.
+    fn waiting() -> (Scene, RegionJob) {
+        let mut scene = Scene::new(BuiltinSurface::Plane, 16);
+        scene.set_solve_mode(SolveMode::Deferred);
+        scene.set_model(Model::Exact).unwrap();
+        for p in [[-0.5, -0.4], [0.5, -0.4], [0.0, 0.5]] {
+            scene.add_chart_point(DVec2::from_array(p)).unwrap();
+        }
+        scene.close().unwrap();
+        let job = scene.jobs().pop().expect("the exact plate is a job");
+        (scene, job)
+    }
+
+    fn answer(
+        job: &RegionJob,
+        field_values: usize,
+        triangle: [u32; 3],
+        value: f64,
+    ) -> RegionSolution {
+        RegionSolution {
+            generation: job.generation,
+            part: job.part,
+            field: Field {
+                chart: vec![DVec2::ZERO, DVec2::X, DVec2::Y],
+                triangles: vec![triangle],
+            },
+            harmonic: None,
+            exact: Some(ExactAnswer {
+                targets: vec![value; job.targets.len()],
+                field: vec![value; field_values],
+                max: 1.0,
+                max_chart: DVec2::ZERO,
+                max_at: DVec3::ZERO,
+                vertices: 3,
+                seconds: 0.0,
+            }),
+        }
+    }
+
+    #[test]
+    fn an_answer_that_does_not_fit_is_refused_and_the_region_keeps_waiting() {
+        let (mut scene, job) = waiting();
+        for bad in [
+            answer(&job, 2, [0, 1, 2], 0.01),
+            answer(&job, 3, [0, 1, 3], 0.01),
+            answer(&job, 3, [0, 1, 2], f64::NAN),
+        ] {
+            let err = scene.finish(bad).unwrap_err();
+            assert!(err.to_string().contains("does not fit the region"), "{err}");
+            assert!(scene.solving());
+        }
+        assert!(scene.finish(answer(&job, 3, [0, 1, 2], 0.01)).unwrap());
+        assert!(!scene.solving());
+    }
 }

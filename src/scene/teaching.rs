@@ -3,6 +3,8 @@
 //! ρ-contours, and the deflection profile along a line through O. The
 //! sliders only scale the profile by m; nothing here depends on them.
 
+use super::edit::Scene;
+use super::region::MapKind;
 use crate::geometry::surfaces::Parametrization;
 use crate::map::radial::RadialMap;
 use crate::map::region::Boundary;
@@ -268,6 +270,44 @@ pub fn profile(
         exact: exact.map(|_| exact_weight),
         centre: at_centre,
     }
+}
+
+/// The teaching views' data for a scene's region: the closed one's drawn
+/// part (radial, or harmonic once solved), else the one the points would
+/// close into (radial only: a harmonic map needs the region closed).
+pub fn of(scene: &Scene) -> Result<(MappingView, Profile), String> {
+    let Some(region) = scene.region() else {
+        let chart = scene.tentative_region().map_err(|e| e.to_string())?;
+        let map = chart.radial.as_ref().map_err(|e| {
+            format!("{e}. Close the boundary to map it with the harmonic map instead.")
+        })?;
+        let surface = scene.chart_surface(&chart);
+        return Ok((mapping_view(map), radial_profile(map, &surface)));
+    };
+    let part = &region.parts()[0];
+    let view = match (part.kind, &part.chart.radial, &part.harmonic) {
+        (MapKind::Radial, Ok(map), _) => mapping_view(map),
+        (MapKind::Harmonic, _, Some(answer)) => harmonic_view(&part.chart.boundary, answer),
+        _ => {
+            return Err(part.failure.clone().unwrap_or_else(|| {
+                "the harmonic map is being solved; the mapping shows once it is".into()
+            }));
+        }
+    };
+    let surface = scene.chart_surface(&part.chart);
+    let (lo, hi) = part.chart.boundary.bounding_box();
+    let rho = |x: DVec2| part.rho_at(x).filter(|&r| r < 1.0);
+    let exact = |x: DVec2| part.exact_at(x);
+    let profile = profile(
+        part.centre_chart(),
+        (hi - lo).length(),
+        &rho,
+        part.exact
+            .is_some()
+            .then_some(&exact as &dyn Fn(DVec2) -> Option<f64>),
+        &surface,
+    );
+    Ok((view, profile))
 }
 
 #[cfg(test)]

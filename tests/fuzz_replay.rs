@@ -1,0 +1,145 @@
+//! The fuzz targets' committed inputs, run natively through the checks the
+//! targets make (`tests/fuzz/src/oracle.rs`, included here as it is): the
+//! seeds, and every input that once made a target fail
+//! (`tests/fuzz/regressions/TARGET/`), so that a plain `cargo test` keeps
+//! each finding fixed without nightly or cargo-fuzz.
+
+#[path = "fuzz/src/oracle.rs"]
+#[allow(dead_code)]
+mod oracle;
+
+use std::path::Path;
+
+/// The files of `tests/fuzz/{kind}/{target}`, by name.
+fn inputs(kind: &str, target: &str) -> Vec<(String, Vec<u8>)> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fuzz")
+        .join(kind)
+        .join(target);
+    let Ok(entries) = std::fs::read_dir(&dir) else {
+        return Vec::new();
+    };
+    let mut files: Vec<(String, Vec<u8>)> = entries
+        .map(|e| {
+            let path = e.unwrap().path();
+            let name = path.file_name().unwrap().to_string_lossy().into_owned();
+            (name, std::fs::read(&path).unwrap())
+        })
+        .collect();
+    files.sort();
+    files
+}
+
+#[test]
+fn every_seed_passes_its_targets_checks_and_every_file_seed_is_read() {
+    let mut counts = Vec::new();
+    for target in oracle::BYTE_TARGETS {
+        let seeds = inputs("seeds", target);
+        for (name, bytes) in &seeds {
+            oracle::run(target, bytes);
+            // The file seeds are all good files: each is read.
+            if let Some((file, as_name)) = oracle::file(target, bytes) {
+                if let Err(e) = plate_sculpt::io::import(&file, as_name) {
+                    panic!("the {target} seed {name} is refused: {e}");
+                }
+            }
+        }
+        counts.push((target, seeds.len()));
+    }
+    assert_eq!(
+        counts,
+        [
+            ("obj", 9),
+            ("stl_ascii", 5),
+            ("stl_binary", 7),
+            ("ply_ascii", 5),
+            ("ply_binary_le", 5),
+            ("ply_binary_be", 2),
+            ("glb", 14),
+            ("link", 11),
+        ]
+    );
+}
+
+#[test]
+fn every_input_that_once_failed_passes_its_targets_checks() {
+    for target in oracle::BYTE_TARGETS {
+        for (_, bytes) in inputs("regressions", target) {
+            oracle::run(target, &bytes);
+        }
+    }
+}
+
+#[test]
+fn links_that_are_refused_say_so_in_the_links_terms() {
+    // A seed of each kind of refusal the link target starts from.
+    for (link, says) in [
+        ("E=1&E=2", "the link's scene gives \"E\" twice"),
+        (
+            "cam=0,0,-1",
+            "the link's scene has a bad cam: its zoom must be positive",
+        ),
+    ] {
+        let err = plate_sculpt::scene::SceneSpec::from_link(link).unwrap_err();
+        assert_eq!(err.to_string(), says);
+        oracle::check_link(link);
+    }
+}
+
+/// How fast the readers and the link parser are on a campaign's corpora
+/// (every input of `target/fuzz/corpus/TARGET`, or of the folder in
+/// `PLATE_SCULPT_FUZZ_CORPUS`): each input's best of three, the slowest one
+/// and the most seconds per MiB (counting inputs under 1 KiB as 1 KiB), for
+/// docs/hardening.md. Measured, not asserted; run with
+/// `cargo test --release --test fuzz_replay -- --ignored --nocapture`.
+#[test]
+#[ignore = "needs a campaign's corpora; prints timings"]
+fn time_the_campaign_corpora() {
+    let root = std::env::var_os("PLATE_SCULPT_FUZZ_CORPUS").map_or_else(
+        || Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fuzz/corpus"),
+        std::path::PathBuf::from,
+    );
+    let best_of_three = |work: &dyn Fn()| {
+        (0..3)
+            .map(|_| {
+                let start = std::time::Instant::now();
+                work();
+                start.elapsed().as_secs_f64()
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    for target in oracle::BYTE_TARGETS {
+        let Ok(entries) = std::fs::read_dir(root.join(target)) else {
+            continue;
+        };
+        let (mut count, mut bytes, mut slowest, mut per_mib) = (0, 0, (0.0, 0), (0.0, 0));
+        for entry in entries {
+            let data = std::fs::read(entry.unwrap().path()).unwrap();
+            let seconds = match oracle::file(target, &data) {
+                Some((file, name)) => best_of_three(&|| {
+                    let _ = plate_sculpt::io::import(&file, name);
+                }),
+                None => best_of_three(&|| {
+                    let _ =
+                        plate_sculpt::scene::SceneSpec::from_link(&String::from_utf8_lossy(&data));
+                }),
+            };
+            count += 1;
+            bytes += data.len();
+            if seconds > slowest.0 {
+                slowest = (seconds, data.len());
+            }
+            let rate = seconds / (data.len().max(1024) as f64 / (1 << 20) as f64);
+            if rate > per_mib.0 {
+                per_mib = (rate, data.len());
+            }
+        }
+        println!(
+            "{target}: {count} inputs, {bytes} bytes; slowest {:.3} ms ({} bytes); at most {:.3} s/MiB ({} bytes)",
+            slowest.0 * 1e3,
+            slowest.1,
+            per_mib.0,
+            per_mib.1
+        );
+    }
+}
