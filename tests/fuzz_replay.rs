@@ -2,11 +2,16 @@
 //! targets make (`tests/fuzz/src/oracle.rs`, included here as it is): the
 //! seeds, and every input that once made a target fail
 //! (`tests/fuzz/regressions/TARGET/`), so that a plain `cargo test` keeps
-//! each finding fixed without nightly or cargo-fuzz.
+//! each finding fixed without nightly or cargo-fuzz. The scene target's
+//! edits (`tests/fuzz/src/scene.rs`) are included too.
 
 #[path = "fuzz/src/oracle.rs"]
 #[allow(dead_code)]
 mod oracle;
+#[path = "fuzz/src/scene.rs"]
+mod scene;
+
+use arbitrary::{Arbitrary, Unstructured};
 
 use std::path::Path;
 
@@ -67,6 +72,15 @@ fn every_input_that_once_failed_passes_its_targets_checks() {
         for (_, bytes) in inputs("regressions", target) {
             oracle::run(target, &bytes);
         }
+    }
+    // The scene target's inputs are edits, decoded as libFuzzer's
+    // `fuzz_target!` decodes them.
+    let scenes = inputs("regressions", "scene");
+    assert!(!scenes.is_empty());
+    for (name, bytes) in scenes {
+        let edits = Vec::<scene::Edit>::arbitrary_take_rest(Unstructured::new(&bytes))
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        scene::run(&edits);
     }
 }
 

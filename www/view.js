@@ -497,10 +497,14 @@ export class PlateSculptView extends EventTarget {
     this.#gestures.stop();
     this.#solver.destroy();
     for (const undo of this.#undo.splice(0)) undo();
+    // A WebGL2 context counts against the page's limit (16 in Chromium)
+    // until it is lost, even on a canvas taken out of the page.
+    const gl = !this.#released && this.#session.backend === 'webgl2' ? this.#canvas.getContext('webgl2') : null;
     // A restore or resume in flight holds the session; it is freed after.
     const free = () => {
       this.#session.destroy();
       this.#session.free();
+      gl?.getExtension('WEBGL_lose_context')?.loseContext();
     };
     if (this.#restoring) this.#restoring.then(free, free);
     else free();

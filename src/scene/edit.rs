@@ -359,7 +359,7 @@ impl Scene {
     /// Drops the closed region (keeping its buffers for the next one);
     /// true if there was one.
     fn open(&mut self) -> bool {
-        self.unrefine();
+        let _ = self.unrefine();
         match self.closed.take() {
             Some(region) => {
                 self.spare = Some(region.weights);
@@ -400,8 +400,23 @@ impl Scene {
     /// the solver, else handed out by [`Scene::jobs`]. On failure the open
     /// boundary stays as it was.
     pub fn close(&mut self) -> Result<(), SceneError> {
-        // Back to the mesh the boundary was drawn on, if a refined region shows.
-        self.unrefine();
+        // Back to the mesh the boundary was drawn on, if a refined region
+        // shows; a refused close (again, after a map or mirror change) puts
+        // the refined mesh back under the region that still shows.
+        let shown = self.unrefine();
+        let result = self.close_on_drawn_mesh();
+        if let (Err(_), Some((refinement, refined)), Some(region)) =
+            (&result, shown, self.closed.as_mut())
+        {
+            let original = std::mem::replace(&mut self.mesh, refined);
+            region.refinement = Some((refinement, original));
+            self.mesh_generation += 1;
+            self.spare = None;
+        }
+        result
+    }
+
+    fn close_on_drawn_mesh(&mut self) -> Result<(), SceneError> {
         let chart = self.outline.region(self.sculpted(), &self.mesh)?;
         let mut charts = vec![(chart, false)];
         if let Some(axis) = self.mirror {
@@ -489,10 +504,14 @@ impl Scene {
     }
 
     /// The mesh before a closed region's refinement, back in place.
-    fn unrefine(&mut self) {
-        if let Some((_, original)) = self.closed.as_mut().and_then(|r| r.refinement.take()) {
-            self.replace_mesh(original);
-        }
+    /// Puts back the mesh a refined region was drawn on; returns the
+    /// refinement and the refined mesh, if there was one.
+    fn unrefine(&mut self) -> Option<(Refinement, Mesh)> {
+        let (refinement, original) = self.closed.as_mut()?.refinement.take()?;
+        let refined = std::mem::replace(&mut self.mesh, original);
+        self.mesh_generation += 1;
+        self.spare = None;
+        Some((refinement, refined))
     }
 
     /// Puts `mesh` in place of the scene's (a refinement made or taken back).

@@ -210,6 +210,53 @@ export async function canvasPixels(page) {
   };
 }
 
+/**
+ * Counts what the page holds on the GPU, from the browser's own API: WebGPU
+ * devices made minus destroyed, WebGL2 contexts made minus lost plus
+ * restored. Installed before the page's scripts run.
+ */
+export function countGpu() {
+  window.gpuCount = { webgpu: 0, webgl2: 0 };
+  if (window.GPUAdapter) {
+    const request = GPUAdapter.prototype.requestDevice;
+    GPUAdapter.prototype.requestDevice = async function (...args) {
+      const device = await request.apply(this, args);
+      window.gpuCount.webgpu += 1;
+      const destroy = device.destroy;
+      let destroyed = false;
+      device.destroy = function () {
+        if (!destroyed) window.gpuCount.webgpu -= 1;
+        destroyed = true;
+        return destroy.call(this);
+      };
+      return device;
+    };
+  }
+  const contexts = new WeakSet();
+  const getContext = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (type, ...args) {
+    const context = getContext.call(this, type, ...args);
+    if (type === 'webgl2' && context && !contexts.has(context)) {
+      contexts.add(context);
+      window.gpuCount.webgl2 += 1;
+      this.addEventListener('webglcontextlost', () => { window.gpuCount.webgl2 -= 1; });
+      this.addEventListener('webglcontextrestored', () => { window.gpuCount.webgl2 += 1; });
+    }
+    return context;
+  };
+}
+
+/** The share of the canvas's pixels unlike its top-left one (the background): how much of it shows a surface. */
+export async function drawnShare(page) {
+  const png = PNG.sync.read(await page.locator('#canvas').screenshot());
+  const [r, g, b] = png.data;
+  let other = 0;
+  for (let i = 0; i < png.data.length; i += 4) {
+    if (Math.abs(png.data[i] - r) + Math.abs(png.data[i + 1] - g) + Math.abs(png.data[i + 2] - b) > 30) other++;
+  }
+  return other / (png.width * png.height);
+}
+
 /** Largest per-channel difference between two images over a box of (2r+1)² pixels centred at (x, y). */
 export function difference(a, b, x, y, r = 0) {
   let most = 0;

@@ -9,7 +9,7 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { PNG } from 'pngjs';
-import { BACKENDS, WWW, openPage, trackModules, launch, serve } from './harness.mjs';
+import { BACKENDS, WWW, countGpu, openPage, trackModules, launch, serve } from './harness.mjs';
 import { after, before, afterEach } from 'node:test';
 
 const ROOT = process.env.PLATE_SCULPT_DIST ?? WWW;
@@ -44,42 +44,6 @@ const PAGES = {
   'lecture.css': 'body { max-width: 720px; margin: 0 auto; font: 16px/1.6 sans-serif; } section { min-height: 1100px; }',
   ...Object.fromEntries(Array.from({ length: COUNT }, (_, i) => [`posters/${i + 1}.svg`, poster(i + 1)])),
 };
-
-/**
- * Counts what the page holds on the GPU, from the browser's own API: WebGPU
- * devices made minus destroyed, WebGL2 contexts made minus lost plus
- * restored. Installed before the page's scripts run.
- */
-function countGpu() {
-  window.gpuCount = { webgpu: 0, webgl2: 0 };
-  if (window.GPUAdapter) {
-    const request = GPUAdapter.prototype.requestDevice;
-    GPUAdapter.prototype.requestDevice = async function (...args) {
-      const device = await request.apply(this, args);
-      window.gpuCount.webgpu += 1;
-      const destroy = device.destroy;
-      let destroyed = false;
-      device.destroy = function () {
-        if (!destroyed) window.gpuCount.webgpu -= 1;
-        destroyed = true;
-        return destroy.call(this);
-      };
-      return device;
-    };
-  }
-  const contexts = new WeakSet();
-  const getContext = HTMLCanvasElement.prototype.getContext;
-  HTMLCanvasElement.prototype.getContext = function (type, ...args) {
-    const context = getContext.call(this, type, ...args);
-    if (type === 'webgl2' && context && !contexts.has(context)) {
-      contexts.add(context);
-      window.gpuCount.webgl2 += 1;
-      this.addEventListener('webglcontextlost', () => { window.gpuCount.webgl2 -= 1; });
-      this.addEventListener('webglcontextrestored', () => { window.gpuCount.webgl2 += 1; });
-    }
-    return context;
-  };
-}
 
 /** What the page holds: the views' counter, the API's count, and which elements hold a device. */
 async function held(page) {

@@ -17,7 +17,9 @@ use plate_sculpt::geometry::pick;
 use plate_sculpt::geometry::surfaces::BuiltinSurface;
 use plate_sculpt::io::{self, MeshFormat};
 use plate_sculpt::plate::{Load, Material};
-use plate_sculpt::scene::{HISTORY_LIMIT, MapChoice, Model, Refine, Scene, Shading, teaching};
+use plate_sculpt::scene::{
+    HISTORY_LIMIT, MapChoice, Model, Refine, Scene, Shading, SolveMode, teaching,
+};
 use plate_sculpt::solve::job::{RegionJob, SolveFailure};
 
 /// The finest grid the target builds: fine enough for regions with
@@ -145,7 +147,8 @@ impl Run {
     }
 
     /// A new scene, keeping the plate as the page does.
-    fn replace(&mut self, mut scene: Scene) {
+    fn replace(&mut self, scene: Scene) {
+        let mut scene = deferred(scene);
         scene
             .set_plate(self.scene.material(), self.scene.load())
             .expect("a plate usable on one scene is usable on another");
@@ -153,9 +156,17 @@ impl Run {
     }
 }
 
+/// Solves left to a worker, in every build: the same edits then do the
+/// same in the fuzz build (without the solver) and in `cargo test`'s
+/// replay (with it), and the `Jobs` edit sees them.
+fn deferred(mut scene: Scene) -> Scene {
+    scene.set_solve_mode(SolveMode::Deferred);
+    scene
+}
+
 /// Runs the edits and checks the scene after each.
 pub fn run(edits: &[Edit]) {
-    let mut run = Run::new(Scene::new(BuiltinSurface::Plane, 8));
+    let mut run = Run::new(deferred(Scene::new(BuiltinSurface::Plane, 8)));
     for edit in edits.iter().take(MAX_EDITS) {
         step(&mut run, edit);
         check(&run.scene);
