@@ -9,7 +9,7 @@
 
 use glam::Vec3;
 use plate_sculpt::io;
-use plate_sculpt::scene::Scene;
+use plate_sculpt::scene::{Refine, Scene};
 
 /// An OBJ of `positions` and `faces` (1-based, as OBJ counts).
 fn obj(positions: &[[f32; 3]], faces: &[Vec<u32>]) -> String {
@@ -54,8 +54,16 @@ enum Outcome {
 }
 
 fn region(text: &str, corners: &[[f32; 3]]) -> Outcome {
+    region_refined(text, corners, Refine::Off)
+}
+
+/// [`region`] with small regions refined as `refine` says. The tests count
+/// the vertices of the mesh as the file gives it, so they turn off the
+/// refinement the page applies to small regions (on by default).
+fn region_refined(text: &str, corners: &[[f32; 3]], refine: Refine) -> Outcome {
     let imported = io::import(text.as_bytes(), "wild.obj").unwrap_or_else(|e| panic!("{e}"));
     let mut scene = Scene::imported(imported, "wild.obj");
+    scene.set_refine(refine);
     let placement = scene.placement();
     for c in corners {
         let world = placement.to_world(Vec3::from_array(*c));
@@ -159,6 +167,18 @@ fn a_clean_sheet_and_one_with_zero_area_triangles_give_the_same_region() {
         13,
         inside_the_sheet,
     );
+    // Refined as the page does by default, both move the same vertices too.
+    let refined = |faces: &[Vec<u32>]| match region_refined(
+        &obj(&p, faces),
+        &triangle_on(10, 0.0, 0.0),
+        Refine::Auto,
+    ) {
+        Outcome::Works(_, n) => n,
+        Outcome::Refused(m) => panic!("refused: {m}"),
+    };
+    let clean = refined(&f);
+    assert!(clean > 13 * 50, "refinement splits the region: {clean} vertices move");
+    assert_eq!(refined(&degenerate), clean);
 }
 
 #[test]

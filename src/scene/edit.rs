@@ -4,24 +4,21 @@
 //!
 //! Every edit either succeeds or leaves the scene exactly as it was.
 
+use super::close::Refine;
 use super::history::{Applied, History};
 use super::placement::Placement;
-use super::region::{self, ClosedRegion, MapChoice, MapKind, Model, RegionPart, Shading};
-use super::solves::{SolveMode, overlap};
+use super::region::{ClosedRegion, MapChoice, Model, Shading};
+use super::solves::SolveMode;
 use crate::geometry::mesh::Mesh;
-use crate::geometry::metric;
-use crate::geometry::mirror::{Axis, MirrorPlane};
+use crate::geometry::mirror::Axis;
 use crate::geometry::pick::{self, SurfacePoint};
-use crate::geometry::refine::{self, Refinement};
 use crate::geometry::sculpted::SculptedSurface;
 use crate::geometry::surfaces::{BuiltinSurface, Parametrization};
 use crate::io::Imported;
 use crate::map::mesh_region::Plane;
-use crate::map::outline::{self, Trace};
 use crate::map::outline::{BoundaryPoint, Outline, OutlineError, RegionChart};
 use crate::map::region::RegionError;
 use crate::map::weights::Weights;
-use crate::names::UnknownName;
 use crate::plate::{Amplitude, Load, Material, PlateError};
 use crate::solve::job::DEFAULT_SOLVE_VERTICES;
 use glam::{DVec2, DVec3, Vec3};
@@ -63,65 +60,6 @@ pub enum SceneError {
 impl From<RegionError> for SceneError {
     fn from(e: RegionError) -> Self {
         SceneError::Outline(e.into())
-    }
-}
-
-/// How small regions on a mesh are refined before they deform.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Refine {
-    /// To [`Refine::AUTO_VERTICES`] where a region holds fewer.
-    #[default]
-    Auto,
-    /// Never.
-    Off,
-    /// To this many vertices where a region holds fewer.
-    Vertices(usize),
-}
-
-impl Refine {
-    /// The vertices "auto" refines a region to: enough for a bulge that
-    /// looks smooth at the page's size (about 40 vertices across).
-    pub const AUTO_VERTICES: usize = 1500;
-
-    /// The most vertices a region may be refined to.
-    pub const MAX_VERTICES: usize = 1_000_000;
-
-    /// The vertex count a region is refined to, if any.
-    pub fn target(self) -> Option<usize> {
-        match self {
-            Refine::Auto => Some(Self::AUTO_VERTICES),
-            Refine::Off => None,
-            Refine::Vertices(n) => Some(n),
-        }
-    }
-
-    /// "auto", "off" or the count.
-    pub fn name(self) -> String {
-        match self {
-            Refine::Auto => "auto".into(),
-            Refine::Off => "off".into(),
-            Refine::Vertices(n) => n.to_string(),
-        }
-    }
-}
-
-impl std::str::FromStr for Refine {
-    type Err = UnknownName;
-
-    /// "auto", "off" or a vertex count from 1 to a million.
-    fn from_str(text: &str) -> Result<Self, UnknownName> {
-        match text {
-            "auto" => Ok(Refine::Auto),
-            "off" => Ok(Refine::Off),
-            n => match n.parse::<usize>() {
-                Ok(n) if (1..=Self::MAX_VERTICES).contains(&n) => Ok(Refine::Vertices(n)),
-                _ => Err(UnknownName::new(
-                    "refinement",
-                    text,
-                    ["auto", "off", "a vertex count"],
-                )),
-            },
-        }
     }
 }
 
@@ -358,7 +296,14 @@ impl Scene {
 
     /// Drops the closed region (keeping its buffers for the next one);
     /// true if there was one.
-    fn open(&mut self) -> bool {
+    /// Puts `mesh` in place of the scene's (a refinement made or taken back).
+    pub(super) fn replace_mesh(&mut self, mesh: Mesh) {
+        self.mesh = mesh;
+        self.mesh_generation += 1;
+        self.spare = None;
+    }
+
+    pub(super) fn open(&mut self) -> bool {
         let _ = self.unrefine();
         match self.closed.take() {
             Some(region) => {
@@ -390,320 +335,6 @@ impl Scene {
                 v: DVec3::Y,
                 normal: DVec3::Z,
             }),
-        }
-    }
-
-    /// Closes the boundary from the last point to the first and computes
-    /// the region's weights (and, with the mirror on, its mirror image's).
-    /// A region the paper's map cannot take gets a harmonic one (map
-    /// "auto"); what needs a solve is solved at once where this build has
-    /// the solver, else handed out by [`Scene::jobs`]. On failure the open
-    /// boundary stays as it was.
-    pub fn close(&mut self) -> Result<(), SceneError> {
-        // Back to the mesh the boundary was drawn on, if a refined region
-        // shows; a refused close (again, after a map or mirror change) puts
-        // the refined mesh back under the region that still shows.
-        let shown = self.unrefine();
-        let result = self.close_on_drawn_mesh();
-        if let (Err(_), Some((refinement, refined)), Some(region)) =
-            (&result, shown, self.closed.as_mut())
-        {
-            let original = std::mem::replace(&mut self.mesh, refined);
-            region.refinement = Some((refinement, original));
-            self.mesh_generation += 1;
-            self.spare = None;
-        }
-        result
-    }
-
-    fn close_on_drawn_mesh(&mut self) -> Result<(), SceneError> {
-        let chart = self.outline.region(self.sculpted(), &self.mesh)?;
-        let mut charts = vec![(chart, false)];
-        if let Some(axis) = self.mirror {
-            charts.push((self.mirrored_chart(axis)?, true));
-        }
-        let refined = self.refine_for(&mut charts)?;
-        let result = self.close_charts(charts, refined.is_some());
-        match (result, refined) {
-            (Ok(()), Some(refined)) => {
-                if let Some(region) = &mut self.closed {
-                    region.refinement = Some(refined);
-                }
-                Ok(())
-            }
-            (Ok(()), None) => Ok(()),
-            (Err(e), Some((_, original))) => {
-                self.replace_mesh(original);
-                Err(e)
-            }
-            (Err(e), None) => Err(e),
-        }
-    }
-
-    /// On an imported mesh, where the region holds fewer vertices than the
-    /// refinement asks for: splits its triangles (and closes the ring round
-    /// them), puts the refined mesh in place and redraws `charts` on it;
-    /// returns the refinement and the mesh as it was.
-    fn refine_for(
-        &mut self,
-        charts: &mut [(RegionChart, bool)],
-    ) -> Result<Option<(Refinement, Mesh)>, SceneError> {
-        let Some(target) = self.refine.target() else {
-            return Ok(None);
-        };
-        let mut faces: Vec<u32> = charts
-            .iter()
-            .filter_map(|(c, _)| c.faces.as_ref())
-            .flatten()
-            .copied()
-            .collect();
-        if faces.is_empty() || self.sculpted().is_some() {
-            return Ok(None);
-        }
-        faces.sort_unstable();
-        faces.dedup();
-        let mut vertices: Vec<u32> = faces
-            .iter()
-            .flat_map(|&f| self.mesh.triangles()[f as usize])
-            .collect();
-        vertices.sort_unstable();
-        vertices.dedup();
-        let levels = refine::levels_for(vertices.len() / charts.len(), target);
-        let Some(refinement) = Refinement::new(&self.mesh, &faces, levels) else {
-            return Ok(None);
-        };
-        let refined = refinement
-            .apply(&self.mesh)
-            .map_err(|e| SceneError::Solve(format!("refining the region: {e}")))?;
-        let original = std::mem::replace(&mut self.mesh, refined);
-        for (chart, _) in charts.iter_mut() {
-            let (Trace::Vertices(loop_), Some(corners)) = (&chart.trace, &chart.corners) else {
-                continue;
-            };
-            let n = loop_.len();
-            let finer: Vec<u32> = (0..n)
-                .flat_map(|i| {
-                    let along = refinement.edge(loop_[i], loop_[(i + 1) % n]);
-                    along[..along.len() - 1].to_vec()
-                })
-                .collect();
-            match outline::region_on_mesh(&self.mesh, finer, corners) {
-                Ok(mut finer_chart) => {
-                    // Drawn again after an apply as the visitor drew it.
-                    finer_chart.trace = chart.trace.clone();
-                    *chart = finer_chart;
-                }
-                Err(e) => {
-                    self.mesh = original;
-                    return Err(e.into());
-                }
-            }
-        }
-        self.mesh_generation += 1;
-        Ok(Some((refinement, original)))
-    }
-
-    /// The mesh before a closed region's refinement, back in place.
-    /// Puts back the mesh a refined region was drawn on; returns the
-    /// refinement and the refined mesh, if there was one.
-    fn unrefine(&mut self) -> Option<(Refinement, Mesh)> {
-        let (refinement, original) = self.closed.as_mut()?.refinement.take()?;
-        let refined = std::mem::replace(&mut self.mesh, original);
-        self.mesh_generation += 1;
-        self.spare = None;
-        Some((refinement, refined))
-    }
-
-    /// Puts `mesh` in place of the scene's (a refinement made or taken back).
-    fn replace_mesh(&mut self, mesh: Mesh) {
-        self.mesh = mesh;
-        self.mesh_generation += 1;
-        self.spare = None;
-    }
-
-    fn close_charts(
-        &mut self,
-        charts: Vec<(RegionChart, bool)>,
-        refined: bool,
-    ) -> Result<(), SceneError> {
-        let single = charts.len() == 1;
-        let mut parts = Vec::with_capacity(charts.len());
-        let mut dense = None;
-        for (chart, mirrored) in charts {
-            let (part, weights) = self.part(chart, mirrored)?;
-            parts.push(part);
-            dense = weights.filter(|_| single);
-        }
-        if let [a, b] = &parts[..] {
-            let shared = overlap(&a.targets, &b.targets);
-            if shared > 0 {
-                return Err(SceneError::MirrorOverlaps(shared));
-            }
-        }
-        // Closing again (a repeated Enter) recomputes into the same buffers.
-        self.open();
-        if refined {
-            // The buffers were for the mesh before its refinement.
-            self.spare = None;
-        }
-        self.generation += 1;
-        // The paper's weights of one radial region are the ones its map
-        // just gave: no second pass over the mesh.
-        let fast = self.model == Model::Paper && self.shading == Shading::Displacement;
-        let (weights, fresh) = match dense.filter(|_| fast) {
-            Some(weights) => (weights, false),
-            None => (self.spare.take().unwrap_or_else(|| Weights::none(0)), true),
-        };
-        let mut region = ClosedRegion {
-            parts,
-            weights,
-            generation: self.generation,
-            shown: Model::Paper,
-            refinement: None,
-            summary: Default::default(),
-        };
-        if fresh {
-            region.reweigh(&self.mesh, self.model, self.shading);
-        } else {
-            region.summarise();
-        }
-        let empty = region.parts.iter().any(|p| p.targets.is_empty())
-            || (!region.solving(self.model) && region.weights.region_vertices() == 0);
-        if empty {
-            self.spare = Some(region.weights);
-            return Err(SceneError::EmptyRegion);
-        }
-        self.closed = Some(region);
-        self.solve_inline()
-    }
-
-    /// One part of a region: its map, the display vertices it covers and,
-    /// for the radial map, ρ there at once (with the paper's weights of the
-    /// whole mesh, which a region of one radial part shows as they are).
-    fn part(
-        &self,
-        chart: RegionChart,
-        mirrored: bool,
-    ) -> Result<(RegionPart, Option<Weights>), SceneError> {
-        let kind = match (self.map_choice, &chart.radial) {
-            (MapChoice::Radial, Err(e)) => return Err(SceneError::from(e.clone())),
-            (MapChoice::Radial, Ok(_)) | (MapChoice::Auto, Ok(_)) => MapKind::Radial,
-            (MapChoice::Harmonic, _) | (MapChoice::Auto, Err(_)) => MapKind::Harmonic,
-        };
-        let vertex_chart = chart
-            .vertex_chart
-            .as_deref()
-            .or(self.mesh.chart())
-            .unwrap_or_default();
-        let mut dense = None;
-        if let (MapKind::Radial, Ok(map)) = (kind, &chart.radial) {
-            if !mirrored {
-                let mut weights = self.spare_weights();
-                weights.recompute(&self.mesh, vertex_chart, map);
-                dense = Some(weights);
-            }
-        }
-        let (targets, target_chart, rho) = match (&chart.faces, kind, &chart.radial) {
-            // A mesh region covers its own triangles' vertices.
-            (Some(faces), _, radial) => {
-                let mut vertices: Vec<u32> = faces
-                    .iter()
-                    .flat_map(|&f| self.mesh.triangles()[f as usize])
-                    .collect();
-                vertices.sort_unstable();
-                vertices.dedup();
-                let points: Vec<DVec2> = vertices
-                    .iter()
-                    .map(|&v| vertex_chart[v as usize].as_dvec2())
-                    .collect();
-                let rho = match (kind, radial) {
-                    (MapKind::Radial, Ok(map)) => {
-                        Some(points.iter().map(|&p| map.rho(p).min(2.0) as f32).collect())
-                    }
-                    _ => None,
-                };
-                (vertices, points, rho)
-            }
-            (None, MapKind::Radial, Ok(map)) => {
-                let weights = match &dense {
-                    Some(weights) => weights.clone(),
-                    None => {
-                        let mut weights = Weights::none(0);
-                        weights.recompute(&self.mesh, vertex_chart, map);
-                        weights
-                    }
-                };
-                let inside = weights.inside().to_vec();
-                let points: Vec<DVec2> = inside
-                    .iter()
-                    .map(|&v| map.nearest_copy(vertex_chart[v as usize].as_dvec2()))
-                    .collect();
-                let rho = inside
-                    .iter()
-                    .map(|&v| weights.samples()[v as usize].rho)
-                    .collect();
-                (inside, points, Some(rho))
-            }
-            (None, _, _) => {
-                let (targets, points) = region::chart_targets(&chart, vertex_chart);
-                (targets, points, None)
-            }
-        };
-        let centre = chart.centroid;
-        let estimate = match self.sculpted() {
-            Some(surface) if !surface.is_flat() => {
-                let measure = |a: DVec2, b: DVec2| metric::segment_length(surface, a, b);
-                region::estimate_for(&chart, centre, Some(&measure))
-            }
-            _ => region::estimate_for(&chart, centre, None),
-        };
-        let part = RegionPart {
-            chart,
-            kind,
-            mirrored,
-            targets,
-            target_chart,
-            rho,
-            harmonic: None,
-            exact: None,
-            field: None,
-            estimate,
-            failure: None,
-        };
-        Ok((part, dense))
-    }
-
-    /// Buffers for a region's weights: the last region's if there are any.
-    fn spare_weights(&self) -> Weights {
-        Weights::none(0)
-    }
-
-    /// The mirror image of the current boundary's region across `axis`.
-    fn mirrored_chart(&self, axis: Axis) -> Result<RegionChart, SceneError> {
-        match self.sculpted() {
-            Some(surface) => {
-                let mirror = surface
-                    .base()
-                    .mirror_chart(axis)
-                    .map_err(SceneError::Mirror)?;
-                let mut outline = Outline::default();
-                for p in self.outline.points() {
-                    if let Some(chart) = p.chart {
-                        outline.push_chart(surface, mirror(chart));
-                    }
-                }
-                Ok(outline.region(Some(surface), &self.mesh)?)
-            }
-            None => {
-                let (lo, hi) = self.mesh.bounds();
-                let plane = MirrorPlane::for_box(lo.as_dvec3(), hi.as_dvec3(), Some(axis));
-                let mut outline = Outline::default();
-                for p in self.outline.points() {
-                    let image = plane.point(p.position.as_dvec3()).as_vec3();
-                    outline.push_vertex(&self.mesh, pick::closest_point(&self.mesh, image))?;
-                }
-                Ok(outline.region(None, &self.mesh)?)
-            }
         }
     }
 

@@ -7,8 +7,10 @@
 //! same [`Scene`], and every product rule about it lives here, with native
 //! tests:
 //!
-//! - [`edit`]: the [`Scene`] and every edit on it (points, close, plate,
-//!   apply, undo, redo, reset, export);
+//! - [`edit`]: the [`Scene`] and every edit on it (points, plate, apply,
+//!   undo, redo, reset, export);
+//! - [`close`]: closing the boundary into a region: its maps, the mirror
+//!   image, the refinement of small mesh regions;
 //! - [`history`]: the applied steps, kept sparsely for undo and redo;
 //! - [`placement`]: how an imported mesh sits in view;
 //! - [`query`]: displacements read off the disk map at any point;
@@ -21,8 +23,10 @@
 //! - [`spec`]: [`SceneSpec`], the one description of a scene that a link and
 //!   the command line's arguments both become, and how it is built;
 //! - [`link`]: a [`SceneSpec`] in a URL hash, parsed strictly;
-//! - [`teaching`]: data for the mapping inset and the deflection profile.
+//! - [`teaching`]: data for the mapping inset and the deflection profile,
+//!   for a scene's region.
 
+pub mod close;
 pub mod edit;
 pub mod history;
 pub mod link;
@@ -36,7 +40,8 @@ pub mod spec;
 pub mod teaching;
 
 pub use crate::map::outline::BoundaryPoint;
-pub use edit::{ChartSurface, Refine, Scene, SceneError, Source};
+pub use close::Refine;
+pub use edit::{ChartSurface, Scene, SceneError, Source};
 pub use history::HISTORY_LIMIT;
 pub use placement::Placement;
 pub use query::Query;

@@ -8,7 +8,8 @@
 //! out keeps the start's value: a figure's own parameters, or the paper's
 //! base case.
 
-use super::edit::{Refine, Scene, SceneError};
+use super::close::Refine;
+use super::edit::{Scene, SceneError};
 use super::presets::{self, CameraPose};
 use super::region::{MapChoice, Model};
 use crate::geometry::mirror::Axis;

@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::plate::Load;
+use crate::scene::MapKind;
 use glam::DVec3;
 
 fn viewport() -> Viewport {

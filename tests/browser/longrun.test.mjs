@@ -24,8 +24,13 @@ const SEED = Number(process.env.PLATE_SCULPT_MONKEY_SEED ?? 20261215);
 const ACTIONS = Number(process.env.PLATE_SCULPT_MONKEY_ACTIONS ?? 3000);
 const SOLVER = 'pkg/plate_sculpt_solver_bg.wasm';
 const CYCLES = Number(process.env.PLATE_SCULPT_CYCLES ?? 100);
-/** Heap growth from cycle 10 to cycle 100 that counts as noise: a leaked view (its session, its closures, its canvas) is far more than this over 90 cycles. */
-const HEAP_NOISE = 1 << 20;
+/**
+ * Heap growth from cycle 10 to cycle 100 that counts as noise (measured:
+ * about 100 KiB on either backend). A view kept alive holds only 4.5 KiB
+ * of JS heap (its session's memory is the module's), so the counters below
+ * catch a leaked view at once and the heap catches leaks of other things.
+ */
+const HEAP_NOISE = 512 << 10;
 
 const PAGES = {
   'cycles.html': `<!doctype html>
