@@ -177,7 +177,10 @@ fn a_clean_sheet_and_one_with_zero_area_triangles_give_the_same_region() {
         Outcome::Refused(m) => panic!("refused: {m}"),
     };
     let clean = refined(&f);
-    assert!(clean > 13 * 50, "refinement splits the region: {clean} vertices move");
+    assert!(
+        clean > 13 * 50,
+        "refinement splits the region: {clean} vertices move"
+    );
     assert_eq!(refined(&degenerate), clean);
 }
 
