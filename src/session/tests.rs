@@ -3,7 +3,6 @@
 
 use super::*;
 use crate::plate::Load;
-use crate::scene::MapKind;
 use glam::DVec3;
 
 fn viewport() -> Viewport {
@@ -236,7 +235,7 @@ fn a_deferred_solve_goes_out_as_bytes_and_comes_back() {
         "{}",
         r.region_vertices
     );
-    assert_eq!(r.map, Some(MapKind::Harmonic));
+    assert_eq!(r.map, Some(crate::scene::MapKind::Harmonic));
     let view = session.mapping_view().unwrap();
     assert_eq!(view.map, "harmonic");
     assert!(!view.ray_curves.is_empty() && view.creases.is_empty());
