@@ -360,3 +360,33 @@ fn closed_box() -> String {
     }
     text
 }
+
+/// Found by the scene fuzz target: after a refined region closed, the next
+/// click (which starts a new boundary) was found on the refined mesh and
+/// kept one of its vertices while the mesh went back to the file's, and the
+/// second click panicked on that vertex. Now the new boundary lies on the
+/// file's mesh from its first point.
+#[test]
+fn clicks_after_a_refined_region_start_a_boundary_on_the_files_mesh() {
+    let (p, f) = sheet(10, 0.0, 0.0, 0);
+    let Outcome::Works(mut scene, moved) =
+        region_refined(&obj(&p, &f), &triangle_on(10, 0.0, 0.0), Refine::Auto)
+    else {
+        panic!("the refined region closes");
+    };
+    assert!(moved > 13 * 50, "refined: {moved} vertices move");
+    assert!(scene.mesh().vertex_count() > p.len());
+    let placement = scene.placement();
+    // Points that are vertices of the refined mesh only (quarter steps).
+    for c in [[2.25, 2.25, 0.0], [7.75, 2.25, 0.0], [5.25, 7.75, 0.0]] {
+        let world = placement.to_world(Vec3::from_array(c));
+        scene.add_point_near(world).unwrap();
+        assert_eq!(
+            scene.mesh().vertex_count(),
+            p.len(),
+            "the file's mesh is back"
+        );
+    }
+    scene.close().unwrap();
+    assert!(scene.readouts().region_vertices > 13 * 50);
+}

@@ -247,12 +247,22 @@ impl Scene {
                 self.add_chart_point(DVec2::new(chart.x as f64, chart.y as f64))
             }
             Source::Imported { .. } => {
-                let mut outline = if self.closed.is_some() {
-                    Outline::default()
-                } else {
-                    self.outline.clone()
+                // A click after closing starts a new boundary on the mesh
+                // the region was drawn on: a refined region's extra
+                // vertices go with it (the surface is the same, so the
+                // point is found again there).
+                let (mut outline, mesh, hit) = match &self.closed {
+                    Some(region) => match &region.refinement {
+                        Some((_, drawn)) => (
+                            Outline::default(),
+                            drawn,
+                            pick::closest_point(drawn, hit.position),
+                        ),
+                        None => (Outline::default(), &self.mesh, hit),
+                    },
+                    None => (self.outline.clone(), &self.mesh, hit),
                 };
-                outline.push_vertex(&self.mesh, hit)?;
+                outline.push_vertex(mesh, hit)?;
                 self.open();
                 self.outline = outline;
                 Ok(())
