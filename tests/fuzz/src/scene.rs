@@ -251,7 +251,12 @@ fn step(run: &mut Run, edit: &Edit) {
             }
         }
         Edit::Apply => {
-            let before = run.positions();
+            // A refined region's refinement is part of its apply: undone,
+            // the mesh is the one the region was drawn on.
+            let before = match run.scene.region().and_then(|r| r.refinement.as_ref()) {
+                Some((_, drawn)) => drawn.positions().to_vec(),
+                None => run.positions(),
+            };
             let expected = run.scene.region().map(|_| run.scene.deformed_positions());
             refusable(run, Scene::apply);
             if let Some(expected) = expected {
