@@ -184,15 +184,27 @@ fn check(scene: &Scene) {
 
 /// Runs `edit`, and if it fails, checks that nothing changed.
 fn refusable<E: std::fmt::Display>(run: &mut Run, edit: impl FnOnce(&mut Scene) -> Result<(), E>) {
+    attempt(run, edit);
+}
+
+/// [`refusable`], saying whether the edit was made.
+fn attempt<E: std::fmt::Display>(
+    run: &mut Run,
+    edit: impl FnOnce(&mut Scene) -> Result<(), E>,
+) -> bool {
     let before = fingerprint(&run.scene);
-    if let Err(e) = edit(&mut run.scene) {
-        let message = e.to_string();
-        assert!(!message.is_empty() && !message.contains('\n'), "{message}");
-        assert_eq!(
-            fingerprint(&run.scene),
-            before,
-            "a refused edit changed the scene ({message})"
-        );
+    match edit(&mut run.scene) {
+        Ok(()) => true,
+        Err(e) => {
+            let message = e.to_string();
+            assert!(!message.is_empty() && !message.contains('\n'), "{message}");
+            assert_eq!(
+                fingerprint(&run.scene),
+                before,
+                "a refused edit changed the scene ({message})"
+            );
+            false
+        }
     }
 }
 
@@ -258,8 +270,9 @@ fn step(run: &mut Run, edit: &Edit) {
                 None => run.positions(),
             };
             let expected = run.scene.region().map(|_| run.scene.deformed_positions());
-            refusable(run, Scene::apply);
-            if let Some(expected) = expected {
+            // An apply is refused while the region waits for a solve.
+            let applied = attempt(run, Scene::apply);
+            if let (true, Some(expected)) = (applied, expected) {
                 assert_eq!(
                     run.positions(),
                     expected,
