@@ -40,6 +40,16 @@ pub enum SceneError {
     /// Apply needs a closed boundary.
     #[error("there is no closed region to apply; close a boundary first")]
     NothingToApply,
+    /// A chart point far outside the surface's chart.
+    #[error("the point ({}, {}) is off the surface: its chart runs from ({}, {}) to ({}, {})", short(chart.x), short(chart.y), short(lo.x), short(lo.y), short(hi.x), short(hi.y))]
+    OffChart {
+        /// The point.
+        chart: DVec2,
+        /// The chart's lower corner.
+        lo: DVec2,
+        /// Its upper corner.
+        hi: DVec2,
+    },
     /// Chart points only exist on parametric surfaces.
     #[error("an imported mesh has no (s, t) chart; place points on it by clicking")]
     NoChart,
@@ -55,6 +65,17 @@ pub enum SceneError {
     /// A solve failed.
     #[error("{0}")]
     Solve(String),
+}
+
+/// A number as a message shows it: plainly where it is of a usual size,
+/// else in scientific notation.
+fn short(x: f64) -> String {
+    if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
+        let text = format!("{x:.4}");
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        format!("{x:.3e}")
+    }
 }
 
 impl From<RegionError> for SceneError {
@@ -275,6 +296,16 @@ impl Scene {
         // Refused before anything changes: a closed region stays closed.
         if let Source::Imported { .. } = self.source {
             return Err(SceneError::NoChart);
+        }
+        if let Source::Builtin(surface) = &self.source {
+            // A wrapping chart's boundary may cross its seam, so a little
+            // beyond the domain is the same surface; far beyond (or not a
+            // number) is no point of it.
+            let (lo, hi) = surface.base().domain();
+            let reach = hi - lo;
+            if !(chart.cmpge(lo - reach).all() && chart.cmple(hi + reach).all()) {
+                return Err(SceneError::OffChart { chart, lo, hi });
+            }
         }
         if self.open() {
             self.outline.clear();
@@ -608,6 +639,27 @@ mod tests {
             (centre - DVec3::new(0.0, -1.0 / 3.0, 0.0)).length() < 1e-6,
             "{centre}"
         );
+    }
+
+    #[test]
+    fn a_chart_point_far_off_the_surface_is_refused_in_words() {
+        let mut scene = Scene::new(BuiltinSurface::Plane, 16);
+        scene.add_chart_point(DVec2::new(0.1, 0.2)).unwrap();
+        for bad in [
+            DVec2::new(-5.4e133, 0.0),
+            DVec2::new(0.0, f64::NAN),
+            DVec2::new(9.5, 0.0),
+        ] {
+            let err = scene.add_chart_point(bad).unwrap_err();
+            assert!(
+                err.to_string()
+                    .contains("is off the surface: its chart runs from (-3, -3) to (3, 3)"),
+                "{err}"
+            );
+        }
+        assert_eq!(scene.points().len(), 1);
+        // A little beyond the domain is allowed: a seam-crossing boundary.
+        scene.add_chart_point(DVec2::new(8.5, 0.0)).unwrap();
     }
 
     #[test]

@@ -79,7 +79,10 @@ for (const backend of BACKENDS) {
     it('a malformed link says so and shows the default scene; unknown keys only warn', async () => {
       const bad = await open('#surface=torus&E=abc&pts=0,0;1,0;0,1');
       assert.match(await bad.locator('[role=alert]').textContent(), /cannot be shown, so here is the default one: the link's scene has a bad E: "abc" is not a number/);
-      assert.deepEqual(await readouts(bad), { D: 0.915751, m: 1.70625, max: 0, region: 0 });
+      const { D, m, max, region } = await readouts(bad);
+      assert.deepEqual({ D, m, max, region }, { D: 0.915751, m: 1.70625, max: 0, region: 0 });
+      // No region: the exact plate's readouts are empty.
+      assert.equal((await readoutTexts(bad)).exact, '');
       assert.equal(await bad.getByLabel('Surface', { exact: true }).inputValue(), 'plane');
       const odd = await open('#q=50&sparkle=1');
       assert.match(await odd.locator('[role=alert]').textContent(), /ignored: ignored the unknown key "sparkle"/);

@@ -103,6 +103,9 @@ for (const backend of BACKENDS) {
     it('the sculpted bunny downloads as OBJ and STL in its own units', async () => {
       const page = await open();
       await openBunny(page);
+      // The file's own vertices, compared one by one below: no refinement
+      // (which appends vertices; tests/bunny.rs exports a refined apply).
+      await page.getByLabel('Refine small regions on meshes').uncheck();
       await regionOnTheBunny(page);
       await page.getByRole('button', { name: 'Apply' }).click();
       const original = (await fs.readFile(bunny, 'utf8')).split('\n').filter((l) => l.startsWith('v ')).map((l) => l.slice(2).split(' ').map(Number));

@@ -116,7 +116,7 @@ for (const backend of BACKENDS) {
       await afterFrame(page, () => clickCanvas(page, ...TRIANGLE[0]));
       assert.ok((await readouts(page)).region > 100);
       await page.keyboard.press('Escape');
-      assert.deepEqual(await readouts(page), { D: 0.915751, m: 1.70625, max: 0, region: 0 });
+      assert.deepEqual(await readouts(page).then(({ D, m, max, region }) => ({ D, m, max, region })), { D: 0.915751, m: 1.70625, max: 0, region: 0 });
       assert.match(await status.textContent(), /^Click on the surface/);
       await clickTriangle(page);
       await afterFrame(page, () => page.getByRole('button', { name: 'Close' }).click());
