@@ -146,9 +146,6 @@ async function monkey({ seed, count }) {
   const PANIC = /panicked|unreachable|RuntimeError|recursive use|already borrowed|null pointer/i;
   const log = [];
   const alerts = new Set();
-  // The exact plate from the start, so that the solver's worker is in the session.
-  $('model').value = 'exact';
-  $('model').dispatchEvent(new Event('change', { bubbles: true }));
   for (let i = 0; i < count; i++) {
     let did;
     try {
@@ -271,7 +268,12 @@ for (const backend of BACKENDS) {
     const suite = pageSuite(backend, undefined, PAGES);
 
     it(`a seeded monkey of ${ACTIONS} actions keeps every readout finite and never panics`, async () => {
-      const page = await suite.open('index.html', { modules: [backend.wasm, SOLVER] });
+      // The exact plate from the start, solved before the first action, so
+      // that the solver's worker is in the session whatever the monkey's
+      // timing (on a slow machine its own switches to exact may all be
+      // undone before the solver is fetched).
+      const page = await suite.open('index.html#preset=fig3&model=exact', { modules: [backend.wasm, SOLVER] });
+      await page.waitForFunction(() => document.querySelector('[data-readout=exact]').textContent !== '', null, { timeout: 60_000 });
       const result = await page.evaluate(monkey, { seed: SEED, count: ACTIONS });
       assert.equal(result.fault, null, `seed ${SEED}: ${result.fault}\n${(result.log ?? []).join('\n')}`);
       console.log(`  monkey on ${backend.name}, seed ${SEED}: ${ACTIONS} actions, ${result.frames} frames, ${result.alerts.length} kinds of refusal in the alert box`);
