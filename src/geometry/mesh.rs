@@ -197,6 +197,18 @@ impl Mesh {
         self.adjacency.around(v)
     }
 
+    /// The vertices that are corners of any of `faces`, each once, in
+    /// increasing order.
+    pub fn corners_of(&self, faces: &[u32]) -> Vec<u32> {
+        let mut vertices: Vec<u32> = faces
+            .iter()
+            .flat_map(|&f| self.triangles[f as usize])
+            .collect();
+        vertices.sort_unstable();
+        vertices.dedup();
+        vertices
+    }
+
     /// The [other, representative] vertex pairs that are one surface point.
     pub fn seams(&self) -> &[[u32; 2]] {
         &self.seams
@@ -390,6 +402,15 @@ mod tests {
         assert_eq!(mesh.triangles_around(1), &[0]);
         assert_eq!(mesh.triangles_around(2), &[0, 1]);
         assert_eq!(mesh.triangles_around(3), &[1]);
+    }
+
+    #[test]
+    fn lists_the_corners_of_faces_once_each_in_order() {
+        let (p, t) = square();
+        let mesh = Mesh::new(p, t, None).unwrap();
+        assert_eq!(mesh.corners_of(&[1]), vec![0, 2, 3]);
+        assert_eq!(mesh.corners_of(&[1, 0, 1]), vec![0, 1, 2, 3]);
+        assert!(mesh.corners_of(&[]).is_empty());
     }
 
     #[test]

@@ -147,13 +147,8 @@ impl Scene {
         }
         faces.sort_unstable();
         faces.dedup();
-        let mut vertices: Vec<u32> = faces
-            .iter()
-            .flat_map(|&f| self.mesh.triangles()[f as usize])
-            .collect();
-        vertices.sort_unstable();
-        vertices.dedup();
-        let levels = refine::levels_for(vertices.len() / charts.len(), target);
+        let vertices = self.mesh.corners_of(&faces).len();
+        let levels = refine::levels_for(vertices / charts.len(), target);
         let Some(refinement) = Refinement::new(&self.mesh, &faces, levels) else {
             return Ok(None);
         };
@@ -284,12 +279,7 @@ impl Scene {
         let (targets, target_chart, rho) = match (&chart.faces, kind, &chart.radial) {
             // A mesh region covers its own triangles' vertices.
             (Some(faces), _, radial) => {
-                let mut vertices: Vec<u32> = faces
-                    .iter()
-                    .flat_map(|&f| self.mesh.triangles()[f as usize])
-                    .collect();
-                vertices.sort_unstable();
-                vertices.dedup();
+                let vertices = self.mesh.corners_of(faces);
                 let points: Vec<DVec2> = vertices
                     .iter()
                     .map(|&v| vertex_chart[v as usize].as_dvec2())
