@@ -15,6 +15,22 @@ use arbitrary::{Arbitrary, Unstructured};
 
 use std::path::Path;
 
+/// The targets that take bytes, by name: every file of
+/// `tests/fuzz/fuzz_targets/` but the scene target (which takes edits).
+fn byte_targets() -> Vec<String> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fuzz/fuzz_targets");
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(|e| {
+            let path = e.unwrap().path();
+            let stem = path.file_stem()?.to_str()?.to_string();
+            (path.extension()? == "rs" && stem != "scene").then_some(stem)
+        })
+        .collect();
+    names.sort();
+    names
+}
+
 /// The files of `tests/fuzz/{kind}/{target}`, by name.
 fn inputs(kind: &str, target: &str) -> Vec<(String, Vec<u8>)> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -38,7 +54,7 @@ fn inputs(kind: &str, target: &str) -> Vec<(String, Vec<u8>)> {
 #[test]
 fn every_seed_passes_its_targets_checks_and_every_file_seed_is_read() {
     let mut counts = Vec::new();
-    for target in oracle::BYTE_TARGETS {
+    for target in &byte_targets() {
         let seeds = inputs("seeds", target);
         for (name, bytes) in &seeds {
             oracle::run(target, bytes);
@@ -49,26 +65,24 @@ fn every_seed_passes_its_targets_checks_and_every_file_seed_is_read() {
                 }
             }
         }
-        counts.push((target, seeds.len()));
+        counts.push((target.clone(), seeds.len()));
     }
-    assert_eq!(
-        counts,
-        [
-            ("obj", 9),
-            ("stl_ascii", 5),
-            ("stl_binary", 7),
-            ("ply_ascii", 5),
-            ("ply_binary_le", 5),
-            ("ply_binary_be", 2),
-            ("glb", 14),
-            ("link", 11),
-        ]
-    );
+    let expected = [
+        ("glb", 14),
+        ("link", 11),
+        ("obj", 9),
+        ("ply_ascii", 5),
+        ("ply_binary_be", 2),
+        ("ply_binary_le", 5),
+        ("stl_ascii", 5),
+        ("stl_binary", 7),
+    ];
+    assert_eq!(counts, expected.map(|(t, n)| (t.to_string(), n)));
 }
 
 #[test]
 fn every_input_that_once_failed_passes_its_targets_checks() {
-    for target in oracle::BYTE_TARGETS {
+    for target in &byte_targets() {
         for (_, bytes) in inputs("regressions", target) {
             oracle::run(target, &bytes);
         }
@@ -122,7 +136,7 @@ fn time_the_campaign_corpora() {
             })
             .fold(f64::INFINITY, f64::min)
     };
-    for target in oracle::BYTE_TARGETS {
+    for target in &byte_targets() {
         let Ok(entries) = std::fs::read_dir(root.join(target)) else {
             continue;
         };

@@ -15,18 +15,28 @@ use crate::tools;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
-/// Every target, in the order they run.
-pub const TARGETS: [&str; 9] = [
-    "obj",
-    "stl_ascii",
-    "stl_binary",
-    "ply_ascii",
-    "ply_binary_le",
-    "ply_binary_be",
-    "glb",
-    "link",
-    "scene",
-];
+/// Every target, by name, in the order they run: one per file of
+/// `tests/fuzz/fuzz_targets/` (the files `cargo fuzz` builds), so that a new
+/// target is one file and its `[[bin]]` entry.
+pub fn targets(root: &Path) -> Result<Vec<String>, String> {
+    let dir = root.join("tests/fuzz/fuzz_targets");
+    let entries =
+        std::fs::read_dir(&dir).map_err(|e| format!("cannot list {}: {e}", dir.display()))?;
+    let mut names = Vec::new();
+    for entry in entries {
+        let path = entry
+            .map_err(|e| format!("cannot list {}: {e}", dir.display()))?
+            .path();
+        if let (Some("rs"), Some(stem)) = (
+            path.extension().and_then(|x| x.to_str()),
+            path.file_stem().and_then(|s| s.to_str()),
+        ) {
+            names.push(stem.to_string());
+        }
+    }
+    names.sort();
+    Ok(names)
+}
 
 /// Seconds each target runs inside `cargo xtask test`.
 pub const SMOKE_SECONDS: u64 = 4;
@@ -53,21 +63,25 @@ fn settings(target: &str) -> (usize, Option<&'static str>) {
         "stl_ascii" | "stl_binary" => (64 * 1024, Some("stl.dict")),
         "ply_ascii" | "ply_binary_le" | "ply_binary_be" => (64 * 1024, Some("ply.dict")),
         "glb" => (64 * 1024, Some("glb.dict")),
-        // Past the link's 4096-character limit, to see it refused.
-        "link" => (4200, Some("link.dict")),
+        // Past the link's 16 384-character limit
+        // (`plate_sculpt::scene::link::MAX_LENGTH`), to see it refused.
+        "link" => (16_500, Some("link.dict")),
         _ => (16 * 1024, None),
     }
 }
 
 /// Installs what fuzzing needs, builds the targets once and runs them.
 pub fn run(root: &Path, options: &Options) -> Result<(), String> {
-    let targets: Vec<&str> =
-        match &options.target {
-            Some(t) => vec![TARGETS.iter().copied().find(|x| x == t).ok_or_else(|| {
-                format!("no fuzz target {t}; choose one of {}", TARGETS.join(", "))
-            })?],
-            None => TARGETS.to_vec(),
-        };
+    let all = targets(root)?;
+    let targets: Vec<&str> = match &options.target {
+        Some(t) => vec![
+            all.iter()
+                .map(String::as_str)
+                .find(|x| x == t)
+                .ok_or_else(|| format!("no fuzz target {t}; choose one of {}", all.join(", ")))?,
+        ],
+        None => all.iter().map(String::as_str).collect(),
+    };
     let started = std::time::Instant::now();
     ensure_nightly()?;
     ensure_cargo_fuzz()?;
@@ -330,6 +344,36 @@ fn ensure_cargo_fuzz() -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_target_file_is_a_bin_of_the_fuzz_crate_and_no_other_is() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+        let names = targets(root).unwrap();
+        assert!(
+            names.contains(&"scene".to_string()) && names.len() >= 9,
+            "{names:?}"
+        );
+        let manifest = std::fs::read_to_string(root.join("tests/fuzz/Cargo.toml")).unwrap();
+        let mut bins: Vec<String> = manifest
+            .split("[[bin]]")
+            .skip(1)
+            .map(|entry| {
+                let name = entry
+                    .lines()
+                    .find_map(|l| l.trim().strip_prefix("name = "))
+                    .unwrap();
+                let path = entry
+                    .lines()
+                    .find_map(|l| l.trim().strip_prefix("path = "))
+                    .unwrap();
+                let name = name.trim_matches('"').to_string();
+                assert_eq!(path.trim_matches('"'), format!("fuzz_targets/{name}.rs"));
+                name
+            })
+            .collect();
+        bins.sort();
+        assert_eq!(bins, names);
+    }
 
     #[test]
     fn reads_libfuzzers_figures() {

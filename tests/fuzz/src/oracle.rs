@@ -18,18 +18,6 @@ use plate_sculpt::geometry::mesh::Mesh;
 use plate_sculpt::io::{self, Imported, MAX_TRIANGLES, MAX_VERTICES, MeshFormat};
 use plate_sculpt::scene::{Readouts, Scene, SceneSpec};
 
-/// The targets that take bytes (the scene target takes a list of edits).
-pub const BYTE_TARGETS: [&str; 8] = [
-    "obj",
-    "stl_ascii",
-    "stl_binary",
-    "ply_ascii",
-    "ply_binary_le",
-    "ply_binary_be",
-    "glb",
-    "link",
-];
-
 /// Runs one input of the byte-level target `target` through its checks.
 pub fn run(target: &str, data: &[u8]) {
     match file(target, data) {
