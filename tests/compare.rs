@@ -290,16 +290,7 @@ fn the_us_display_image_has_no_flipped_triangle() {
     use plate_sculpt::geometry::surfaces::BuiltinSurface;
     use plate_sculpt::scene::{MapKind, Scene};
     let mut scene = Scene::new(BuiltinSurface::Plane, 96);
-    for (s, t) in [
-        (-1.5, -1.5),
-        (1.5, -1.5),
-        (1.5, 1.5),
-        (0.5, 1.5),
-        (0.5, -0.5),
-        (-0.5, -0.5),
-        (-0.5, 1.5),
-        (-1.5, 1.5),
-    ] {
+    for (s, t) in support::U {
         scene.add_chart_point(DVec2::new(s, t)).unwrap();
     }
     scene.close().unwrap();

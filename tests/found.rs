@@ -1,11 +1,14 @@
 //! What the property tests and the fuzzers found, each as the smallest
 //! case that showed it, kept as a plain test beside the fix.
 
+mod support;
+
 use glam::{DVec2, DVec3};
 use plate_sculpt::geometry::surfaces::BuiltinSurface;
 use plate_sculpt::plate::{Load, Material};
 use plate_sculpt::scene::{Scene, SceneError};
 use plate_sculpt::session::{Session, Viewport};
+use support::position_bits;
 
 /// Applies a small triangle round the dome's middle with the force q_z.
 fn apply_triangle(scene: &mut Scene, q: f64) {
@@ -17,15 +20,6 @@ fn apply_triangle(scene: &mut Scene, q: f64) {
         .unwrap();
     scene.close().unwrap();
     scene.apply().unwrap();
-}
-
-fn bits(scene: &Scene) -> Vec<[u32; 3]> {
-    scene
-        .mesh()
-        .positions()
-        .iter()
-        .map(|p| p.to_array().map(f32::to_bits))
-        .collect()
 }
 
 /// A step undone left the single-precision rounding of the vertices it had
@@ -40,7 +34,7 @@ fn a_step_undone_leaves_no_trace_on_the_surface() {
     apply_triangle(&mut scene, 95.83781658927502);
     let mut replay = Scene::new(BuiltinSurface::Dome, 24);
     apply_triangle(&mut replay, 95.83781658927502);
-    assert!(bits(&scene) == bits(&replay));
+    assert!(position_bits(&scene) == position_bits(&replay));
 }
 
 /// Copy link dropped the grid: a scene opened at 16 quads per side came

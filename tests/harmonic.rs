@@ -7,6 +7,8 @@
 
 #![cfg(feature = "solver")]
 
+mod support;
+
 use glam::{DVec2, DVec3};
 use plate_sculpt::map::harmonic::{HarmonicError, HarmonicMap, Turning, Weighting};
 use plate_sculpt::map::radial::RadialMap;
@@ -14,6 +16,7 @@ use plate_sculpt::map::region::{Boundary, Region};
 use plate_sculpt::plate;
 use std::collections::HashMap;
 use std::f64::consts::TAU;
+use support::U;
 
 /// A planar test mesh: chart positions, counter-clockwise triangles, and
 /// the boundary loop traced along the triangles (counter-clockwise).
@@ -143,16 +146,6 @@ fn masked_grid(corners: &[(f64, f64)], k: i64) -> TestMesh {
     }
 }
 
-const U: [(f64, f64); 8] = [
-    (-1.5, -1.5),
-    (1.5, -1.5),
-    (1.5, 1.5),
-    (0.5, 1.5),
-    (0.5, -0.5),
-    (-0.5, -0.5),
-    (-0.5, 1.5),
-    (-1.5, 1.5),
-];
 /// Not the U turned: a thin top arm, a deep mouth, the loop starting top left.
 const C: [(f64, f64); 8] = [
     (-1.5, 1.5),

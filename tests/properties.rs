@@ -23,6 +23,7 @@ use plate_sculpt::session::{Session, Viewport};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 use std::f64::consts::TAU;
+use support::position_bits;
 
 /// `cases` cases from the fixed seed, or from `PLATE_SCULPT_PROPTEST_SEED`.
 fn config(cases: u32) -> ProptestConfig {
@@ -274,15 +275,6 @@ fn apply(scene: &mut Scene, surface: BuiltinSurface, step: &Step) -> bool {
     true
 }
 
-fn bits(scene: &Scene) -> Vec<[u32; 3]> {
-    scene
-        .mesh()
-        .positions()
-        .iter()
-        .map(|p| p.to_array().map(f32::to_bits))
-        .collect()
-}
-
 proptest! {
     #![proptest_config(config(256))]
 
@@ -323,7 +315,7 @@ proptest! {
         for step in &done {
             prop_assert!(apply(&mut replay, surface, step));
         }
-        prop_assert!(bits(&scene) == bits(&replay), "the history and the replay differ");
+        prop_assert!(position_bits(&scene) == position_bits(&replay), "the history and the replay differ");
     }
 }
 

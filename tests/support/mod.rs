@@ -71,6 +71,29 @@ pub fn ellipse(centre: (f64, f64), radii: (f64, f64), n: usize) -> Vec<DVec2> {
 /// The paper's Figure 3 triangle on the plane, as (x, y) pairs.
 pub const TRIANGLE: [(f64, f64); 3] = [(-2.0, -1.5), (2.0, -1.5), (0.0, 2.0)];
 
+/// A U on the plane's chart, as (x, y) pairs: not star-shaped from its
+/// centroid, so the radial map refuses it and the harmonic map takes it.
+pub const U: [(f64, f64); 8] = [
+    (-1.5, -1.5),
+    (1.5, -1.5),
+    (1.5, 1.5),
+    (0.5, 1.5),
+    (0.5, -0.5),
+    (-0.5, -0.5),
+    (-0.5, 1.5),
+    (-1.5, 1.5),
+];
+
+/// The scene's vertex positions as bits, for comparisons that must be exact.
+pub fn position_bits(scene: &Scene) -> Vec<[u32; 3]> {
+    scene
+        .mesh()
+        .positions()
+        .iter()
+        .map(|p| p.to_array().map(f32::to_bits))
+        .collect()
+}
+
 /// The base case's amplitude m along z (E 10000, μ 0.3, h 0.1, q 100).
 pub const M_BASE: DVec3 = DVec3::new(0.0, 0.0, 1.70625);
 
