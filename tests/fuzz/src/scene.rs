@@ -146,6 +146,16 @@ impl Run {
         self.scene.mesh().positions().to_vec()
     }
 
+    /// The positions the history holds as current: where a region is
+    /// refined, the mesh it was drawn on (the refinement is the region's,
+    /// and goes with it on undo, redo and reset).
+    fn current(&self) -> Vec<Vec3> {
+        match self.scene.region().and_then(|r| r.refinement.as_ref()) {
+            Some((_, drawn)) => drawn.positions().to_vec(),
+            None => self.positions(),
+        }
+    }
+
     /// A new scene, keeping the plate as the page does.
     fn replace(&mut self, scene: Scene) {
         let mut scene = deferred(scene);
@@ -265,10 +275,7 @@ fn step(run: &mut Run, edit: &Edit) {
         Edit::Apply => {
             // A refined region's refinement is part of its apply: undone,
             // the mesh is the one the region was drawn on.
-            let before = match run.scene.region().and_then(|r| r.refinement.as_ref()) {
-                Some((_, drawn)) => drawn.positions().to_vec(),
-                None => run.positions(),
-            };
+            let before = run.current();
             let expected = run.scene.region().map(|_| run.scene.deformed_positions());
             // An apply is refused while the region waits for a solve.
             let applied = attempt(run, Scene::apply);
@@ -287,7 +294,7 @@ fn step(run: &mut Run, edit: &Edit) {
         }
         Edit::Undo => undo(run),
         Edit::Redo => {
-            let before = run.positions();
+            let before = run.current();
             if run.scene.redo() {
                 let after = run.undone.pop().expect("a redo without an undo");
                 assert!(run.positions() == after, "redo gives other positions");
@@ -298,7 +305,13 @@ fn step(run: &mut Run, edit: &Edit) {
         }
         Edit::Reset => {
             let depth = run.scene.undo_depth();
-            let mut after = run.positions();
+            // With nothing to undo, a reset changes nothing (a refined
+            // region stays drawn on its refinement).
+            let mut after = if depth == 0 {
+                run.positions()
+            } else {
+                run.current()
+            };
             assert_eq!(run.scene.reset(), depth);
             // Undone one by one, last first: each step's after is the next
             // one's before.
@@ -406,7 +419,7 @@ fn step(run: &mut Run, edit: &Edit) {
 }
 
 fn undo(run: &mut Run) {
-    let before = run.positions();
+    let before = run.current();
     if run.scene.undo() {
         let expected = run.done.pop().expect("an undo without an apply");
         assert!(run.positions() == expected, "undo gives other positions");
