@@ -64,6 +64,10 @@ const showViews = (names) => {
 let profileRange = 0;
 let lastBoundary = '';
 
+/** The teaching views' drawing for the next frame, and that frame's request. */
+let pendingDrawing = null;
+let drawingFrame = 0;
+
 function updateTeaching(r) {
   $('mapping-view').hidden = !views.mapping.checked;
   $('profile-view').hidden = !views.profile.checked;
@@ -88,8 +92,23 @@ function updateTeaching(r) {
       return new Error(r.points < 3 ? 'Place at least three boundary points to see the mapping.' : error.message);
     }
   };
-  if (views.mapping.checked) drawMapping($('mapping'), fetch(() => view.mappingView()), r.m);
-  if (views.profile.checked) drawProfile($('profile'), fetch(() => view.profile()), r.m, profileRange);
+  // The inset and the profile are drawn once a frame, with the latest
+  // readouts: sliders send more changes than frames, and the change that
+  // takes a solve's answer should not also read the answer everywhere the
+  // views sample it (a long main-thread task).
+  const range = profileRange;
+  pendingDrawing = () => {
+    if (views.mapping.checked) drawMapping($('mapping'), fetch(() => view.mappingView()), r.m);
+    if (views.profile.checked) drawProfile($('profile'), fetch(() => view.profile()), r.m, range);
+  };
+  if (!drawingFrame) {
+    drawingFrame = requestAnimationFrame(() => {
+      drawingFrame = 0;
+      const draw = pendingDrawing;
+      pendingDrawing = null;
+      draw?.();
+    });
+  }
   if (views.formulas.checked) {
     const text = formulas(view.plate(), r);
     $('formula-D').textContent = text.D;

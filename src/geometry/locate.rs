@@ -3,7 +3,7 @@
 //! vertices of another (the display's), or anywhere.
 //!
 //! A uniform grid over the triangles' bounding box lists, per cell, the
-//! triangles whose boxes overlap it (about one cell per triangle); a point
+//! triangles whose boxes overlap it (about two triangles a cell); a point
 //! tests only its cell's triangles, each by two dot products. Built in
 //! O(T), a lookup costs a handful of triangles whatever the mesh size.
 
@@ -19,8 +19,8 @@ pub struct Location {
 }
 
 /// Finds the triangle under a chart point: a uniform grid whose cells list
-/// the triangles whose bounding box they overlap, about one cell per
-/// triangle, so that a query tests a handful of triangles whatever the
+/// the triangles whose bounding box they overlap, about two triangles a
+/// cell, so that a query tests a handful of triangles whatever the
 /// order of the queries.
 #[derive(Debug, Clone)]
 pub struct Locator {
@@ -63,7 +63,10 @@ impl Locator {
             (lo, hi)
         };
         let extent = (hi - lo).max(DVec2::splat(1e-300));
-        let cell = (extent.x * extent.y / kept.len().max(1) as f64)
+        // Two triangles' area a cell: a triangle's box then overlaps about
+        // four cells, not six (the fill's scattered writes are most of the
+        // build), and a lookup still tests only a few triangles.
+        let cell = (2.0 * extent.x * extent.y / kept.len().max(1) as f64)
             .sqrt()
             .max(1e-300);
         let nx = ((extent.x / cell).ceil() as usize).clamp(1, 1 << 14);
@@ -98,9 +101,10 @@ impl Locator {
             .collect();
         let mut count = vec![0u32; self.nx * self.ny + 1];
         for s in &spans {
-            for y in s[1]..=s[3] {
-                for x in s[0]..=s[2] {
-                    count[y * self.nx + x + 1] += 1;
+            for y in s[1]..s[3] + 1 {
+                let row = y * self.nx + 1;
+                for c in &mut count[row + s[0]..row + s[2] + 1] {
+                    *c += 1;
                 }
             }
         }
@@ -110,9 +114,9 @@ impl Locator {
         let mut fill = count.clone();
         self.cell_triangles = vec![0; count[self.nx * self.ny] as usize];
         for (t, s) in spans.iter().enumerate() {
-            for y in s[1]..=s[3] {
-                for x in s[0]..=s[2] {
-                    let slot = &mut fill[y * self.nx + x];
+            for y in s[1]..s[3] + 1 {
+                let row = y * self.nx;
+                for slot in &mut fill[row + s[0]..row + s[2] + 1] {
                     self.cell_triangles[*slot as usize] = t as u32;
                     *slot += 1;
                 }
@@ -217,6 +221,47 @@ impl Locator {
     }
 }
 
+/// The linear interpolation of per-vertex `values` at `p` by testing every
+/// triangle: O(T) and no index built, for one point of a mesh that is read
+/// once (a [`Locator`] pays for itself from a few dozen points on). The
+/// same answer as [`Locator::interpolate`], within rounding.
+pub fn interpolate_once(
+    points: &[DVec2],
+    triangles: &[[u32; 3]],
+    values: &[f64],
+    p: DVec2,
+) -> Option<f64> {
+    if !p.is_finite() {
+        return None;
+    }
+    let mut best: Option<(f64, usize, [f64; 3])> = None;
+    for (k, t) in triangles.iter().enumerate() {
+        let Some(a) = triangle_affine(points, t) else {
+            continue;
+        };
+        let d = p - DVec2::new(a[0], a[1]);
+        let l1 = a[2] * d.x + a[3] * d.y;
+        let l2 = a[4] * d.x + a[5] * d.y;
+        let bary = [1.0 - l1 - l2, l1, l2];
+        let worst = bary[0].min(l1).min(l2);
+        if best.is_none_or(|(w, _, _)| worst > w) {
+            best = Some((worst, k, bary));
+            if worst >= 0.0 {
+                break;
+            }
+        }
+    }
+    let (worst, k, bary) = best?;
+    if worst < -EDGE_TOLERANCE {
+        return None;
+    }
+    let mut sum = 0.0;
+    for (j, &v) in triangles[k].iter().enumerate() {
+        sum += bary[j] * values.get(v as usize)?;
+    }
+    Some(sum)
+}
+
 /// [x0, y0, and the rows of the inverse of [p1 − p0, p2 − p0]] for a
 /// triangle with valid indices, finite points and some area.
 fn triangle_affine(points: &[DVec2], t: &[u32; 3]) -> Option<[f64; 6]> {
@@ -248,6 +293,13 @@ mod tests {
 
     /// A regular grid of n × n cells over [0, 1]², two triangles per cell.
     fn square(n: usize) -> (Vec<DVec2>, Locator) {
+        let (points, triangles) = grid(n);
+        let locator = Locator::new(&points, &triangles);
+        (points, locator)
+    }
+
+    /// The points and triangles of [`square`].
+    fn grid(n: usize) -> (Vec<DVec2>, Vec<[u32; 3]>) {
         let mut points = Vec::new();
         for j in 0..=n {
             for i in 0..=n {
@@ -262,8 +314,7 @@ mod tests {
                 triangles.push([at(i, j), at(i + 1, j + 1), at(i, j + 1)]);
             }
         }
-        let locator = Locator::new(&points, &triangles);
-        (points, locator)
+        (points, triangles)
     }
 
     #[test]
@@ -293,5 +344,30 @@ mod tests {
         assert_eq!(empty.locate(DVec2::ZERO), None);
         let broken = Locator::new(&[DVec2::ZERO], &[[0, 1, 2]]);
         assert_eq!(broken.locate(DVec2::ZERO), None);
+    }
+
+    #[test]
+    fn reading_one_point_without_an_index_agrees_with_the_locator() {
+        let (points, triangles) = grid(13);
+        let locator = Locator::new(&points, &triangles);
+        let values: Vec<f64> = points
+            .iter()
+            .map(|p| (3.0 * p.x).sin() * p.y * p.y)
+            .collect();
+        for k in 0..200 {
+            // Inside, on edges and vertices (k / 13), and outside.
+            let p = DVec2::new((k % 17) as f64 / 13.0 - 0.1, (k / 17) as f64 / 10.0 - 0.05);
+            let once = interpolate_once(&points, &triangles, &values, p);
+            let indexed = locator.interpolate(&values, p);
+            match (once, indexed) {
+                (Some(a), Some(b)) => assert!((a - b).abs() < 1e-12, "{p}: {a} vs {b}"),
+                (a, b) => assert_eq!(a.is_some(), b.is_some(), "{p}: {a:?} vs {b:?}"),
+            }
+        }
+        assert_eq!(
+            interpolate_once(&points, &triangles, &values, DVec2::NAN),
+            None
+        );
+        assert_eq!(interpolate_once(&[], &[], &[], DVec2::ZERO), None);
     }
 }

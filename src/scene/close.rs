@@ -335,6 +335,7 @@ impl Scene {
             harmonic: None,
             exact: None,
             field: None,
+            exact_centre: None,
             estimate,
             failure: None,
         };

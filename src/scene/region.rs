@@ -9,7 +9,7 @@
 //! whatever the model, and switching the model recomputes the weights.
 
 use super::placement::Placement;
-use crate::geometry::locate::Locator;
+use crate::geometry::locate::{self, Locator};
 use crate::geometry::mesh::Mesh;
 use crate::geometry::periodic::nearest_copy;
 use crate::map::outline::RegionChart;
@@ -18,6 +18,7 @@ use crate::names::UnknownName;
 use crate::plate::{self, estimate};
 use crate::solve::job::{ExactAnswer, Field, HarmonicAnswer};
 use glam::{DVec2, DVec3, Vec2};
+use std::sync::OnceLock;
 
 /// Which deformation is shown (and applied).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -134,8 +135,26 @@ pub struct Estimate {
 pub struct SolvedField {
     /// The solve mesh.
     pub field: Field,
-    /// A locator over it.
-    pub locator: Locator,
+    /// A locator over it, built when first asked for: taking an answer
+    /// must stay short on the browser's main thread (a 65 000-vertex
+    /// mesh's index is most of it), and only queries and the teaching
+    /// views read the field at many points.
+    locator: OnceLock<Locator>,
+}
+
+impl SolvedField {
+    /// The solve mesh, its locator not built yet.
+    pub fn new(field: Field) -> Self {
+        Self {
+            field,
+            locator: OnceLock::new(),
+        }
+    }
+
+    /// The locator over the solve mesh (built on the first call).
+    pub fn locator(&self) -> &Locator {
+        self.locator.get_or_init(|| self.field.locator())
+    }
 }
 
 /// One region of the scene: the drawn boundary's, or its mirror image's.
@@ -161,6 +180,9 @@ pub struct RegionPart {
     pub exact: Option<ExactAnswer>,
     /// The solve mesh of either.
     pub field: Option<SolvedField>,
+    /// The exact plate's w = 64 φ at the centre O, read when the answer
+    /// (or a harmonic map that moves O) comes in.
+    pub exact_centre: Option<f64>,
     /// The size-aware estimate.
     pub estimate: Estimate,
     /// Why a solve failed, if it did.
@@ -193,7 +215,7 @@ impl RegionPart {
             MapKind::Harmonic => {
                 let (h, f) = (self.harmonic.as_ref()?, self.field.as_ref()?);
                 let near = nearest_copy(chart, self.chart.centroid, self.chart.periods);
-                f.locator.interpolate_with(&h.field, near)?.length()
+                f.locator().interpolate_with(&h.field, near)?.length()
             }
         };
         (rho <= 1.0 + 1e-9).then_some(rho)
@@ -203,7 +225,17 @@ impl RegionPart {
     pub fn exact_at(&self, chart: DVec2) -> Option<f64> {
         let (e, f) = (self.exact.as_ref()?, self.field.as_ref()?);
         let near = nearest_copy(chart, self.chart.centroid, self.chart.periods);
-        Some(64.0 * f.locator.interpolate(&e.field, near)?)
+        Some(64.0 * f.locator().interpolate(&e.field, near)?)
+    }
+
+    /// [`RegionPart::exact_at`] at the centre O, without building the
+    /// solve mesh's locator (see [`SolvedField`]): for
+    /// [`RegionPart::exact_centre`].
+    pub fn read_exact_centre(&self) -> Option<f64> {
+        let (e, f) = (self.exact.as_ref()?, self.field.as_ref()?);
+        let near = nearest_copy(self.centre_chart(), self.chart.centroid, self.chart.periods);
+        let phi = locate::interpolate_once(&f.field.chart, &f.field.triangles, &e.field, near)?;
+        Some(64.0 * phi)
     }
 
     /// Whether the map (radial at once, harmonic once solved) is ready.
@@ -384,7 +416,7 @@ impl ClosedRegion {
             .copied()
             .max_by(|a, b| a.1.max.total_cmp(&b.1.max))?;
         let w_max = 64.0 * best.max;
-        let centre = part.exact_at(part.centre_chart()).unwrap_or(0.0);
+        let centre = part.exact_centre.unwrap_or(0.0);
         // The shapes, each over its own largest, at every display vertex.
         let mut paper_largest: f64 = 0.0;
         let mut exact_largest: f64 = 0.0;

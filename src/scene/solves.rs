@@ -233,10 +233,7 @@ impl Scene {
                 "the solver's answer does not fit the region (other vertices, or numbers that are not finite)".into(),
             ));
         }
-        let field = SolvedField {
-            locator: solution.field.locator(),
-            field: solution.field,
-        };
+        let field = SolvedField::new(solution.field);
         if let Some(h) = solution.harmonic {
             part.rho = Some(
                 h.targets
@@ -254,6 +251,7 @@ impl Scene {
             part.exact = Some(e);
         }
         part.field = Some(field);
+        part.exact_centre = part.read_exact_centre();
         self.reweigh();
         Ok(true)
     }
@@ -463,5 +461,20 @@ mod tests {
         }
         assert!(scene.finish(answer(&job, 3, [0, 1, 2], 0.01)).unwrap());
         assert!(!scene.solving());
+    }
+
+    #[cfg(feature = "solver")]
+    #[test]
+    fn the_centre_read_when_the_answer_comes_is_the_fields_value_there() {
+        let (mut scene, job) = waiting();
+        let solution = crate::solve::run::run(&job, None, &mut |_| true).unwrap();
+        assert!(scene.finish(solution).unwrap());
+        let part = &scene.region().unwrap().parts[0];
+        let centre = part.exact_centre.expect("read with the answer");
+        let indexed = part.exact_at(part.centre_chart()).unwrap();
+        assert!(
+            centre > 0.0 && (centre - indexed).abs() < 1e-12 * indexed,
+            "{centre} vs {indexed}"
+        );
     }
 }

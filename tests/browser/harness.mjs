@@ -306,10 +306,12 @@ export async function saveArtifact(page, name) {
 /**
  * A 2D canvas's pixels, every other one in each direction (enough to see a
  * change, a quarter of the transfer): how many are painted (alpha > 0), and
- * their RGBA data.
+ * their RGBA data. Read after the next frame: the demo draws its teaching
+ * views once a frame.
  */
 export async function canvas2d(page, id) {
-  return page.evaluate((canvasId) => {
+  return page.evaluate(async (canvasId) => {
+    await new Promise((resolve) => requestAnimationFrame(() => resolve()));
     const c = document.getElementById(canvasId);
     const all = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
     const data = [];
