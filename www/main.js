@@ -65,7 +65,7 @@ let profileRange = 0;
 let lastBoundary = '';
 
 /** The teaching views' drawing for the next frame, and that frame's request. */
-let pendingDrawing = null;
+let pendingDrawing = () => {};
 let drawingFrame = 0;
 
 function updateTeaching(r) {
@@ -101,14 +101,10 @@ function updateTeaching(r) {
     if (views.mapping.checked) drawMapping($('mapping'), fetch(() => view.mappingView()), r.m);
     if (views.profile.checked) drawProfile($('profile'), fetch(() => view.profile()), r.m, range);
   };
-  if (!drawingFrame) {
-    drawingFrame = requestAnimationFrame(() => {
-      drawingFrame = 0;
-      const draw = pendingDrawing;
-      pendingDrawing = null;
-      draw?.();
-    });
-  }
+  drawingFrame ||= requestAnimationFrame(() => {
+    drawingFrame = 0;
+    pendingDrawing();
+  });
   if (views.formulas.checked) {
     const text = formulas(view.plate(), r);
     $('formula-D').textContent = text.D;

@@ -153,12 +153,8 @@ impl Locator {
         let range = self.cell_start[cell] as usize..self.cell_start[cell + 1] as usize;
         let mut best: Option<(f64, Location)> = None;
         for &t in &self.cell_triangles[range] {
-            let a = &self.affine[t as usize];
-            let d = p - DVec2::new(a[0], a[1]);
-            let l1 = a[2] * d.x + a[3] * d.y;
-            let l2 = a[4] * d.x + a[5] * d.y;
-            let bary = [1.0 - l1 - l2, l1, l2];
-            let worst = bary[0].min(l1).min(l2);
+            let bary = barycentric(&self.affine[t as usize], p);
+            let worst = bary[0].min(bary[1]).min(bary[2]);
             if worst >= 0.0 {
                 return Some(Location {
                     triangle: t,
@@ -182,12 +178,11 @@ impl Locator {
     /// the mesh or when `values` is shorter than the mesh's vertex count.
     pub fn interpolate(&self, values: &[f64], p: DVec2) -> Option<f64> {
         let location = self.locate(p)?;
-        let t = self.triangles[location.triangle as usize];
-        let mut sum = 0.0;
-        for (k, &v) in t.iter().enumerate() {
-            sum += location.barycentric[k] * values.get(v as usize)?;
-        }
-        Some(sum)
+        blend(
+            &self.triangles[location.triangle as usize],
+            location.barycentric,
+            values,
+        )
     }
 
     /// Any per-vertex value (a vector, a chart point) interpolated at `p`;
@@ -239,11 +234,8 @@ pub fn interpolate_once(
         let Some(a) = triangle_affine(points, t) else {
             continue;
         };
-        let d = p - DVec2::new(a[0], a[1]);
-        let l1 = a[2] * d.x + a[3] * d.y;
-        let l2 = a[4] * d.x + a[5] * d.y;
-        let bary = [1.0 - l1 - l2, l1, l2];
-        let worst = bary[0].min(l1).min(l2);
+        let bary = barycentric(&a, p);
+        let worst = bary[0].min(bary[1]).min(bary[2]);
         if best.is_none_or(|(w, _, _)| worst > w) {
             best = Some((worst, k, bary));
             if worst >= 0.0 {
@@ -255,9 +247,24 @@ pub fn interpolate_once(
     if worst < -EDGE_TOLERANCE {
         return None;
     }
+    blend(&triangles[k], bary, values)
+}
+
+/// The barycentric coordinates of `p` in the triangle of `affine` (see
+/// [`triangle_affine`]): two dot products.
+fn barycentric(affine: &[f64; 6], p: DVec2) -> [f64; 3] {
+    let a = affine;
+    let d = p - DVec2::new(a[0], a[1]);
+    let l1 = a[2] * d.x + a[3] * d.y;
+    let l2 = a[4] * d.x + a[5] * d.y;
+    [1.0 - l1 - l2, l1, l2]
+}
+
+/// Σ bary_k values[triangle_k]; None when `values` is too short.
+fn blend(triangle: &[u32; 3], bary: [f64; 3], values: &[f64]) -> Option<f64> {
     let mut sum = 0.0;
-    for (j, &v) in triangles[k].iter().enumerate() {
-        sum += bary[j] * values.get(v as usize)?;
+    for (k, &v) in triangle.iter().enumerate() {
+        sum += bary[k] * values.get(v as usize)?;
     }
     Some(sum)
 }
