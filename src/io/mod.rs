@@ -13,13 +13,9 @@
 //! at exactly the same position are welded into one vertex, so the triangle
 //! soup of an STL file becomes a connected surface.
 //!
-//! The readers are this module's own rather than crates'. All four formats
-//! cost the browser build about 75 KB of code, where `tobj`, `stl_io`,
-//! `ply-rs-bw` and `gltf` alone (each measured in an otherwise empty wasm
-//! module) add about 65, 99, 157 and 417 KB. And the crates' errors do not
-//! say which face or vertex is at fault, `stl_io` takes every file that
-//! starts with "solid " for ASCII, and the current `ply-rs-bw` needs a
-//! newer Rust than this crate's 1.85.
+//! The readers are this module's own rather than crates'; why, with the
+//! crates' measured cost in the browser build, is in docs/architecture.md
+//! ("Why the mesh readers are our own").
 
 mod error;
 mod glb;
