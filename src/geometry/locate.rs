@@ -7,12 +7,13 @@
 //! tests only its cell's triangles, each by two dot products. Built in
 //! O(T), a lookup costs a handful of triangles whatever the mesh size.
 
+use super::polygon::{self, BarycentricFrame};
 use glam::DVec2;
 
 /// Where a point lies in a mesh: a triangle and barycentric coordinates.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Location {
-    /// The triangle's index.
+    /// The triangle's index in the triangles given.
     pub triangle: u32,
     /// Weights of the triangle's three vertices, summing to 1.
     pub barycentric: [f64; 3],
@@ -30,10 +31,12 @@ pub struct Locator {
     ny: usize,
     cell_start: Vec<u32>,
     cell_triangles: Vec<u32>,
+    /// The triangles kept (those with some area), in the order given.
     triangles: Vec<[u32; 3]>,
-    /// Per triangle: its first vertex and the inverse of its edge matrix,
-    /// so that barycentric coordinates cost two dot products.
-    affine: Vec<[f64; 6]>,
+    /// Per triangle kept, so that barycentric coordinates cost two dot products.
+    frames: Vec<BarycentricFrame>,
+    /// Per triangle kept, its index among those given; empty when all are kept.
+    ids: Vec<u32>,
 }
 
 /// How far outside a triangle (in barycentric units) a point may lie and
@@ -45,18 +48,25 @@ impl Locator {
     /// index, a non-finite point or no area are left out.
     pub fn new(points: &[DVec2], triangles: &[[u32; 3]]) -> Self {
         let mut kept = Vec::with_capacity(triangles.len());
-        let mut affine = Vec::with_capacity(triangles.len());
-        for t in triangles {
-            if let Some(a) = triangle_affine(points, t) {
-                kept.push(*t);
-                affine.push(a);
+        let mut frames = Vec::with_capacity(triangles.len());
+        // Written only once a triangle kept follows one left out: most
+        // meshes keep all.
+        let mut ids: Vec<u32> = Vec::new();
+        for (k, t) in triangles.iter().enumerate() {
+            let Some(frame) = triangle_frame(points, t) else {
+                continue;
+            };
+            if kept.len() < k {
+                if ids.is_empty() {
+                    ids.extend(0..kept.len() as u32);
+                }
+                ids.push(k as u32);
             }
+            kept.push(*t);
+            frames.push(frame);
         }
         let corners = |t: &[u32; 3]| t.map(|i| points[i as usize]);
-        let (lo, hi) = kept.iter().flat_map(corners).fold(
-            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
-            |(lo, hi), p| (lo.min(p), hi.max(p)),
-        );
+        let (lo, hi) = polygon::bounds(kept.iter().flat_map(corners));
         let (lo, hi) = if kept.is_empty() {
             (DVec2::ZERO, DVec2::ONE)
         } else {
@@ -80,7 +90,8 @@ impl Locator {
             cell_start: Vec::new(),
             cell_triangles: Vec::new(),
             triangles: kept,
-            affine,
+            frames,
+            ids,
         };
         locator.fill_cells(points);
         locator
@@ -137,6 +148,20 @@ impl Locator {
     /// outside the mesh (points on its boundary are inside, within
     /// rounding).
     pub fn locate(&self, p: DVec2) -> Option<Location> {
+        let (k, barycentric) = self.locate_kept(p)?;
+        let triangle = if self.ids.is_empty() {
+            k as u32
+        } else {
+            self.ids[k]
+        };
+        Some(Location {
+            triangle,
+            barycentric,
+        })
+    }
+
+    /// [`Locator::locate`] by the triangle's place among those kept.
+    fn locate_kept(&self, p: DVec2) -> Option<(usize, [f64; 3])> {
         if !p.is_finite() {
             return None;
         }
@@ -151,38 +176,27 @@ impl Locator {
         let (x, y) = self.cell_of(p);
         let cell = y * self.nx + x;
         let range = self.cell_start[cell] as usize..self.cell_start[cell + 1] as usize;
-        let mut best: Option<(f64, Location)> = None;
+        let mut best: Option<(f64, usize, [f64; 3])> = None;
         for &t in &self.cell_triangles[range] {
-            let bary = barycentric(&self.affine[t as usize], p);
+            let t = t as usize;
+            let bary = self.frames[t].at(p).to_array();
             let worst = bary[0].min(bary[1]).min(bary[2]);
             if worst >= 0.0 {
-                return Some(Location {
-                    triangle: t,
-                    barycentric: bary,
-                });
+                return Some((t, bary));
             }
-            if best.is_none_or(|(w, _)| worst > w) {
-                best = Some((
-                    worst,
-                    Location {
-                        triangle: t,
-                        barycentric: bary,
-                    },
-                ));
+            if best.is_none_or(|(w, _, _)| worst > w) {
+                best = Some((worst, t, bary));
             }
         }
-        best.filter(|&(w, _)| w >= -EDGE_TOLERANCE).map(|(_, l)| l)
+        best.filter(|&(w, _, _)| w >= -EDGE_TOLERANCE)
+            .map(|(_, t, bary)| (t, bary))
     }
 
     /// The linear interpolation of per-vertex `values` at `p`; None outside
     /// the mesh or when `values` is shorter than the mesh's vertex count.
     pub fn interpolate(&self, values: &[f64], p: DVec2) -> Option<f64> {
-        let location = self.locate(p)?;
-        blend(
-            &self.triangles[location.triangle as usize],
-            location.barycentric,
-            values,
-        )
+        let (k, bary) = self.locate_kept(p)?;
+        blend(&self.triangles[k], bary, values)
     }
 
     /// Any per-vertex value (a vector, a chart point) interpolated at `p`;
@@ -191,9 +205,8 @@ impl Locator {
     where
         T: Copy + std::ops::Mul<f64, Output = T> + std::ops::Add<Output = T>,
     {
-        let location = self.locate(p)?;
-        let [a, b, c] = self.triangles[location.triangle as usize];
-        let w = location.barycentric;
+        let (k, w) = self.locate_kept(p)?;
+        let [a, b, c] = self.triangles[k];
         Some(
             *values.get(a as usize)? * w[0]
                 + *values.get(b as usize)? * w[1]
@@ -210,9 +223,14 @@ impl Locator {
             .collect()
     }
 
-    /// The vertex indices of triangle `triangle` of a [`Location`].
+    /// The vertex indices of triangle `triangle` of a [`Location`] (None
+    /// for a triangle left out).
     pub fn triangle(&self, triangle: u32) -> Option<[u32; 3]> {
-        self.triangles.get(triangle as usize).copied()
+        if self.ids.is_empty() {
+            return self.triangles.get(triangle as usize).copied();
+        }
+        let k = self.ids.binary_search(&triangle).ok()?;
+        Some(self.triangles[k])
     }
 }
 
@@ -226,38 +244,41 @@ pub fn interpolate_once(
     values: &[f64],
     p: DVec2,
 ) -> Option<f64> {
+    let location = locate_once(points, triangles, p)?;
+    blend(
+        &triangles[location.triangle as usize],
+        location.barycentric,
+        values,
+    )
+}
+
+/// The triangle of `triangles` holding `p` (an index into `triangles`) and
+/// its barycentric coordinates, by testing every triangle: [`Locator::locate`]
+/// for one point, without building the index. On a shared edge, within
+/// rounding, the triangle that holds it best; None outside the mesh.
+pub fn locate_once(points: &[DVec2], triangles: &[[u32; 3]], p: DVec2) -> Option<Location> {
     if !p.is_finite() {
         return None;
     }
-    let mut best: Option<(f64, usize, [f64; 3])> = None;
+    let mut best: Option<(f64, Location)> = None;
     for (k, t) in triangles.iter().enumerate() {
-        let Some(a) = triangle_affine(points, t) else {
+        let Some(frame) = triangle_frame(points, t) else {
             continue;
         };
-        let bary = barycentric(&a, p);
+        let bary = frame.at(p).to_array();
         let worst = bary[0].min(bary[1]).min(bary[2]);
-        if best.is_none_or(|(w, _, _)| worst > w) {
-            best = Some((worst, k, bary));
+        if best.is_none_or(|(w, _)| worst > w) {
+            let location = Location {
+                triangle: k as u32,
+                barycentric: bary,
+            };
+            best = Some((worst, location));
             if worst >= 0.0 {
                 break;
             }
         }
     }
-    let (worst, k, bary) = best?;
-    if worst < -EDGE_TOLERANCE {
-        return None;
-    }
-    blend(&triangles[k], bary, values)
-}
-
-/// The barycentric coordinates of `p` in the triangle of `affine` (see
-/// [`triangle_affine`]): two dot products.
-fn barycentric(affine: &[f64; 6], p: DVec2) -> [f64; 3] {
-    let a = affine;
-    let d = p - DVec2::new(a[0], a[1]);
-    let l1 = a[2] * d.x + a[3] * d.y;
-    let l2 = a[4] * d.x + a[5] * d.y;
-    [1.0 - l1 - l2, l1, l2]
+    best.filter(|&(w, _)| w >= -EDGE_TOLERANCE).map(|(_, l)| l)
 }
 
 /// Σ bary_k values[triangle_k]; None when `values` is too short.
@@ -269,28 +290,13 @@ fn blend(triangle: &[u32; 3], bary: [f64; 3], values: &[f64]) -> Option<f64> {
     Some(sum)
 }
 
-/// [x0, y0, and the rows of the inverse of [p1 − p0, p2 − p0]] for a
-/// triangle with valid indices, finite points and some area.
-fn triangle_affine(points: &[DVec2], t: &[u32; 3]) -> Option<[f64; 6]> {
-    let p = [
+/// The barycentric frame of a triangle with valid indices, finite points
+/// and some area.
+fn triangle_frame(points: &[DVec2], t: &[u32; 3]) -> Option<BarycentricFrame> {
+    BarycentricFrame::new([
         *points.get(t[0] as usize)?,
         *points.get(t[1] as usize)?,
         *points.get(t[2] as usize)?,
-    ];
-    let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
-    let det = e1.perp_dot(e2);
-    let scale = e1.length_squared().max(e2.length_squared());
-    if !(det.is_finite() && p[0].is_finite() && det.abs() > 1e-14 * scale) {
-        return None;
-    }
-    // [l1, l2] = inverse([e1 e2]) (p − p0).
-    Some([
-        p[0].x,
-        p[0].y,
-        e2.y / det,
-        -e2.x / det,
-        -e1.y / det,
-        e1.x / det,
     ])
 }
 
@@ -351,6 +357,29 @@ mod tests {
         assert_eq!(empty.locate(DVec2::ZERO), None);
         let broken = Locator::new(&[DVec2::ZERO], &[[0, 1, 2]]);
         assert_eq!(broken.locate(DVec2::ZERO), None);
+    }
+
+    #[test]
+    fn triangles_left_out_keep_the_others_indices() {
+        let points = [
+            DVec2::ZERO,
+            DVec2::X,
+            DVec2::Y,
+            DVec2::ONE,
+            DVec2::new(2.0, 0.0),
+        ];
+        // Triangle 0 has no area and 2 names a vertex that does not exist.
+        let triangles = [[0, 1, 4], [0, 1, 2], [1, 3, 9], [1, 3, 2]];
+        let locator = Locator::new(&points, &triangles);
+        let p = DVec2::new(0.75, 0.5);
+        let found = locator.locate(p).unwrap();
+        assert_eq!(found.triangle, 3);
+        assert_eq!(locator.triangle(3), Some([1, 3, 2]));
+        assert_eq!(locator.triangle(2), None);
+        assert_eq!(locate_once(&points, &triangles, p), Some(found));
+        let near_origin = locator.locate(DVec2::new(0.25, 0.25)).unwrap();
+        assert_eq!(near_origin.triangle, 1);
+        assert_eq!(near_origin.barycentric, [0.5, 0.25, 0.25]);
     }
 
     #[test]

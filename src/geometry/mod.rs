@@ -1,7 +1,7 @@
 //! Surfaces and meshes: what a region is drawn on.
 //!
 //! Layer 2 of the crate (see `lib.rs`). May use glam, spade (for
-//! triangulations) and [`crate::names`];
+//! triangulations), [`crate::names`] and the plate's convexity test;
 //! must not use the maps or any layer above them (what a visitor edits, the
 //! renderer, the shells): it is the geometry they all stand on.
 //!
@@ -17,6 +17,8 @@
 //!   parametric surface;
 //! - [`pick`]: ray → mesh point, closest mesh point;
 //! - [`refine`]: splitting a small region's triangles so that it deforms smoothly;
+//! - [`polygon`]: area, winding, area centroid, barycentric coordinates,
+//!   repeated points and convexity of chart polygons and triangles;
 //! - [`locate`]: which triangle of a 2D triangulation holds a point;
 //! - [`camera`]: the orbit camera and canvas pixel ↔ world ray;
 //! - `triangulate` (with the `solver` feature): conforming triangulations of
@@ -29,6 +31,7 @@ pub mod metric;
 pub mod mirror;
 pub mod periodic;
 pub mod pick;
+pub mod polygon;
 pub mod refine;
 pub mod sculpted;
 pub mod surfaces;

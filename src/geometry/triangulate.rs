@@ -13,6 +13,8 @@
 //! May use glam and spade; not wgpu, web or scene.
 
 pub use super::locate::{Location, Locator};
+pub use super::polygon::area_centroid;
+use super::polygon::{bounds, edges, perimeter, signed_area, turning_angle, without_repeats};
 use glam::{DVec2, DVec3};
 use spade::handles::FixedVertexHandle;
 use spade::{
@@ -218,15 +220,7 @@ fn clean_polygon(polygon: &[DVec2]) -> Result<Vec<DVec2>, TriangulateError> {
     if let Some((index, &point)) = polygon.iter().enumerate().find(|(_, p)| !p.is_finite()) {
         return Err(TriangulateError::NotFinite { index, point });
     }
-    let mut clean: Vec<DVec2> = Vec::with_capacity(polygon.len());
-    for &p in polygon {
-        if clean.last() != Some(&p) {
-            clean.push(p);
-        }
-    }
-    while clean.len() > 1 && clean.last() == clean.first() {
-        clean.pop();
-    }
+    let clean = without_repeats(polygon, 0.0);
     if clean.len() < 3 {
         return Err(TriangulateError::TooFewPoints(clean.len()));
     }
@@ -239,45 +233,6 @@ fn clean_polygon(polygon: &[DVec2]) -> Result<Vec<DVec2>, TriangulateError> {
         return Err(TriangulateError::Degenerate);
     }
     Ok(clean)
-}
-
-fn bounds(points: &[DVec2]) -> (DVec2, DVec2) {
-    points.iter().fold(
-        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
-        |(lo, hi), &p| (lo.min(p), hi.max(p)),
-    )
-}
-
-/// The signed area, positive for a counter-clockwise polygon (shoelace).
-fn signed_area(polygon: &[DVec2]) -> f64 {
-    edges(polygon).map(|(a, b)| a.perp_dot(b)).sum::<f64>() / 2.0
-}
-
-fn perimeter(polygon: &[DVec2]) -> f64 {
-    edges(polygon).map(|(a, b)| a.distance(b)).sum()
-}
-
-/// The area centroid of a simple polygon.
-pub fn area_centroid(polygon: &[DVec2]) -> DVec2 {
-    let (mut sum, mut twice_area) = (DVec2::ZERO, 0.0);
-    // Relative to the first point: the shoelace loses digits far from 0.
-    let o = polygon.first().copied().unwrap_or(DVec2::ZERO);
-    for (a, b) in edges(polygon) {
-        let (a, b) = (a - o, b - o);
-        let cross = a.perp_dot(b);
-        sum += (a + b) * cross;
-        twice_area += cross;
-    }
-    if twice_area == 0.0 {
-        return o;
-    }
-    o + sum / (3.0 * twice_area)
-}
-
-/// The polygon's edges as point pairs, the closing one included.
-fn edges(polygon: &[DVec2]) -> impl Iterator<Item = (DVec2, DVec2)> + '_ {
-    let n = polygon.len();
-    (0..n).map(move |i| (polygon[i], polygon[(i + 1) % n]))
 }
 
 /// Ok when no two edges of the closed polygon meet except consecutive ones
@@ -369,14 +324,6 @@ fn resample(polygon: &[DVec2], h: f64, corner_angle_deg: f64) -> Vec<DVec2> {
         resample_stretch(&stretch, h, &mut out);
     }
     out
-}
-
-/// The turn of direction at vertex i, in (−π, π].
-fn turning_angle(polygon: &[DVec2], i: usize) -> f64 {
-    let n = polygon.len();
-    let (prev, here, next) = (polygon[(i + n - 1) % n], polygon[i], polygon[(i + 1) % n]);
-    let (u, v) = (here - prev, next - here);
-    u.perp_dot(v).atan2(u.dot(v))
 }
 
 /// Appends the points of an open polyline at equal arc length, its first

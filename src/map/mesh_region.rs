@@ -5,6 +5,7 @@
 
 use crate::geometry::mesh::Mesh;
 use crate::geometry::pick;
+use crate::geometry::polygon::{self, BarycentricFrame};
 use crate::geometry::surfaces::Parametrization;
 use glam::{DMat3, DVec2, DVec3, Vec2};
 use std::cmp::Ordering;
@@ -266,7 +267,7 @@ pub fn region(
 
     // The side that holds the centre: grow from the triangle nearest the
     // boundary polygon's centroid, lifted onto the plane, never crossing the cut.
-    let lifted = plane.point(polygon_centroid(&polygon));
+    let lifted = plane.point(polygon::area_centroid(&polygon));
     let seed = pick::closest_point(mesh, lifted.as_vec3()).triangle;
     let mut inside = vec![false; triangles.len()];
     let mut stack = vec![seed];
@@ -387,14 +388,17 @@ pub fn region(
     let centre = if area > 0.0 {
         moment / area
     } else {
-        polygon_centroid(&polygon)
+        polygon::area_centroid(&polygon)
     };
     let (centre_point, centre_normal) = faces
         .iter()
         .find_map(|&f| {
             let corners = triangles[f as usize];
-            let [a, b, c] = corners.map(|v| chart[v as usize].as_dvec2());
-            let w = barycentric(centre, a, b, c)?;
+            let frame = BarycentricFrame::new(corners.map(|v| chart[v as usize].as_dvec2()))?;
+            let w = frame.at(centre);
+            if w.min_element() < -1e-9 {
+                return None;
+            }
             let lerp = |values: [DVec3; 3]| values[0] * w.x + values[1] * w.y + values[2] * w.z;
             let p = lerp(corners.map(|v| positions[v as usize].as_dvec3()));
             let n = lerp(corners.map(|v| mesh.normals()[v as usize].as_dvec3()))
@@ -411,35 +415,6 @@ pub fn region(
         centre_normal,
         faces,
     })
-}
-
-/// Barycentric coordinates of p in triangle abc, if p is inside (or on it).
-fn barycentric(p: DVec2, a: DVec2, b: DVec2, c: DVec2) -> Option<DVec3> {
-    let d = (b - a).perp_dot(c - a);
-    if d.abs() < 1e-300 {
-        return None;
-    }
-    let wb = (p - a).perp_dot(c - a) / d;
-    let wc = (b - a).perp_dot(p - a) / d;
-    let wa = 1.0 - wb - wc;
-    let tolerance = -1e-9;
-    (wa >= tolerance && wb >= tolerance && wc >= tolerance).then_some(DVec3::new(wa, wb, wc))
-}
-
-fn polygon_centroid(polygon: &[DVec2]) -> DVec2 {
-    let n = polygon.len();
-    let (mut area, mut moment) = (0.0, DVec2::ZERO);
-    for i in 0..n {
-        let (a, b) = (polygon[i], polygon[(i + 1) % n]);
-        let cross = a.perp_dot(b);
-        area += cross;
-        moment += (a + b) * cross;
-    }
-    if area.abs() < 1e-300 {
-        polygon.iter().copied().sum::<DVec2>() / n as f64
-    } else {
-        moment / (3.0 * area)
-    }
 }
 
 #[cfg(test)]

@@ -5,6 +5,7 @@
 //! geometry in that chart; only the arc length may come from elsewhere (the
 //! caller can measure each boundary segment on the surface in 3D).
 
+use crate::geometry::polygon;
 use glam::DVec2;
 use std::f64::consts::TAU;
 
@@ -74,25 +75,6 @@ impl Boundary {
         Self::build(points, lengths)
     }
 
-    /// A boundary whose segment lengths are given by the caller, for example
-    /// measured along the surface in 3D. `lengths[i]` belongs to the segment
-    /// from point i to point i + 1 (the last one closes the loop); the points
-    /// must already be distinct.
-    pub fn with_segment_lengths(
-        points: Vec<DVec2>,
-        lengths: Vec<f64>,
-    ) -> Result<Self, RegionError> {
-        let count = points.len();
-        let cleaned = clean_points(points)?;
-        if cleaned.len() != count || lengths.len() != count {
-            return Err(RegionError::TooFewPoints(cleaned.len().min(lengths.len())));
-        }
-        if let Some(i) = lengths.iter().position(|l| !(l.is_finite() && *l > 0.0)) {
-            return Err(RegionError::BadSegmentLength(i));
-        }
-        Self::build(cleaned, lengths)
-    }
-
     /// The same boundary with its segment lengths measured another way (on
     /// the surface in 3D): `lengths[i]` for the segment from point i to i + 1.
     pub fn remeasured(mut self, lengths: Vec<f64>) -> Result<Self, RegionError> {
@@ -113,8 +95,8 @@ impl Boundary {
     }
 
     fn build(points: Vec<DVec2>, lengths: Vec<f64>) -> Result<Self, RegionError> {
-        let signed_area = signed_area(&points);
-        let extent = bounding_box(&points);
+        let signed_area = polygon::signed_area(&points);
+        let extent = polygon::bounds(&points);
         let scale = (extent.1 - extent.0).max_element();
         if all_on_one_line(&points, scale) {
             return Err(RegionError::ZeroArea);
@@ -200,21 +182,12 @@ impl Boundary {
 
     /// The area centroid of the enclosed polygon (not the vertex average).
     pub fn area_centroid(&self) -> DVec2 {
-        // Relative to the first point, for accuracy far from the origin.
-        let origin = self.points[0];
-        let mut acc = DVec2::ZERO;
-        let n = self.points.len();
-        for i in 0..n {
-            let a = self.points[i] - origin;
-            let b = self.points[(i + 1) % n] - origin;
-            acc += (a + b) * a.perp_dot(b);
-        }
-        origin + acc / (6.0 * self.signed_area)
+        polygon::area_centroid(&self.points)
     }
 
     /// Lower and upper corners of the axis-aligned bounding box.
     pub fn bounding_box(&self) -> (DVec2, DVec2) {
-        bounding_box(&self.points)
+        polygon::bounds(&self.points)
     }
 }
 
@@ -255,29 +228,14 @@ fn clean_points(raw: Vec<DVec2>) -> Result<Vec<DVec2>, RegionError> {
     if let Some(i) = raw.iter().position(|p| !p.is_finite()) {
         return Err(RegionError::NotFinite(i));
     }
-    let (lo, hi) = bounding_box(&raw);
+    let (lo, hi) = polygon::bounds(&raw);
     // Points closer than this are one click made twice.
     let eps = 1e-9 * (hi - lo).max_element().max(f64::MIN_POSITIVE);
-    let mut points: Vec<DVec2> = Vec::with_capacity(raw.len());
-    for p in raw {
-        if points.last().is_none_or(|q| q.distance(p) > eps) {
-            points.push(p);
-        }
-    }
-    while points.len() > 1 && points[0].distance(points[points.len() - 1]) <= eps {
-        points.pop();
-    }
+    let points = polygon::without_repeats(&raw, eps);
     if points.len() < 3 {
         return Err(RegionError::TooFewPoints(points.len()));
     }
     Ok(points)
-}
-
-fn bounding_box(points: &[DVec2]) -> (DVec2, DVec2) {
-    points.iter().fold(
-        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
-        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
-    )
 }
 
 fn all_on_one_line(points: &[DVec2], scale: f64) -> bool {
@@ -294,21 +252,12 @@ fn all_on_one_line(points: &[DVec2], scale: f64) -> bool {
         .all(|p| far.perp_dot(*p - origin).abs() <= 1e-12 * scale)
 }
 
-fn signed_area(points: &[DVec2]) -> f64 {
-    let origin = points[0];
-    let n = points.len();
-    (0..n)
-        .map(|i| (points[i] - origin).perp_dot(points[(i + 1) % n] - origin))
-        .sum::<f64>()
-        * 0.5
-}
-
 /// The first pair of edges (by start index) that cross, touch or overlap,
 /// other than neighbours sharing their common point.
 fn first_crossing(points: &[DVec2]) -> Option<(usize, usize)> {
     let n = points.len();
     let edge = |i: usize| (points[i], points[(i + 1) % n]);
-    let (lo, hi) = bounding_box(points);
+    let (lo, hi) = polygon::bounds(points);
     let eps = 1e-12 * (hi - lo).max_element();
     for i in 0..n {
         let (a, b) = edge(i);
@@ -358,25 +307,21 @@ fn segments_meet(a: DVec2, b: DVec2, c: DVec2, d: DVec2, eps: f64) -> bool {
 fn check_star_shaped(boundary: &Boundary, centre: DVec2) -> Result<(), RegionError> {
     let points = boundary.points();
     let n = points.len();
-    let orientation = boundary.signed_area().signum();
-    let mut winding = 0.0;
-    let mut first_bad = None;
-    for i in 0..n {
-        let a = points[i] - centre;
-        let b = points[(i + 1) % n] - centre;
-        let cross = a.perp_dot(b);
-        winding += cross.atan2(a.dot(b));
-        // Each edge must turn strictly around the centre in the boundary's
-        // own direction; a grazing edge (sin of its angle ~ 0) counts as bad.
-        if first_bad.is_none() && cross * orientation <= 1e-9 * a.length() * b.length() {
-            first_bad = Some((i + 1) % n);
-        }
-    }
-    if (winding / TAU).round() == 0.0 {
+    if polygon::winding_number(points, centre) == 0 {
         return Err(RegionError::CentreOutside(centre));
     }
+    let orientation = boundary.signed_area().signum();
+    // Each edge must turn strictly around the centre in the boundary's own
+    // direction; a grazing edge (sin of its angle ~ 0) counts as bad.
+    let first_bad = (0..n).find(|&i| {
+        let (a, b) = (points[i] - centre, points[(i + 1) % n] - centre);
+        a.perp_dot(b) * orientation <= 1e-9 * a.length() * b.length()
+    });
     match first_bad {
-        Some(point) => Err(RegionError::NotStarShaped { centre, point }),
+        Some(i) => Err(RegionError::NotStarShaped {
+            centre,
+            point: (i + 1) % n,
+        }),
         None => Ok(()),
     }
 }
