@@ -43,6 +43,9 @@ mod contour;
 mod laplace;
 mod topology;
 
+use crate::geometry::locate::{self, Locator};
+use crate::geometry::polygon;
+use crate::map::gradient::area_gradient;
 use crate::map::weights::{RHO_OUTSIDE, WeightSample};
 use crate::plate;
 use faer::prelude::Solve;
@@ -52,6 +55,7 @@ use glam::{DVec2, DVec3};
 use laplace::{boundary_circle, edge_weights, solve_interior, triangle_geometry};
 use std::f64::consts::{PI, TAU};
 use std::ops::{Add, Mul};
+use std::sync::OnceLock;
 use topology::NONE;
 
 /// A triangle whose area is below this fraction of its longest edge squared
@@ -60,8 +64,6 @@ const DEGENERATE_TRIANGLE: f64 = 1e-12;
 /// An image triangle whose area is below this fraction of the average
 /// (π / triangle count) counts as collapsed.
 const COLLAPSED_IMAGE: f64 = 1e-12;
-/// How far outside a triangle (in barycentric units) a located point may be.
-const LOCATE_SLACK: f64 = 1e-9;
 
 /// The weights of the interior Laplace solve.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -272,6 +274,12 @@ pub enum HarmonicError {
         /// Its signed image area (positive means correctly oriented).
         area: f64,
     },
+    /// No image triangle holds the disk's centre (which the image of a
+    /// proper region always covers).
+    #[error(
+        "no triangle of the disk image covers the disk's centre; the region's mesh is degenerate"
+    )]
+    CentreUncovered,
     /// An attribute array of the wrong length.
     #[error("the attribute has {got} values; the region has {expected} vertices")]
     AttributeLength {
@@ -298,6 +306,9 @@ pub struct HarmonicMap {
     centre: Centre,
     weighting: Weighting,
     counter_clockwise: bool,
+    /// Finds the triangle under a disk point; built by the first
+    /// [`HarmonicMap::locate`].
+    image_locator: OnceLock<Locator>,
 }
 
 impl HarmonicMap {
@@ -395,7 +406,7 @@ impl HarmonicMap {
         check_image(&uv, triangles, sign)?;
         let rho = radii(&uv, &loop_position);
         let gradients = weight_gradients(positions, triangles, &rho);
-        let centre = find_centre(positions, triangles, &uv);
+        let centre = find_centre(positions, triangles, &uv)?;
         Ok(HarmonicMap {
             positions: positions.to_vec(),
             triangles: triangles.to_vec(),
@@ -407,6 +418,7 @@ impl HarmonicMap {
             centre,
             weighting,
             counter_clockwise,
+            image_locator: OnceLock::new(),
         })
     }
 
@@ -422,11 +434,6 @@ impl HarmonicMap {
     /// If `vertex` is not a vertex of the mesh.
     pub fn rho(&self, vertex: u32) -> f64 {
         self.rho[vertex as usize]
-    }
-
-    /// ρ of every vertex.
-    pub fn rhos(&self) -> &[f64] {
-        &self.rho
     }
 
     /// The plate profile w = (ρ² − 1)² of a vertex (exactly 0 on the boundary).
@@ -494,11 +501,14 @@ impl HarmonicMap {
     }
 
     /// The mesh triangle and barycentric coordinates of the point mapped to
-    /// `uv`, None outside the image polygon. Scans every triangle: for a
-    /// few queries, not per display vertex.
+    /// `uv`, None outside the image polygon. The first call indexes the
+    /// image triangles (O(T)); each query after it tests a few.
     pub fn locate(&self, uv: DVec2) -> Option<(u32, DVec3)> {
-        let (t, w) = best_triangle(&self.uv, &self.triangles, uv);
-        (w.min_element() >= -LOCATE_SLACK).then_some((t, w))
+        let locator = self
+            .image_locator
+            .get_or_init(|| Locator::new(&self.uv, &self.triangles));
+        let found = locator.locate(uv)?;
+        Some((found.triangle, DVec3::from_array(found.barycentric)))
     }
 
     /// The preimage of the circle |uv| = radius on the mesh, as polylines
@@ -635,11 +645,8 @@ pub fn chart_turning(chart: &[DVec2], boundary: &[u32]) -> Turning {
             .copied()
             .unwrap_or(DVec2::ZERO)
     };
-    let origin = point(0);
-    let twice_area: f64 = (0..boundary.len())
-        .map(|k| (point(k) - origin).perp_dot(point(k + 1) - origin))
-        .sum();
-    if twice_area >= 0.0 {
+    let polygon: Vec<DVec2> = (0..boundary.len()).map(point).collect();
+    if polygon::signed_area(&polygon) >= 0.0 {
         Turning::CounterClockwise
     } else {
         Turning::Clockwise
@@ -669,14 +676,21 @@ fn radii(uv: &[DVec2], loop_position: &[u32]) -> Vec<f64> {
         .collect()
 }
 
-/// The point whose image is the disk's centre.
-fn find_centre(positions: &[DVec3], triangles: &[[u32; 3]], uv: &[DVec2]) -> Centre {
-    let (triangle, barycentric) = best_triangle(uv, triangles, DVec2::ZERO);
-    Centre {
-        position: contour::combine(&triangles[triangle as usize], barycentric, positions),
-        triangle,
+/// The point whose image is the disk's centre: one point, so the image
+/// triangles are tested in turn rather than indexed.
+fn find_centre(
+    positions: &[DVec3],
+    triangles: &[[u32; 3]],
+    uv: &[DVec2],
+) -> Result<Centre, HarmonicError> {
+    let found =
+        locate::locate_once(uv, triangles, DVec2::ZERO).ok_or(HarmonicError::CentreUncovered)?;
+    let barycentric = DVec3::from_array(found.barycentric);
+    Ok(Centre {
+        position: contour::combine(&triangles[found.triangle as usize], barycentric, positions),
+        triangle: found.triangle,
         barycentric,
-    }
+    })
 }
 
 /// A GPU sample from f64 ρ and ∇w, ρ clamped as the radial map's are.
@@ -704,41 +718,22 @@ fn check_image(uv: &[DVec2], triangles: &[[u32; 3]], sign: f64) -> Result<(), Ha
     Ok(())
 }
 
-/// The triangle whose barycentric coordinates of `p` have the largest
-/// minimum (the one containing p, robustly on shared edges), and those
-/// coordinates.
-fn best_triangle(uv: &[DVec2], triangles: &[[u32; 3]], p: DVec2) -> (u32, DVec3) {
-    let mut best = (0, DVec3::splat(f64::NEG_INFINITY));
-    for (t, tri) in triangles.iter().enumerate() {
-        let [a, b, c] = tri.map(|v| uv[v as usize]);
-        let w = contour::barycentric(a, b, c, p);
-        if w.min_element() > best.1.min_element() {
-            best = (t as u32, w);
-            if w.min_element() >= 0.0 {
-                break; // inside: no other triangle does better than "inside"
-            }
-        }
-    }
-    best
-}
-
-/// ∇w per vertex: Σ_t A_t ∇w_t / Σ_t A_t over the triangles around it, with
-/// A ∇w = ½ n̂ × Σ_i w_i e_i on a triangle (e_i the edge opposite corner i,
-/// n̂ its unit normal), as [`crate::map::weights`] does for the radial map.
+/// ∇w per vertex: Σ_t A_t ∇w_t / Σ_t A_t over the triangles around it
+/// (A ∇w from the same helper as the radial map's [`crate::map::weights`]).
 fn weight_gradients(positions: &[DVec3], triangles: &[[u32; 3]], rho: &[f64]) -> Vec<DVec3> {
     let mut sum = vec![DVec3::ZERO; positions.len()];
     let mut area = vec![0.0; positions.len()];
     for tri in triangles {
-        let [ia, ib, ic] = tri.map(|v| v as usize);
-        let (pa, pb, pc) = (positions[ia], positions[ib], positions[ic]);
-        let normal = (pb - pa).cross(pc - pa);
-        let twice_area = normal.length();
-        let n = normal / twice_area; // nonzero: degenerate triangles were refused
-        let [wa, wb, wc] = [ia, ib, ic].map(|i| plate::weight(rho[i]));
-        let area_gradient = 0.5 * n.cross(wa * (pc - pb) + wb * (pa - pc) + wc * (pb - pa));
-        for i in [ia, ib, ic] {
+        let corners = tri.map(|v| v as usize);
+        let p = corners.map(|i| positions[i]);
+        let w = corners.map(|i| plate::weight(rho[i]));
+        // Degenerate triangles were refused before the solve.
+        let Some((area_gradient, triangle_area)) = area_gradient(p, w) else {
+            continue;
+        };
+        for i in corners {
             sum[i] += area_gradient;
-            area[i] += 0.5 * twice_area;
+            area[i] += triangle_area;
         }
     }
     sum.into_iter()

@@ -14,12 +14,13 @@
 //!   boundary and a mean-value Laplace solve inside (needs the `solver`
 //!   feature: sparse factorisations from faer);
 //! - [`weights`]: per vertex ρ, w and ∇w for the renderer, and displaced
-//!   positions;
+//!   positions (`gradient`: ∇w on one triangle, for both maps);
 //! - [`mesh_region`]: regions on meshes without parameters — edge paths, the
 //!   loop's inside, the projection chart, folds;
 //! - [`outline`]: the boundary as drawn (chart points or mesh vertices) and
 //!   the region it closes into.
 
+mod gradient;
 #[cfg(feature = "solver")]
 pub mod harmonic;
 pub mod mesh_region;

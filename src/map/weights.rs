@@ -7,6 +7,7 @@
 //! computed once per boundary and a slider change touches none of them.
 
 use crate::geometry::mesh::{Mesh, share_across_seams};
+use crate::map::gradient;
 use crate::map::radial::RadialMap;
 use crate::plate::{self, Amplitude};
 use glam::{DVec2, Vec2, Vec3};
@@ -253,17 +254,11 @@ impl Weights {
                 if owner != Some(v as usize) {
                     continue;
                 }
-                let [ia, ib, ic] = corners;
-                let (pa, pb, pc) = (positions[ia], positions[ib], positions[ic]);
-                let Some(n) = (pb - pa).cross(pc - pa).try_normalize() else {
+                let p = corners.map(|c| positions[c]);
+                let w = corners.map(|c| samples[c].weight());
+                let Some((area_gradient, _)) = gradient::area_gradient(p, w) else {
                     continue;
                 };
-                let (wa, wb, wc) = (
-                    samples[ia].weight(),
-                    samples[ib].weight(),
-                    samples[ic].weight(),
-                );
-                let area_gradient = 0.5 * n.cross(wa * (pc - pb) + wb * (pa - pc) + wc * (pb - pa));
                 for i in corners {
                     samples[i].gradient += area_gradient;
                     lo = lo.min(i);

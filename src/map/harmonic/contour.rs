@@ -8,6 +8,7 @@
 //! edge find bit-identical points and the pieces chain up exactly.
 
 use super::Attribute;
+use crate::geometry::polygon::barycentric;
 use glam::{DVec2, DVec3};
 use std::collections::HashMap;
 use std::f64::consts::TAU;
@@ -39,14 +40,6 @@ struct Arc {
     from: Crossing,
     to: Crossing,
     triangle: u32,
-}
-
-/// Barycentric coordinates of `p` in the image triangle (a, b, c).
-pub(super) fn barycentric(a: DVec2, b: DVec2, c: DVec2, p: DVec2) -> DVec3 {
-    let area = (b - a).perp_dot(c - a);
-    let wa = (b - p).perp_dot(c - p) / area;
-    let wb = (c - p).perp_dot(a - p) / area;
-    DVec3::new(wa, wb, 1.0 - wa - wb)
 }
 
 /// Where the edge from `p` (t = 0) to `q` (t = 1) crosses the circle
@@ -107,7 +100,7 @@ pub(super) fn ring<T: Attribute>(
         let crossings = triangle_crossings(uv, tri, radius);
         if crossings.is_empty() {
             // The whole circle may sit inside this one triangle (a tiny ring).
-            let probe = barycentric(corners[0], corners[1], corners[2], DVec2::X * radius);
+            let probe = barycentric(corners, DVec2::X * radius);
             if probe.min_element() >= 0.0 {
                 return vec![whole_circle(tri, corners, radius, attribute)];
             }
@@ -221,7 +214,7 @@ fn push_arc<T: Attribute>(
     let steps = (span / MAX_ARC_STEP).ceil() as usize;
     for k in 1..steps {
         let p = DVec2::from_angle(arc.from.angle + span * k as f64 / steps as f64) * radius;
-        let w = barycentric(corners[0], corners[1], corners[2], p);
+        let w = barycentric(corners, p);
         line.push(combine(&tri, w, attribute));
     }
     line.push(at_crossing(arc.to, attribute));
@@ -238,11 +231,7 @@ fn whole_circle<T: Attribute>(
     (0..=steps)
         .map(|k| {
             let p = DVec2::from_angle(TAU * k as f64 / steps as f64) * radius;
-            combine(
-                tri,
-                barycentric(corners[0], corners[1], corners[2], p),
-                attribute,
-            )
+            combine(tri, barycentric(corners, p), attribute)
         })
         .collect()
 }
