@@ -24,14 +24,6 @@ pub enum MeshError {
         /// How many vertices there are.
         vertices: usize,
     },
-    /// A replacement position array has a different vertex count.
-    #[error("expected {expected} vertex positions, got {got}")]
-    VertexCount {
-        /// Vertex count of the mesh.
-        expected: usize,
-        /// Length of the array given.
-        got: usize,
-    },
     /// The chart has a different number of entries than there are vertices.
     #[error("the mesh has {vertices} vertices but {chart} chart coordinates")]
     ChartLength {
@@ -230,26 +222,6 @@ impl Mesh {
             (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
             |(lo, hi), p| (lo.min(*p), hi.max(*p)),
         )
-    }
-
-    /// Replaces every position (same vertex count), updating normals and areas.
-    /// Non-finite positions are refused and the mesh stays as it was.
-    pub fn set_positions(&mut self, positions: Vec<Vec3>) -> Result<(), MeshError> {
-        if positions.len() != self.positions.len() {
-            return Err(MeshError::VertexCount {
-                expected: self.positions.len(),
-                got: positions.len(),
-            });
-        }
-        if let Some(i) = positions.iter().position(|p| !p.is_finite()) {
-            return Err(MeshError::NotFinite(i));
-        }
-        let (normals, areas) =
-            normals_and_areas(&positions, &self.triangles, &self.adjacency, &self.seams);
-        self.positions = positions;
-        self.normals = normals;
-        self.vertex_areas = areas;
-        Ok(())
     }
 }
 

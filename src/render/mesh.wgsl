@@ -101,7 +101,7 @@ fn fs_main(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) ve
         // or a difference). The fit is in sRGB; the target encodes linear
         // colour, so decode.
         albedo = pow(viridis(in.colour), vec3<f32>(2.2));
-    } else if inside && deform.style.x > 0.5 {
+    } else if inside {
         albedo = mix(albedo, vec3<f32>(0.95, 0.50, 0.16), 0.7);
     }
     albedo = albedo * (1.0 - 0.35 * grid);

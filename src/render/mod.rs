@@ -69,7 +69,8 @@ struct FrameUniform {
 struct DeformUniform {
     /// m in x, y, z.
     amplitude: [f32; 4],
-    /// Region tint on/off, displacement colour map on/off, unused, unused.
+    /// Unused (the region is always tinted), displacement colour map on/off,
+    /// unused, unused.
     style: [f32; 4],
     /// Chart grid spacing in s and t (0: no lines), unused, unused.
     grid: [f32; 4],
@@ -160,7 +161,7 @@ impl Renderer {
         });
         let deform = DeformUniform {
             amplitude: [0.0; 4],
-            style: [1.0, 0.0, 0.0, 0.0],
+            style: [0.0; 4],
             grid: [0.0; 4],
             mirror: [0.0; 4],
         };
@@ -321,12 +322,6 @@ impl Renderer {
             self.deform.amplitude = amplitude;
             self.write_deform();
         }
-    }
-
-    /// Shows or hides the region tint.
-    pub fn set_tint(&mut self, on: bool) {
-        self.deform.style[0] = if on { 1.0 } else { 0.0 };
-        self.write_deform();
     }
 
     /// Colours the surface by displacement magnitude, from 0 to |m|

@@ -12,7 +12,7 @@ struct Frame {
 struct Deform {
     // xyz: m; w: 1 for a load along each vertex's normal, with m in x
     amplitude: vec4<f32>,
-    // x: region tint (0 or 1), y: displacement colour map (0 or 1)
+    // x: unused (the region is always tinted), y: displacement colour map (0 or 1)
     style: vec4<f32>,
     // xy: chart grid spacing in s and t (0: no lines)
     grid: vec4<f32>,
