@@ -32,6 +32,7 @@ mod weld;
 
 pub use error::ImportError;
 pub use obj::write_obj;
+pub use weld::count_weld_comparisons;
 
 use crate::geometry::mesh::Mesh;
 use error::Problem;

@@ -4,6 +4,8 @@
 use super::error::Problem;
 use super::{MAX_LISTED_VERTICES, MAX_TRIANGLES, MAX_VERTICES};
 use glam::Vec3;
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// A file's vertices and triangles before welding. The readers check
 /// finiteness and index ranges themselves, in their own numbering.
@@ -83,7 +85,10 @@ pub(crate) fn weld(raw: RawMesh) -> Result<Welded, Problem> {
         .enumerate()
         .map(|(i, &p)| Key::of(p).bits() << 32 | i as u128)
         .collect();
-    order.sort_unstable();
+    match COMPARISONS.with(Cell::get) {
+        Some(counter) => sort_counting(&mut order, counter),
+        None => order.sort_unstable(),
+    }
     // The first vertex at each vertex's position...
     let mut new_index = vec![0u32; raw.positions.len()];
     for run in order.chunk_by(|a, b| a >> 32 == b >> 32) {
@@ -126,6 +131,38 @@ pub(crate) fn weld(raw: RawMesh) -> Result<Welded, Problem> {
         positions,
         triangles,
     })
+}
+
+thread_local! {
+    /// Where this thread's welds add the comparisons they make, if anywhere.
+    static COMPARISONS: Cell<Option<&'static AtomicUsize>> = const { Cell::new(None) };
+}
+
+/// Has every weld of an import on this thread add the comparisons of keys
+/// it makes (its sort's and its pass over the sorted keys) to `counter` as
+/// it goes; `None` stops counting. A deterministic measure of the work a
+/// file costs: a test bounds it, watching from another thread, so that a
+/// file that made welding quadratic fails there instead of taking hours.
+pub fn count_weld_comparisons(counter: Option<&'static AtomicUsize>) {
+    COMPARISONS.with(|c| c.set(counter));
+}
+
+/// Sorts `order` as `sort_unstable` does, adding the comparisons to
+/// `counter` a thousand at a time (a watcher sees the count at most that
+/// far behind, and the sort is barely slower).
+fn sort_counting(order: &mut [u128], counter: &AtomicUsize) {
+    let mut batch = 0;
+    order.sort_unstable_by(|a, b| {
+        batch += 1;
+        if batch == 1000 {
+            counter.fetch_add(batch, Ordering::Relaxed);
+            batch = 0;
+        }
+        a.cmp(b)
+    });
+    // The pass over the runs of equal positions compares each key with
+    // the one before.
+    counter.fetch_add(batch + order.len().saturating_sub(1), Ordering::Relaxed);
 }
 
 /// A position's bit patterns, with -0.0 made 0.0 so the two weld.
