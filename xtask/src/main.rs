@@ -124,7 +124,14 @@ fn test() -> Result<(), String> {
     // The bunny tests are ignored in a plain `cargo test`, which has no bunny.
     tools::run(
         tools::cargo()
-            .args(["test", "--test", "bunny", "--", "--include-ignored"])
+            .args([
+                "test",
+                "--test",
+                "suite",
+                "bunny",
+                "--",
+                "--include-ignored",
+            ])
             .env("PLATE_SCULPT_BUNNY", &bunny)
             .current_dir(&root),
     )?;

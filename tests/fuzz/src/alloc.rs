@@ -3,8 +3,9 @@
 //! aborts (so that libFuzzer reports the input as a crash and keeps it).
 //!
 //! The fuzz targets cap at 2 GiB, what any input up to the 256 MiB file
-//! limit may use; `tests/bombs.rs` (which includes this file) measures the
-//! peak of each allocation bomb's refusal.
+//! limit may use. (The test suite's bombs measure their peaks with a
+//! per-thread counter of their own, `tests/suite/support/alloc.rs`, as other
+//! tests run beside them.)
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};

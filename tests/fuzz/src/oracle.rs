@@ -1,7 +1,7 @@
 //! What the byte-level fuzz targets check about one input, beyond "it does
 //! not panic", and how each target turns its bytes into a file or a link.
 //!
-//! Shared word for word with `tests/fuzz_replay.rs` (which includes this
+//! Shared word for word with `tests/suite/fuzz_replay.rs` (which includes this
 //! file), so that the committed seeds and every input the fuzzer once
 //! crashed on run through the same checks in a plain `cargo test`.
 //!
@@ -275,7 +275,7 @@ pub fn check_link(hash: &str) {
         "the link does not read back as itself"
     );
     if spec.preset.is_some() {
-        // The figures are built, each at its own resolution, by tests/presets.rs.
+        // The figures are built, each at its own resolution, by tests/suite/presets.rs.
         return;
     }
     let coarse = |s: &SceneSpec| SceneSpec {

@@ -5,10 +5,10 @@
 //! each finding fixed without nightly or cargo-fuzz. The scene target's
 //! edits (`tests/fuzz/src/scene.rs`) are included too.
 
-#[path = "fuzz/src/oracle.rs"]
+#[path = "../fuzz/src/oracle.rs"]
 #[allow(dead_code)]
-mod oracle;
-#[path = "fuzz/src/scene.rs"]
+pub(crate) mod oracle;
+#[path = "../fuzz/src/scene.rs"]
 mod scene;
 
 use arbitrary::{Arbitrary, Unstructured};
@@ -119,7 +119,7 @@ fn links_that_are_refused_say_so_in_the_links_terms() {
 /// `PLATE_SCULPT_FUZZ_CORPUS`): each input's best of three, the slowest one
 /// and the most seconds per MiB (counting inputs under 1 KiB as 1 KiB), for
 /// docs/hardening.md. Measured, not asserted; run with
-/// `cargo test --release --test fuzz_replay -- --ignored --nocapture`.
+/// `cargo test --release --test suite fuzz_replay -- --ignored --nocapture`.
 #[test]
 #[ignore = "needs a campaign's corpora; prints timings"]
 fn time_the_campaign_corpora() {

@@ -8,6 +8,7 @@
 
 #![cfg(feature = "solver")]
 
+use crate::support::{self, points};
 use glam::{DVec2, DVec3};
 use plate_sculpt::geometry::triangulate::{ChartMesh, area_centroid};
 use plate_sculpt::plate::Material;
@@ -28,17 +29,9 @@ fn base() -> Material {
     Material::PAPER_BASE
 }
 
+/// `n` points of the ellipse with semi-axes `a`, `b` round the origin.
 fn ellipse(a: f64, b: f64, n: usize) -> Vec<DVec2> {
-    (0..n)
-        .map(|k| {
-            let t = TAU * k as f64 / n as f64;
-            DVec2::new(a * t.cos(), b * t.sin())
-        })
-        .collect()
-}
-
-fn points(xy: &[(f64, f64)]) -> Vec<DVec2> {
-    xy.iter().map(|&(x, y)| DVec2::new(x, y)).collect()
+    support::ellipse((0.0, 0.0), (a, b), n)
 }
 
 /// Circumradius 1, centred at the origin, a vertex up.

@@ -15,8 +15,7 @@ const TABLE: [(&str, f64, f64); 8] = [
     ("fig5d", 2.747253, -0.682500),
 ];
 
-mod support;
-use support::six_digits;
+use crate::support::six_digits;
 
 #[test]
 fn readouts_equal_the_table() {

@@ -6,8 +6,7 @@ use plate_sculpt::map::radial::RadialMap;
 use plate_sculpt::map::region::{Region, RegionError};
 use std::f64::consts::TAU;
 
-mod support;
-use support::boundary;
+use crate::support::boundary;
 
 #[test]
 fn square_corners_map_to_quarter_turns() {

@@ -1,9 +1,8 @@
-//! What the integration tests share: tolerance checks with messages that
-//! say what was compared, and the shapes they draw regions with.
-//!
-//! Each test file takes what it needs (`mod support;`), so some items go
-//! unused in some files.
-#![allow(dead_code)]
+//! What the suite's modules share: tolerance checks with messages that say
+//! what was compared, the shapes they draw regions with, and the binary's
+//! counting allocator.
+
+pub mod alloc;
 
 use glam::{DVec2, DVec3};
 use plate_sculpt::geometry::surfaces::BuiltinSurface;
@@ -24,16 +23,6 @@ pub fn assert_relative(actual: f64, expected: f64, tolerance: f64, what: &str) {
     assert!(
         error <= tolerance,
         "{what}: {actual} vs {expected} (relative error {error:.3e} > {tolerance:.1e})"
-    );
-}
-
-/// Asserts that `actual` is within `tolerance` of `expected`, absolutely.
-#[track_caller]
-pub fn assert_near(actual: f64, expected: f64, tolerance: f64, what: &str) {
-    assert!(
-        (actual - expected).abs() <= tolerance,
-        "{what}: {actual} vs {expected} (off by {:.3e} > {tolerance:.1e})",
-        (actual - expected).abs()
     );
 }
 

@@ -6,7 +6,7 @@ use plate_sculpt::map::radial::RadialMap;
 use plate_sculpt::map::region::{Boundary, Region};
 use plate_sculpt::plate::{self, Material};
 
-mod support;
+use crate::support::{self, M_BASE as M, TRIANGLE, polygon_map as polygon, relative_error};
 
 /// E, μ, h, q, D as an exact fraction, m as an exact fraction, the table's D, the table's m.
 type Row = (f64, f64, f64, f64, f64, f64, f64, f64);
@@ -111,8 +111,6 @@ fn poisson_ratio_0_6_is_accepted_but_flagged() {
     assert!(Material::PAPER_BASE.warnings().is_empty());
 }
 
-use support::{polygon_map as polygon, relative_error};
-
 fn ellipse(a: f64, b: f64, n: usize) -> RadialMap {
     let boundary = Boundary::new(support::ellipse((0.0, 0.0), (a, b), n)).unwrap();
     RadialMap::new(&Region::new(boundary).unwrap())
@@ -122,14 +120,9 @@ fn displacement(map: &RadialMap, x: DVec2, m: DVec3) -> DVec3 {
     plate::weight(map.rho(x)) * m
 }
 
-const M: DVec3 = DVec3::new(0.0, 0.0, 1.70625);
-
 #[test]
 fn centre_moves_by_exactly_m() {
-    for map in [
-        polygon(&[(-2.0, -1.5), (2.0, -1.5), (0.0, 2.0)]),
-        ellipse(2.0, 1.0, 256),
-    ] {
+    for map in [polygon(&TRIANGLE), ellipse(2.0, 1.0, 256)] {
         assert_eq!(displacement(&map, map.centre(), M), M);
     }
 }
@@ -170,7 +163,7 @@ fn boundary_does_not_move_and_leaves_with_zero_slope() {
 
 #[test]
 fn displacement_is_linear_in_the_load() {
-    let map = polygon(&[(-2.0, -1.5), (2.0, -1.5), (0.0, 2.0)]);
+    let map = polygon(&TRIANGLE);
     let material = Material::PAPER_BASE;
     let q = DVec3::new(10.0, -20.0, 100.0);
     let m1 = material.amplitude(q).unwrap();

@@ -9,8 +9,7 @@
 //! sees this file or the crate).
 #![cfg(not(target_arch = "wasm32"))]
 
-mod support;
-
+use crate::support::position_bits;
 use glam::{DVec2, DVec3};
 use plate_sculpt::geometry::mirror::Axis;
 use plate_sculpt::geometry::surfaces::BuiltinSurface;
@@ -23,7 +22,6 @@ use plate_sculpt::session::{Session, Viewport};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 use std::f64::consts::TAU;
-use support::position_bits;
 
 /// `cases` cases from the fixed seed, or from `PLATE_SCULPT_PROPTEST_SEED`.
 fn config(cases: u32) -> ProptestConfig {

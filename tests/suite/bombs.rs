@@ -1,41 +1,27 @@
 //! Allocation bombs: files whose headers claim far more than they hold, or
 //! that make a little data count many times, each refused with its message
-//! and without reserving what it claims. The peak is measured by a counting
-//! allocator (tests/fuzz/src/alloc.rs, this binary's global allocator) and
+//! and without reserving what it claims. The peak is measured by the
+//! binary's counting allocator (`support::alloc`, which counts each thread
+//! on its own, so the other tests running beside these do not count) and
 //! asserted with a generous bound; the times are measured and written in
-//! docs/hardening.md, not asserted.
+//! docs/hardening.md, not asserted. Files that once took quadratic time
+//! have the work bounded instead: the welder's comparisons.
 //!
-//! `cargo test --release --test bombs -- --ignored --nocapture` also reads
-//! the largest files the limits accept and prints their peaks.
+//! `cargo test --release --test suite bombs -- --ignored --nocapture` also
+//! reads the largest files the limits accept and prints their peaks.
 
-#[path = "fuzz/src/alloc.rs"]
-#[allow(dead_code)]
-mod alloc;
-
-use alloc::Counting;
+use crate::support::alloc::PerThread;
 use plate_sculpt::io::{self, MAX_LISTED_VERTICES, MAX_TRIANGLES, MeshFormat};
-use std::sync::{Mutex, MutexGuard};
-use std::time::Instant;
-
-#[global_allocator]
-static ALLOCATOR: Counting = Counting;
-
-/// One test at a time, from its first allocation to its last, so that
-/// each peak is its own (the counter sees every thread's allocations).
-static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
-
-/// Holds the other tests back until the guard is dropped.
-fn alone() -> MutexGuard<'static, ()> {
-    ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner())
-}
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
 
 const MIB: usize = 1 << 20;
 
 /// Imports `bytes` as `name`: the message (or the counts, if accepted), the
 /// peak of memory above what was live before, and the time taken.
 fn measure(bytes: &[u8], name: &str) -> (Result<String, String>, usize, f64) {
-    let live = Counting::live();
-    Counting::reset_peak();
+    let live = PerThread::live();
+    PerThread::reset_peak();
     let start = Instant::now();
     let outcome = io::import(bytes, name).map(|i| {
         format!(
@@ -45,7 +31,7 @@ fn measure(bytes: &[u8], name: &str) -> (Result<String, String>, usize, f64) {
         )
     });
     let seconds = start.elapsed().as_secs_f64();
-    let peak = Counting::peak().saturating_sub(live);
+    let peak = (PerThread::peak() - live).max(0) as usize;
     println!(
         "{name}: {} bytes, {:.3} s, peak {:.1} MiB: {}",
         bytes.len(),
@@ -115,7 +101,6 @@ fn glb(json: &str, bin: &[u8]) -> Vec<u8> {
 
 #[test]
 fn a_ply_announcing_four_billion_vertices() {
-    let _alone = alone();
     let bytes = ply_triangle(
         ply_header("binary_little_endian", 4_000_000_000, "float", 1, "uint"),
         2,
@@ -131,7 +116,6 @@ fn a_ply_announcing_four_billion_vertices() {
 
 #[test]
 fn an_ascii_ply_announcing_two_billion_faces() {
-    let _alone = alone();
     let mut bytes = ply_header("ascii", 3, "float", 2_000_000_000, "int");
     bytes.extend_from_slice(b"0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
     refused(
@@ -144,7 +128,6 @@ fn an_ascii_ply_announcing_two_billion_faces() {
 
 #[test]
 fn a_binary_stl_counting_two_to_the_31_triangles() {
-    let _alone = alone();
     let mut bytes = vec![b' '; 80];
     bytes.extend_from_slice(&(1u32 << 31).to_le_bytes());
     bytes.extend_from_slice(&[0; 50]);
@@ -159,7 +142,6 @@ fn a_binary_stl_counting_two_to_the_31_triangles() {
 
 #[test]
 fn a_glb_accessor_of_a_billion_vertices_in_36_bytes() {
-    let _alone = alone();
     let json = r#"{"asset":{"version":"2.0"},"buffers":[{"byteLength":36}],
         "bufferViews":[{"buffer":0,"byteLength":36}],
         "accessors":[{"bufferView":0,"componentType":5126,"count":1000000000,"type":"VEC3"}],
@@ -175,7 +157,6 @@ fn a_glb_accessor_of_a_billion_vertices_in_36_bytes() {
 
 #[test]
 fn an_obj_face_of_1_2_million_corners() {
-    let _alone = alone();
     // Three vertices, and one face through vertices 1 to 1 200 000.
     let mut obj = String::from("v 0 0 0\nv 1 0 0\nv 0 1 0\nf");
     for i in 1..=1_200_000 {
@@ -192,7 +173,6 @@ fn an_obj_face_of_1_2_million_corners() {
 
 #[test]
 fn an_index_of_four_billion() {
-    let _alone = alone();
     let bytes = ply_triangle(
         ply_header("binary_little_endian", 3, "float", 1, "uint"),
         4_000_000_000,
@@ -217,7 +197,6 @@ fn an_index_of_four_billion() {
 
 #[test]
 fn a_ply_of_one_byte_coordinates_lists_too_many_vertices() {
-    let _alone = alone();
     // 3 bytes a vertex: 256 MiB would list 89 million vertices, 1 GiB of
     // positions (2.4 GiB while the array grows); one more than the limit
     // is refused before any is read.
@@ -241,7 +220,6 @@ fn a_ply_of_one_byte_coordinates_lists_too_many_vertices() {
 
 #[test]
 fn a_glb_strip_of_byte_indices_is_refused_before_it_is_read() {
-    let _alone = alone();
     // One byte an index, a triangle an index: 256 MiB would make 268 million
     // triangles (4.3 GiB of indices and corners) before the count was checked.
     let indices = MAX_TRIANGLES + 3;
@@ -267,7 +245,6 @@ fn a_glb_strip_of_byte_indices_is_refused_before_it_is_read() {
 
 #[test]
 fn a_glb_whose_primitives_all_use_one_accessor() {
-    let _alone = alone();
     // 120 000 vertices (1.4 MiB) used by 101 primitives would list 12.1
     // million; each primitive counts, and the one past the limit is refused.
     let vertices = 120_000;
@@ -330,7 +307,6 @@ fn grid(side: u32) -> plate_sculpt::geometry::mesh::Mesh {
 #[test]
 #[ignore = "reads files of hundreds of MiB; run with --release --ignored --nocapture"]
 fn the_largest_accepted_files() {
-    let _alone = alone();
     let largest = grid(1414);
     let obj_grid = grid(1264);
     let mut files: Vec<(String, Vec<u8>, &str)> = Vec::new();
@@ -391,30 +367,56 @@ fn colliding_positions(n: usize) -> Vec<[f32; 3]> {
 }
 
 #[test]
-fn colliding_positions_weld_in_linear_time() {
-    let _alone = alone();
+fn colliding_positions_weld_in_n_log_n_comparisons() {
     // 200 000 of them took 36 s with the hash, and would take hours in a
-    // test build: this test would hang, not fail.
-    for n in [200_000] {
-        let mut bytes = ply_header("binary_little_endian", n as u64, "float", 1, "uint");
-        for p in colliding_positions(n) {
-            for c in p {
-                bytes.extend_from_slice(&c.to_le_bytes());
-            }
+    // test build. The work is counted, not timed: a sort makes about
+    // n log2 n comparisons whatever the keys (3.5 million here), a hash
+    // they all collide in n² / 2 probes (2·10¹⁰). The bound is generous.
+    let n: usize = 200_000;
+    let bound = 4 * n * (n.ilog2() as usize + 1);
+    let mut bytes = ply_header("binary_little_endian", n as u64, "float", 1, "uint");
+    for p in colliding_positions(n) {
+        for c in p {
+            bytes.extend_from_slice(&c.to_le_bytes());
         }
-        bytes.push(3);
-        for i in [0u32, 1, 2] {
-            bytes.extend_from_slice(&i.to_le_bytes());
-        }
-        let (outcome, _, seconds) = measure(&bytes, "collisions.ply");
-        assert_eq!(outcome, Ok(format!("{n} vertices, 1 triangles")));
-        println!("{n} colliding vertices: {seconds:.3} s");
     }
+    bytes.push(3);
+    for i in [0u32, 1, 2] {
+        bytes.extend_from_slice(&i.to_le_bytes());
+    }
+    static COMPARISONS: AtomicUsize = AtomicUsize::new(0);
+    let weld = std::thread::spawn(move || {
+        io::count_weld_comparisons(Some(&COMPARISONS));
+        measure(&bytes, "collisions.ply").0
+    });
+    // Watched as it goes, so that a welder gone quadratic fails as soon as
+    // it passes the bound (its thread ends with the test binary).
+    let over = |count: usize| {
+        format!(
+            "welding {n} colliding positions took {count} comparisons, more than \
+             4 n (log2 n + 1) = {bound}: the welder is no longer n log n on them"
+        )
+    };
+    while !weld.is_finished() {
+        let count = COMPARISONS.load(Ordering::Relaxed);
+        assert!(count <= bound, "{}", over(count));
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let outcome = weld.join().unwrap();
+    assert_eq!(outcome, Ok(format!("{n} vertices, 1 triangles")));
+    let count = COMPARISONS.load(Ordering::Relaxed);
+    assert!(count <= bound, "{}", over(count));
+    // Each key is compared at least once: fewer means the count was lost
+    // (a new welder must count its work too), not that it was fast.
+    assert!(
+        count >= n - 1,
+        "{count} comparisons counted for {n} positions: the welder does not count its work"
+    );
+    println!("{n} colliding vertices: {count} comparisons (bound {bound})");
 }
 
 #[test]
 fn a_glb_of_many_primitives_and_members() {
-    let _alone = alone();
     // 40 000 members and 20 000 primitives (1.3 MB) took 5.5 s when every
     // primitive scanned the members again, and 4 MB would take minutes.
     for (junk, primitives) in [(100_000, 50_000)] {

@@ -3,11 +3,9 @@
 //! `--model`, `--map` and `--mirror` change what `--out` writes.
 #![cfg(all(not(target_arch = "wasm32"), feature = "solver"))]
 
-mod support;
-
+use crate::support::{self, assert_relative};
 use std::f64::consts::TAU;
 use std::process::Command;
-use support::assert_relative;
 
 fn deform(args: &[&str]) -> serde_json::Value {
     let out = Command::new(env!("CARGO_BIN_EXE_plate-sculpt"))

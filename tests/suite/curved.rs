@@ -9,7 +9,7 @@ use plate_sculpt::geometry::surfaces::{BuiltinSurface, Parametrization};
 use plate_sculpt::map::radial::RadialMap;
 use plate_sculpt::scene::Scene;
 
-mod support;
+use crate::support;
 use std::f64::consts::TAU;
 
 fn ellipse(centre: (f64, f64), radii: (f64, f64), n: usize) -> Vec<DVec2> {
@@ -234,8 +234,19 @@ fn regions_across_a_seam_move_vertices_on_both_sides() {
         "{low} vertices past s = 0, {high} before it"
     );
     // The seam vertices move together: one surface point, one displacement.
+    // The region crosses the seam, so some seam pairs lie inside it.
+    let before = scene.mesh().positions();
     let moved = scene.deformed_positions();
-    for &[other, rep] in scene.mesh().seams() {
-        assert_eq!(moved[other as usize], moved[rep as usize]);
+    let seams = scene.mesh().seams();
+    let mut moved_pairs = 0;
+    for &[other, rep] in seams {
+        let (other, rep) = (other as usize, rep as usize);
+        assert_eq!(moved[other], moved[rep], "seam pair {other}, {rep}");
+        moved_pairs += usize::from(moved[rep] != before[rep]);
     }
+    assert!(
+        moved_pairs >= 20,
+        "{moved_pairs} of the torus's {} seam pairs moved: the region should cross the seam",
+        seams.len()
+    );
 }

@@ -2,7 +2,7 @@
 //! `cargo xtask test` converts to OBJ before running these (no copy is
 //! committed) and names in PLATE_SCULPT_BUNNY. Run by hand with
 //! `node tests/browser/bunny-obj.mjs FILE` and
-//! `PLATE_SCULPT_BUNNY=FILE cargo test --test bunny -- --include-ignored`.
+//! `PLATE_SCULPT_BUNNY=FILE cargo test --test suite bunny -- --include-ignored`.
 
 #![cfg(not(target_arch = "wasm32"))]
 
@@ -137,10 +137,22 @@ fn apply_undo_redo_give_back_the_exact_positions() {
 fn exports_load_back_in_the_files_own_units() {
     let (mut scene, bytes) = coarse_bunny();
     let original = io::import(&bytes, "bunny.obj").unwrap().mesh;
+    let Source::Imported { placement, .. } = scene.source() else {
+        unreachable!()
+    };
+    let scale = placement.scale;
     for p in on_its_back(&scene) {
         scene.add_point_near(p).unwrap();
     }
     scene.close().unwrap();
+    // How far each vertex moves, in world units: 0 outside the region.
+    let before = scene.mesh().positions().to_vec();
+    let moves: Vec<f64> = scene
+        .deformed_positions()
+        .iter()
+        .zip(&before)
+        .map(|(q, p)| f64::from(q.distance(*p)))
+        .collect();
     scene.apply().unwrap();
     let sculpted = scene.export_mesh().unwrap();
     for format in MeshFormat::ALL {
@@ -178,15 +190,26 @@ fn exports_load_back_in_the_files_own_units() {
             "{format}: the sculpted corners are in the file ({changed})"
         );
     }
-    // Unsculpted vertices are the file's own, to float precision of the placement.
-    for (p, o) in sculpted
+    // Every exported vertex is the file's own moved by what the sculpting
+    // moved it, in file units: exactly where it was outside the region.
+    // Within the rounding of the placement there and back in single
+    // precision (a few units in the last place of the coordinates).
+    let mut inside = 0;
+    for (v, (p, o)) in sculpted
         .positions()
         .iter()
         .zip(original.positions())
-        .take(200)
+        .enumerate()
     {
-        assert!((*p - *o).length() <= 2e-6 * o.length().max(1.0) || (*p - *o).length() > 1e-4);
+        let (moved, expected) = (f64::from(p.distance(*o)), moves[v] / scale);
+        let tolerance = 1e-6 * f64::from(o.length().max(1.0));
+        inside += usize::from(expected > 0.0);
+        assert!(
+            (moved - expected).abs() <= tolerance,
+            "vertex {v} of the export is {moved} from the file's, not {expected} (± {tolerance:.1e})"
+        );
     }
+    assert!(inside >= 20, "{inside} vertices of the file moved");
 }
 
 /// Runs the command line on `file` with boundary `points` (in the file's

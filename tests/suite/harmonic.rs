@@ -7,8 +7,7 @@
 
 #![cfg(feature = "solver")]
 
-mod support;
-
+use crate::support::U;
 use glam::{DVec2, DVec3};
 use plate_sculpt::map::harmonic::{HarmonicError, HarmonicMap, Turning, Weighting};
 use plate_sculpt::map::radial::RadialMap;
@@ -16,7 +15,6 @@ use plate_sculpt::map::region::{Boundary, Region};
 use plate_sculpt::plate;
 use std::collections::HashMap;
 use std::f64::consts::TAU;
-use support::U;
 
 /// A planar test mesh: chart positions, counter-clockwise triangles, and
 /// the boundary loop traced along the triangles (counter-clockwise).

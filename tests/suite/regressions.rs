@@ -1,14 +1,12 @@
 //! What the property tests and the fuzzers found, each as the smallest
 //! case that showed it, kept as a plain test beside the fix.
 
-mod support;
-
+use crate::support::position_bits;
 use glam::{DVec2, DVec3};
 use plate_sculpt::geometry::surfaces::BuiltinSurface;
 use plate_sculpt::plate::{Load, Material};
 use plate_sculpt::scene::{Scene, SceneError};
 use plate_sculpt::session::{Session, Viewport};
-use support::position_bits;
 
 /// Applies a small triangle round the dome's middle with the force q_z.
 fn apply_triangle(scene: &mut Scene, q: f64) {
