@@ -185,7 +185,7 @@ fn start(
             // Only a hang fails: a campaign runs at the lowest priority
             // beside other work, where a 50 ms input can wait seconds for
             // the CPU. The speed per MiB is measured on the corpora
-            // afterwards (tests/fuzz_replay.rs); inputs over 1 s are
+            // afterwards (benches/corpora.rs); inputs over 1 s are
             // reported here as slow.
             "-timeout=10".to_string(),
             "-report_slow_units=1".to_string(),
