@@ -26,26 +26,20 @@
 //! - [`teaching`]: data for the mapping inset and the deflection profile,
 //!   for a scene's region.
 
-pub mod close;
+pub mod derived;
+pub mod describe;
 pub mod edit;
-pub mod history;
-pub mod link;
-pub mod placement;
-pub mod presets;
-pub mod query;
-pub mod readouts;
-pub mod region;
-pub mod solves;
-pub mod spec;
-pub mod teaching;
 
 pub use crate::map::outline::BoundaryPoint;
-pub use close::Refine;
-pub use edit::{ChartSurface, Scene, SceneError, Source};
-pub use history::HISTORY_LIMIT;
-pub use placement::Placement;
-pub use query::Query;
-pub use readouts::{Readouts, Value};
-pub use region::{ClosedRegion, MapChoice, MapKind, Model, Shading};
-pub use solves::SolveMode;
-pub use spec::{SceneSpec, SpecError};
+pub use derived::readouts::{Readouts, Value};
+pub use derived::{query, readouts, teaching};
+pub use derived::query::Query;
+pub use describe::spec::{SceneSpec, SpecError};
+pub use describe::{link, presets, spec};
+pub use edit::close::Refine;
+pub use edit::history::HISTORY_LIMIT;
+pub use edit::placement::Placement;
+pub use edit::points::{ChartSurface, Scene, SceneError, Source};
+pub use edit::region::{ClosedRegion, MapChoice, MapKind, Model, Shading};
+pub use edit::solves::SolveMode;
+pub use edit::{close, history, placement, region, solves};

@@ -4,7 +4,7 @@
 //! handed to a shell that runs them elsewhere (the browser's worker) and
 //! brings the answers back.
 
-use super::edit::{Scene, SceneError};
+use super::points::{Scene, SceneError};
 use super::region::{MapChoice, MapKind, Model, Shading, SolvedField};
 use crate::geometry::mirror::Axis;
 use crate::solve::job::{Domain, RegionJob, RegionSolution, SolveFailure};

@@ -6,9 +6,9 @@
 //! shows it: the browser's conversion and the page's display go over
 //! [`Readouts::entries`] by name.
 
-use super::edit::{Scene, Source};
-use super::placement::Placement;
-use super::region::{ExactSummary, MapKind, Model};
+use crate::scene::{Scene, Source};
+use crate::scene::edit::placement::Placement;
+use crate::scene::edit::region::{ExactSummary, MapKind, Model};
 use crate::plate::{Amplitude, ForceDirection};
 use glam::DVec3;
 

@@ -101,38 +101,38 @@ pub enum Source {
 /// A surface, a boundary on it and the plate that deforms its region.
 #[derive(Debug, Clone)]
 pub struct Scene {
-    pub(super) source: Source,
-    pub(super) mesh: Mesh,
-    pub(super) outline: Outline,
-    pub(super) closed: Option<ClosedRegion>,
+    pub(in crate::scene) source: Source,
+    pub(in crate::scene) mesh: Mesh,
+    pub(in crate::scene) outline: Outline,
+    pub(in crate::scene) closed: Option<ClosedRegion>,
     /// The model shown and applied.
-    pub(super) model: Model,
+    pub(in crate::scene) model: Model,
     /// The disk map asked for.
-    pub(super) map_choice: MapChoice,
+    pub(in crate::scene) map_choice: MapChoice,
     /// The mirror plane, if the mirror is on.
-    pub(super) mirror: Option<Axis>,
+    pub(in crate::scene) mirror: Option<Axis>,
     /// What the colour map shows.
-    pub(super) shading: Shading,
+    pub(in crate::scene) shading: Shading,
     /// Whether solves run at once here or are handed out as jobs.
-    pub(super) solve_mode: SolveMode,
+    pub(in crate::scene) solve_mode: SolveMode,
     /// Also solve the exact plate when another model is shown (to compare).
-    pub(super) compare: bool,
+    pub(in crate::scene) compare: bool,
     /// Vertices of a chart region's solve mesh.
-    pub(super) solve_vertices: u32,
+    pub(in crate::scene) solve_vertices: u32,
     /// Counts closed boundaries, so that an answer for an old one is dropped.
-    pub(super) generation: u64,
+    pub(in crate::scene) generation: u64,
     /// Counts replacements of the mesh (refinements).
-    pub(super) mesh_generation: u64,
+    pub(in crate::scene) mesh_generation: u64,
     /// How small regions on meshes are refined.
-    pub(super) refine: Refine,
-    pub(super) material: Material,
-    pub(super) load: Load,
-    pub(super) amplitude: Amplitude,
+    pub(in crate::scene) refine: Refine,
+    pub(in crate::scene) material: Material,
+    pub(in crate::scene) load: Load,
+    pub(in crate::scene) amplitude: Amplitude,
     /// Weights of a region no longer shown, recycled by the next close.
-    pub(super) spare: Option<Weights>,
-    pub(super) history: History,
+    pub(in crate::scene) spare: Option<Weights>,
+    pub(in crate::scene) history: History,
     /// Vertices whose position or normal the last apply, undo or redo changed.
-    pub(super) changed: Option<std::ops::RangeInclusive<u32>>,
+    pub(in crate::scene) changed: Option<std::ops::RangeInclusive<u32>>,
 }
 
 impl Scene {
@@ -338,13 +338,13 @@ impl Scene {
     /// Drops the closed region (keeping its buffers for the next one);
     /// true if there was one.
     /// Puts `mesh` in place of the scene's (a refinement made or taken back).
-    pub(super) fn replace_mesh(&mut self, mesh: Mesh) {
+    pub(in crate::scene) fn replace_mesh(&mut self, mesh: Mesh) {
         self.mesh = mesh;
         self.mesh_generation += 1;
         self.spare = None;
     }
 
-    pub(super) fn open(&mut self) -> bool {
+    pub(in crate::scene) fn open(&mut self) -> bool {
         let _ = self.unrefine();
         match self.closed.take() {
             Some(region) => {

@@ -1,8 +1,8 @@
 //! Displacements read off the disk map itself at any surface point, not
 //! interpolated between vertices: the command line's `--query`.
 
-use super::edit::Scene;
-use super::region::{Model, RegionPart};
+use crate::scene::Scene;
+use crate::scene::edit::region::{Model, RegionPart};
 use crate::geometry::mirror::Axis;
 use crate::geometry::pick;
 use crate::geometry::surfaces::Parametrization;

@@ -8,10 +8,10 @@
 //! out keeps the start's value: a figure's own parameters, or the paper's
 //! base case.
 
-use super::close::Refine;
-use super::edit::{Scene, SceneError};
+use crate::scene::Refine;
+use crate::scene::{Scene, SceneError};
 use super::presets::{self, CameraPose};
-use super::region::{MapChoice, Model};
+use crate::scene::{MapChoice, Model};
 use crate::geometry::mirror::Axis;
 use crate::geometry::surfaces::{BuiltinSurface, DEFAULT_RESOLUTION, ResolutionError};
 use crate::names::UnknownName;

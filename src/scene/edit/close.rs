@@ -4,7 +4,7 @@
 //! each part covers and their weights. Like every edit, a refused close
 //! leaves the scene as it was.
 
-use super::edit::{Scene, SceneError};
+use super::points::{Scene, SceneError};
 use super::region::{self, ClosedRegion, MapChoice, MapKind, Model, RegionPart, Shading};
 use super::solves::overlap;
 use crate::geometry::mesh::Mesh;

@@ -3,8 +3,8 @@
 //! ρ-contours, and the deflection profile along a line through O. The
 //! sliders only scale the profile by m; nothing here depends on them.
 
-use super::edit::Scene;
-use super::region::MapKind;
+use crate::scene::Scene;
+use crate::scene::edit::region::MapKind;
 use crate::geometry::surfaces::Parametrization;
 use crate::map::radial::RadialMap;
 use crate::map::region::Boundary;
