@@ -17,9 +17,9 @@
 //! | 3 | [`map`] | regions in a chart, the radial and harmonic disk maps, weights, regions on meshes, outlines |
 //! | 3 | [`io`] | mesh files: OBJ, STL, PLY, GLB, read and written from bytes |
 //! | 3 | [`solve`] | jobs for the exact plate and the harmonic map on a region's own triangulation, and (the `solver` feature) running them |
-//! | 4 | [`scene`] | what a visitor edits: scene, history, queries, readouts, figures, links, `SceneSpec` |
+//! | 4 | [`scene`] | the scene and its settings; what a visitor edits (`edit`: boundary, close, apply, solves, history), what describes a scene (`describe`: `SceneSpec`, links, figures), what is derived for display (`derived`: readouts, teaching views, queries) |
 //! | 4 | [`render`] | wgpu: meshes, per-vertex samples, one amplitude, overlay instances |
-//! | 5 | [`session`] | a scene with its camera and shown choices; what the renderer draws of it |
+//! | 5 | [`session`] | a scene with its camera and shown choices (links, surfaces, solves as bytes, each in its file); what the renderer draws of it |
 //! | 6 | `web` | the browser's `#[wasm_bindgen]` shell (wasm32 only): conversions to and from JS |
 //! | 6 | `worker` | the solver worker's shell (wasm32, `worker` feature): job bytes in, answer bytes out |
 //! |   | `bin/plate-sculpt` | the command line: arguments to a `SceneSpec`, stats, files, figures |

@@ -18,7 +18,7 @@ use plate_sculpt::map::radial::RadialMap;
 use plate_sculpt::map::region::{Boundary, Region};
 use plate_sculpt::plate::{ForceDirection, Load, Material, weight, weight_slope};
 use plate_sculpt::scene::spec::{ForceSpec, SpecBoundary};
-use plate_sculpt::scene::{MapChoice, Model, Scene, SceneSpec};
+use plate_sculpt::scene::{MapChoice, Model, Scene, SceneSpec, Settings};
 use plate_sculpt::session::{Session, Viewport};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
@@ -364,8 +364,8 @@ fn spec(reach: i64) -> impl Strategy<Value = SceneSpec> {
         0..=plate_sculpt::scene::link::VIEWS.len(),
     ));
     let region = (
-        proptest::option::of(proptest::sample::select(Model::ALL.to_vec())),
-        proptest::option::of(proptest::sample::select(MapChoice::ALL.to_vec())),
+        proptest::sample::select(Model::ALL.to_vec()),
+        proptest::sample::select(MapChoice::ALL.to_vec()),
         proptest::option::of(proptest::sample::select(Axis::ALL.to_vec())),
     );
     (
@@ -402,10 +402,12 @@ fn spec(reach: i64) -> impl Strategy<Value = SceneSpec> {
                     },
                     camera: camera.map(|(y, p, z)| [y, p, z]),
                     views,
-                    model,
-                    map,
-                    mirror,
-                    ..SceneSpec::default()
+                    settings: Settings {
+                        model,
+                        map,
+                        mirror,
+                        ..Settings::default()
+                    },
                 }
             },
         )

@@ -8,28 +8,42 @@
 //! is a [`Session`] plus a device; the command line's figures are a session
 //! drawn offscreen. [`draw`] turns a session into renderer calls for both.
 //!
+//! This file holds the [`Session`] (its state, its accessors, the
+//! boundary, the plate, apply and undo, the camera and the teaching views);
+//! beside it, by concern:
+//!
+//! - [`links`]: a figure or a link's hash as the session's scene, and the
+//!   session as a link;
+//! - [`surfaces`]: a built-in surface or a mesh file in place of the
+//!   scene's, and the mesh written out;
+//! - [`solves`]: the settings by name, and the solves as bytes for a worker;
 //! - [`draw`]: what the renderer is given for a session, and when;
 //! - `figure` (native): a figure drawn offscreen, for the command line.
+//!
+//! The files beside this one use [`Session`]'s state and its private
+//! helpers here, and not one another.
 
 pub mod draw;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figure;
+pub mod links;
+pub mod solves;
+pub mod surfaces;
+
+pub use links::{LinkOutcome, preset_menu};
+pub use solves::JobBytes;
 
 use crate::geometry::camera::{CameraPose, OrbitCamera};
 use crate::geometry::mesh::MeshError;
-use crate::geometry::mirror::Axis;
 use crate::geometry::pick;
 use crate::geometry::surfaces::{BuiltinSurface, DEFAULT_RESOLUTION, ResolutionError};
-use crate::io::{ImportError, MeshFormat};
+use crate::io::ImportError;
 use crate::names::UnknownName;
 use crate::plate::{ForceDirection, Material, PlateError};
 use crate::render::View;
-use crate::scene::link::{self, LinkError};
-use crate::scene::spec::{Built, ForceSpec, SpecBoundary, SpecError};
+use crate::scene::spec::SpecError;
 use crate::scene::teaching::{self, MappingView, Profile};
-use crate::scene::{
-    MapChoice, Model, Readouts, Scene, SceneError, SceneSpec, Shading, Source, Value, presets,
-};
+use crate::scene::{Readouts, Scene, SceneError, SceneSpec, Value};
 use draw::{Changes, OverlayOptions};
 use glam::{Vec2, Vec3};
 
@@ -128,26 +142,6 @@ pub struct PlateControls {
     pub q: f64,
     /// The force's direction.
     pub direction: ForceDirection,
-}
-
-/// A solve for a worker: which region and part it is for, and its bytes.
-#[derive(Debug, Clone, PartialEq)]
-pub struct JobBytes {
-    /// The region's generation.
-    pub generation: u64,
-    /// The part.
-    pub part: u32,
-    /// The job, encoded.
-    pub bytes: Vec<u8>,
-}
-
-/// What loading a link gave besides the scene.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LinkOutcome {
-    /// Parts of the link that were ignored.
-    pub warnings: Vec<String>,
-    /// The teaching views the link shows, if it says.
-    pub views: Option<Vec<&'static str>>,
 }
 
 /// The teaching views' data for one boundary, or why there is none.
@@ -252,12 +246,6 @@ impl Session {
         self.dark_background
     }
 
-    /// Runs solves at once (a native build with the solver) or hands them
-    /// out as [`Session::jobs`] (the browser, whose worker runs them).
-    pub fn set_solve_mode(&mut self, mode: crate::scene::SolveMode) {
-        self.scene.set_solve_mode(mode);
-    }
-
     /// What the renderer has not seen yet; taking it resets it.
     pub fn take_changes(&mut self) -> Changes {
         // A refinement replaced the mesh: everything goes up again.
@@ -286,8 +274,8 @@ impl Session {
             return Err(SessionError::BadPixel);
         }
         if self.scene.region().is_none() && self.scene.points().len() >= 3 {
-            let first = self.scene.points()[0].position;
-            if let Some(at) = self.camera.project(first, self.viewport.css)
+            let first_point = self.scene.points()[0].position;
+            if let Some(at) = self.camera.project(first_point, self.viewport.css)
                 && at.distance(pixel) <= CLOSE_RADIUS
             {
                 self.close()?;
@@ -372,127 +360,6 @@ impl Session {
         self.scene.describe(self.direction)
     }
 
-    /// Switches to the built-in surface `name` at `resolution` quads per
-    /// side (default 160); the boundary is cleared, the parameters kept.
-    pub fn set_surface(&mut self, name: &str, resolution: Option<u32>) -> Result<(), SessionError> {
-        let surface: BuiltinSurface = name.parse()?;
-        let resolution =
-            BuiltinSurface::check_resolution(resolution.unwrap_or(DEFAULT_RESOLUTION))?;
-        self.start_fresh(Scene::new(surface, resolution))
-    }
-
-    /// Loads one of the paper's figures: its surface, regions, parameters
-    /// and camera.
-    pub fn load_preset(&mut self, id: &str) -> Result<(), SessionError> {
-        let built = SceneSpec {
-            preset: Some(id.to_string()),
-            ..SceneSpec::default()
-        }
-        .build()?;
-        self.show(built);
-        Ok(())
-    }
-
-    /// Replaces the surface with a mesh file (its name picks the format),
-    /// keeping the parameters. On a bad file nothing changes.
-    pub fn import_mesh(&mut self, bytes: &[u8], file_name: &str) -> Result<(), SessionError> {
-        let imported = crate::io::import(bytes, file_name)?;
-        self.start_fresh(Scene::imported(imported, file_name))
-    }
-
-    /// The current mesh with its deformation as a file in `format` ("obj",
-    /// "stl", "ply" or "glb"), in the units it was loaded in.
-    pub fn export_mesh(&self, format: &str) -> Result<Vec<u8>, SessionError> {
-        let format: MeshFormat = format.parse()?;
-        Ok(crate::io::export(&self.scene.export_mesh()?, format))
-    }
-
-    /// The mesh file's name, or "" on a built-in surface.
-    pub fn mesh_name(&self) -> &str {
-        match self.scene.source() {
-            Source::Imported { name, .. } => name,
-            Source::Builtin(_) => "",
-        }
-    }
-
-    /// The built-in surface's name, or "" on a mesh file.
-    pub fn surface_name(&self) -> &'static str {
-        self.scene.base_surface().map_or("", |s| s.name())
-    }
-
-    /// Loads a scene from a link's hash. On a link that cannot be used,
-    /// says why in the link's terms and keeps the session as it was.
-    pub fn load_state(&mut self, hash: &str) -> Result<LinkOutcome, SessionError> {
-        let (spec, warnings) =
-            SceneSpec::from_link(hash).map_err(|e: LinkError| SessionError::Link(e.to_string()))?;
-        let built = spec.build().map_err(|e| SessionError::Link(in_link(&e)))?;
-        self.show(built);
-        Ok(LinkOutcome {
-            warnings,
-            views: spec.views,
-        })
-    }
-
-    /// The session as a link's hash (without `#`): figure or surface,
-    /// boundary, parameters, camera, and the teaching views named in
-    /// `views` (comma-separated). A scene on an imported mesh links its
-    /// parameters and camera only (a link cannot carry the file).
-    pub fn share_state(&self, views: &str) -> String {
-        let builtin = self.scene.base_surface();
-        let m = self.scene.material();
-        let (lo, hi) = self.scene.mesh().bounds();
-        let framed = OrbitCamera::framing(lo, hi).distance;
-        // A surface at another grid than the default says so, or the link
-        // would open it at the default one, with other readouts.
-        let resolution = self
-            .scene
-            .sculpted()
-            .filter(|_| self.preset.is_none())
-            .map(|s| s.quads() as u32)
-            .filter(|&quads| quads != DEFAULT_RESOLUTION);
-        SceneSpec {
-            preset: self.preset.clone(),
-            surface: builtin
-                .filter(|_| self.preset.is_none())
-                .map(|s| s.name().to_string()),
-            resolution,
-            boundary: SpecBoundary::Chart(if builtin.is_some() {
-                self.scene.points().iter().filter_map(|p| p.chart).collect()
-            } else {
-                Vec::new()
-            }),
-            closed: builtin.is_some() && self.scene.region().is_some(),
-            material: [
-                Some(m.youngs_modulus()),
-                Some(m.poisson_ratio()),
-                Some(m.thickness()),
-            ],
-            force: ForceSpec::Along {
-                q: Some(self.direction.magnitude(self.scene.load())),
-                direction: Some(self.direction),
-            },
-            camera: Some([
-                self.camera.yaw as f64,
-                self.camera.pitch as f64,
-                (self.camera.distance / framed) as f64,
-            ]),
-            views: Some(
-                link::VIEWS
-                    .into_iter()
-                    .filter(|v| views.split(',').any(|w| w == *v))
-                    .collect(),
-            ),
-            // Only what differs from the defaults, so that links stay short.
-            model: Some(self.scene.model()).filter(|m| *m != Model::Paper),
-            map: Some(self.scene.map_choice()).filter(|m| *m != MapChoice::Auto),
-            mirror: self.scene.mirror(),
-            compare: false,
-            solve_vertices: None,
-            refine: None,
-        }
-        .to_link()
-    }
-
     /// Bakes the current deformation in, so that a new region can be drawn
     /// on the result.
     pub fn apply(&mut self) -> Result<(), SessionError> {
@@ -530,106 +397,11 @@ impl Session {
         count
     }
 
-    /// Shows (and will apply) the model named `name`: "paper",
-    /// "size-aware" or "exact".
-    pub fn set_model(&mut self, name: &str) -> Result<(), SessionError> {
-        let model: Model = name.parse()?;
-        self.scene.set_model(model)?;
-        self.region_changed();
-        Ok(())
-    }
-
-    /// Asks for the disk map named `name`: "radial", "harmonic" or "auto".
-    /// A closed region closes again with it; on failure nothing changes.
-    pub fn set_map(&mut self, name: &str) -> Result<(), SessionError> {
-        let choice: MapChoice = name.parse()?;
-        self.scene.set_map_choice(choice)?;
-        self.region_changed();
-        Ok(())
-    }
-
-    /// Turns the mirror on across the plane named `axis` ("x", "y", "z",
-    /// or "" for the surface's own default) or off (None).
-    pub fn set_mirror(&mut self, axis: Option<&str>) -> Result<(), SessionError> {
-        let axis = match axis {
-            None => None,
-            Some("") => Some(self.scene.default_mirror_axis()),
-            Some(name) => Some(name.parse::<Axis>()?),
-        };
-        self.scene.set_mirror(axis)?;
-        self.region_changed();
-        Ok(())
-    }
-
-    /// Colours by the difference from the exact plate (the colour map's
-    /// "difference" view) or by the displacement.
-    pub fn set_difference(&mut self, on: bool) -> Result<(), SessionError> {
-        let shading = if on {
-            Shading::Difference
-        } else {
-            Shading::Displacement
-        };
-        self.scene.set_shading(shading)?;
-        self.region_changed();
-        Ok(())
-    }
-
-    /// The solves the region needs, each as the bytes a solver worker takes.
-    pub fn jobs(&self) -> Vec<JobBytes> {
-        self.scene
-            .jobs()
-            .iter()
-            .map(|j| JobBytes {
-                generation: j.generation,
-                part: j.part,
-                bytes: j.encode(),
-            })
-            .collect()
-    }
-
-    /// Takes a solver worker's answer (its bytes); true if it was for the
-    /// current region.
-    pub fn finish_solve(&mut self, bytes: &[u8]) -> Result<bool, SessionError> {
-        let solution = crate::solve::RegionSolution::decode(bytes)
-            .map_err(|e| SessionError::Link(e.to_string()))?;
-        let current = self.scene.finish(solution)?;
-        if current {
-            self.region_changed();
-        }
-        Ok(current)
-    }
-
-    /// Takes a solver worker's failure for region `generation`, part `part`.
-    pub fn fail_solve(&mut self, generation: u64, part: u32, message: &str) -> bool {
-        let current = self.scene.fail(crate::solve::SolveFailure {
-            generation,
-            part,
-            message: message.to_string(),
-        });
-        if current {
-            self.teaching = None;
-        }
-        current
-    }
-
     /// The region's weights, overlay and teaching data changed.
     fn region_changed(&mut self) {
         self.changes.weights = true;
         self.changes.overlay = true;
         self.teaching = None;
-    }
-
-    /// Vertices of a chart region's solve mesh (the exact plate, the
-    /// harmonic map), from the next solve: 64 to a million.
-    pub fn set_solve_vertices(&mut self, vertices: u32) {
-        self.scene.set_solve_vertices(vertices);
-    }
-
-    /// How small regions on a mesh are refined: "auto", "off" or a vertex
-    /// count (from the next close).
-    pub fn set_refine(&mut self, refine: &str) -> Result<(), SessionError> {
-        self.scene.set_refine(refine.parse()?);
-        Ok(())
     }
 
     /// Colours the surface by displacement instead of tinting the region.
@@ -684,20 +456,6 @@ impl Session {
             .filter(|p| p.is_finite())
     }
 
-    /// Shows a built scene: its camera pose, overlay, slider direction and figure.
-    fn show(&mut self, built: Built) {
-        self.direction = built.direction;
-        self.replace_scene(
-            built.scene,
-            built.pose,
-            OverlayOptions {
-                boundary: built.show_boundary,
-                applied: built.show_boundary,
-            },
-        );
-        self.preset = built.preset;
-    }
-
     fn show_camera(&mut self, pose: CameraPose) {
         let (lo, hi) = self.scene.mesh().bounds();
         self.camera = OrbitCamera::posed(lo, hi, pose);
@@ -714,20 +472,6 @@ impl Session {
         self.preset = None;
         self.overlay = overlay;
         self.changes = Changes::everything();
-    }
-
-    /// A new surface or mesh, with nothing drawn on it yet: the sliders'
-    /// parameters carry over, the camera frames it afresh.
-    fn start_fresh(&mut self, mut scene: Scene) -> Result<(), SessionError> {
-        scene.set_plate(self.scene.material(), self.scene.load())?;
-        // The model and the map carry over; the mirror only where the new
-        // surface is symmetric across it.
-        scene.set_solve_mode(self.scene.solve_mode());
-        scene.set_model(self.scene.model())?;
-        scene.set_map_choice(self.scene.map_choice())?;
-        let _ = scene.set_mirror(self.scene.mirror());
-        self.replace_scene(scene, CameraPose::default(), OverlayOptions::default());
-        Ok(())
     }
 
     /// An apply, undo or redo moved vertices: upload those, drop the region.
@@ -751,25 +495,6 @@ impl Session {
         let scene = &self.scene;
         self.teaching.get_or_insert_with(|| teaching::of(scene))
     }
-}
-
-/// A spec's error as the page words it for a link.
-fn in_link(error: &SpecError) -> String {
-    match error {
-        SpecError::UnknownPreset(name) => {
-            format!("the link names an unknown figure \"{}\"", name.name)
-        }
-        SpecError::Material(e) => format!("the link's plate: {e}"),
-        SpecError::Force(e) => format!("the link's force: {e}"),
-        SpecError::Close(e) => format!("the link's boundary: {e}"),
-        SpecError::Point { error, .. } => error.to_string(),
-        e => e.to_string(),
-    }
-}
-
-/// The figures as (id, title), for menus.
-pub fn preset_menu() -> Vec<(&'static str, &'static str)> {
-    presets::all().iter().map(|p| (p.id, p.title)).collect()
 }
 
 #[cfg(test)]

@@ -117,7 +117,7 @@ pub fn mapping(view: &MappingView) -> Object {
     let contours: Array = view.contours.iter().map(|c| pairs(c)).collect();
     object(&[
         ("boundary", pairs(&view.boundary)),
-        ("centre", pair(view.centre)),
+        ("centre", pair(view.centre_chart)),
         ("marks", marks.into()),
         ("rays", rays.into()),
         ("contours", contours.into()),

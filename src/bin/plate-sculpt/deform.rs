@@ -6,7 +6,7 @@ use clap::Args;
 use plate_sculpt::io::{self, MeshFormat};
 use plate_sculpt::plate::{ForceDirection, Load};
 use plate_sculpt::scene::spec::{ForceSpec, SpecBoundary, SpecError};
-use plate_sculpt::scene::{Scene, SceneSpec};
+use plate_sculpt::scene::{Scene, SceneSpec, Settings};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
@@ -289,17 +289,22 @@ fn build(args: &DeformArgs) -> Result<Scene, String> {
         force,
         camera: None,
         views: None,
-        model: Some(args.model.parse().map_err(|e| format!("--model: {e}"))?),
-        map: Some(args.map.parse().map_err(|e| format!("--map: {e}"))?),
-        mirror: args
-            .mirror
-            .as_deref()
-            .map(str::parse)
-            .transpose()
-            .map_err(|e| format!("--mirror: {e}"))?,
-        compare: args.compare,
-        solve_vertices: args.solve_vertices,
-        refine: Some(args.refine.parse().map_err(|e| format!("--refine: {e}"))?),
+        settings: Settings {
+            model: args.model.parse().map_err(|e| format!("--model: {e}"))?,
+            map: args.map.parse().map_err(|e| format!("--map: {e}"))?,
+            mirror: args
+                .mirror
+                .as_deref()
+                .map(str::parse)
+                .transpose()
+                .map_err(|e| format!("--mirror: {e}"))?,
+            compare: args.compare,
+            solve_vertices: args
+                .solve_vertices
+                .unwrap_or(Settings::default().solve_vertices),
+            refine: args.refine.parse().map_err(|e| format!("--refine: {e}"))?,
+            ..Settings::default()
+        },
     };
     let built = match &args.input {
         Some(path) => {

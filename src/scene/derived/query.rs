@@ -1,12 +1,13 @@
 //! Displacements read off the disk map itself at any surface point, not
 //! interpolated between vertices: the command line's `--query`.
 
-use crate::scene::Scene;
-use crate::scene::edit::region::{Model, RegionPart};
 use crate::geometry::mirror::Axis;
 use crate::geometry::pick;
 use crate::geometry::surfaces::Parametrization;
 use crate::plate::{self, Amplitude};
+use crate::scene::Model;
+use crate::scene::Scene;
+use crate::scene::edit::region::RegionPart;
 use glam::{DVec2, DVec3, Vec3};
 
 /// The displacement at one surface point, evaluated from the map itself.
@@ -41,9 +42,9 @@ impl Scene {
     /// disk map (or the exact plate's solution) itself, not interpolated
     /// between vertices.
     pub fn query(&self, point: Vec3) -> Query {
-        let hit = pick::closest_point(&self.mesh, point);
+        let hit = pick::closest_point(self.mesh(), point);
         let normal = hit
-            .interpolate(&self.mesh, self.mesh.normals())
+            .interpolate(self.mesh(), self.mesh().normals())
             .normalize_or_zero()
             .as_dvec3();
         let outside = Query {
@@ -52,13 +53,13 @@ impl Scene {
             displacement: DVec3::ZERO,
             exact: None,
         };
-        let Some(region) = &self.closed else {
+        let Some(region) = self.region() else {
             return outside;
         };
         for part in &region.parts {
             let chart = match &part.chart.vertex_chart {
-                Some(vertex_chart) => hit.interpolate(&self.mesh, vertex_chart),
-                None => hit.chart(&self.mesh).unwrap_or_default(),
+                Some(vertex_chart) => hit.interpolate(self.mesh(), vertex_chart),
+                None => hit.chart(self.mesh()).unwrap_or_default(),
             };
             if !chart.is_finite() {
                 continue;
@@ -84,7 +85,7 @@ impl Scene {
                 crate::geometry::metric::normal(surface, chart),
             ),
             None => {
-                let part = self.closed.as_ref().map(|r| &r.parts[0]);
+                let part = self.region().map(|r| &r.parts[0]);
                 (
                     part.and_then(|p| p.chart.plane)
                         .map_or(DVec3::ZERO, |p| p.point(chart)),
@@ -92,7 +93,7 @@ impl Scene {
                 )
             }
         };
-        match self.closed.as_ref().map(|r| &r.parts[0]) {
+        match self.region().map(|r| &r.parts[0]) {
             Some(part) => Query {
                 point,
                 ..self.query_part(part, chart, normal)
@@ -111,11 +112,11 @@ impl Scene {
         let rho = part.rho_at(chart);
         let exact_weight = part.exact_at(chart);
         let direction = displacement_vector(
-            self.amplitude,
+            self.amplitude(),
             normal,
-            part.mirrored.then_some(self.mirror).flatten(),
+            part.mirrored.then_some(self.mirror()).flatten(),
         );
-        let weight = match self.model {
+        let weight = match self.model() {
             Model::Paper => rho.map(plate::weight),
             Model::SizeAware => rho.map(|r| part.estimate.factor * plate::weight(r)),
             Model::Exact => exact_weight.or(rho.map(plate::weight)),

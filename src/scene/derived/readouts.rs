@@ -6,10 +6,9 @@
 //! shows it: the browser's conversion and the page's display go over
 //! [`Readouts::entries`] by name.
 
-use crate::scene::{Scene, Source};
-use crate::scene::edit::placement::Placement;
-use crate::scene::edit::region::{ExactSummary, MapKind, Model};
 use crate::plate::{Amplitude, ForceDirection};
+use crate::scene::edit::region::ExactSummary;
+use crate::scene::{MapKind, Model, Placement, Scene, Source};
 use glam::DVec3;
 
 /// The numbers shown beside the sliders.
@@ -216,19 +215,19 @@ impl Readouts {
 impl Scene {
     /// The numbers for the readouts.
     pub fn readouts(&self) -> Readouts {
-        let region = self.closed.as_ref();
-        let magnitude = self.amplitude.magnitude();
+        let region = self.region();
+        let magnitude = self.amplitude().magnitude();
         let paper_weight = region.map_or(0.0, |r| r.summary.paper_weight);
         let normal = region.map_or(DVec3::ZERO, |r| r.centre_normal());
         Readouts {
-            rigidity: self.material.rigidity(),
-            amplitude: self.amplitude.at(normal),
-            normal_amplitude: match self.amplitude {
+            rigidity: self.material().rigidity(),
+            amplitude: self.amplitude().at(normal),
+            normal_amplitude: match self.amplitude() {
                 Amplitude::Normal(m) => Some(m),
                 Amplitude::Fixed(_) => None,
             },
             max_displacement: region.map_or(0.0, |r| {
-                r.weights.max_displacement(self.amplitude.magnitude())
+                r.weights.max_displacement(self.amplitude().magnitude())
             }),
             region_vertices: region.map_or(0, |r| r.weights.region_vertices()),
             centre: region.map(|r| r.centre()),
@@ -242,8 +241,8 @@ impl Scene {
             undo: self.undo_depth(),
             redo: self.redo_depth(),
             units: self.units(),
-            model: self.model,
-            shown: region.map_or(self.model, |r| r.shown),
+            model: self.model(),
+            shown: region.map_or(self.model(), |r| r.shown),
             map: region.map(|r| r.parts()[0].kind),
             regions: region.map_or(Vec::new(), |r| r.summary.counts.clone()),
             solving: self.solving(),

@@ -3,12 +3,12 @@
 //! ρ-contours, and the deflection profile along a line through O. The
 //! sliders only scale the profile by m; nothing here depends on them.
 
-use crate::scene::Scene;
-use crate::scene::edit::region::MapKind;
 use crate::geometry::surfaces::Parametrization;
 use crate::map::radial::RadialMap;
 use crate::map::region::Boundary;
 use crate::plate;
+use crate::scene::MapKind;
+use crate::scene::Scene;
 use crate::solve::job::HarmonicAnswer;
 use glam::DVec2;
 use std::f64::consts::TAU;
@@ -30,7 +30,7 @@ pub struct MappingView {
     /// The boundary polygon in the chart (closing back to the first point).
     pub boundary: Vec<DVec2>,
     /// The centre O in the chart (it maps to the disk's centre).
-    pub centre: DVec2,
+    pub centre_chart: DVec2,
     /// The first boundary point and two more, a third and two thirds of the way round.
     pub marks: Vec<Mark>,
     /// Rays O → P in the chart, as their end points P, and the disk points P' they map to.
@@ -135,7 +135,7 @@ pub fn harmonic_view(boundary: &Boundary, answer: &HarmonicAnswer) -> MappingVie
         .collect();
     MappingView {
         boundary: closed_polygon(boundary),
-        centre: answer.centre_chart,
+        centre_chart: answer.centre_chart,
         marks: marks(boundary),
         rays,
         contours,
@@ -172,7 +172,7 @@ pub fn mapping_view(map: &RadialMap) -> MappingView {
         .collect();
     MappingView {
         boundary: closed_polygon(boundary),
-        centre: map.centre(),
+        centre_chart: map.centre(),
         marks,
         rays,
         contour_levels: (0..CONTOURS.len()).collect(),
@@ -203,24 +203,24 @@ const PROFILE_SAMPLES: usize = 161;
 
 /// The profile of a radial region on `surface` (see [`profile`]).
 pub fn radial_profile(map: &RadialMap, surface: &dyn Parametrization) -> Profile {
-    let rho = |x: DVec2| Some(map.rho(x)).filter(|&r| r < 1.0);
+    let rho = |chart: DVec2| Some(map.rho(chart)).filter(|&r| r < 1.0);
     let (lo, hi) = map.region().boundary().bounding_box();
     profile(map.centre(), (hi - lo).length(), &rho, None, surface)
 }
 
-/// The profile along the chart line through `centre` parallel to the s
+/// The profile along the chart line through `centre_chart` parallel to the s
 /// axis, on `surface`, reaching 15 % beyond the boundary on both sides so
 /// that the clamped edges show. `rho` gives the map's ρ (None outside), of
 /// a region `size` across in the chart; `exact`, the exact plate's w.
 pub fn profile(
-    centre: DVec2,
+    centre_chart: DVec2,
     size: f64,
     rho: &dyn Fn(DVec2) -> Option<f64>,
     exact: Option<&dyn Fn(DVec2) -> Option<f64>>,
     surface: &dyn Parametrization,
 ) -> Profile {
-    let o = centre;
-    let inside = |x: DVec2| rho(x).is_some_and(|r| r < 1.0);
+    let o = centre_chart;
+    let inside = |chart: DVec2| rho(chart).is_some_and(|r| r < 1.0);
     // Where the line first leaves the region on either side: march out in
     // small steps (a U's line may leave and enter again), then bisect.
     let step = (size / 256.0).max(1e-9);
@@ -249,19 +249,19 @@ pub fn profile(
     let mut last = None;
     for k in 0..PROFILE_SAMPLES {
         let u = left + (right - left) * k as f64 / (PROFILE_SAMPLES - 1) as f64;
-        let x = o + DVec2::X * u;
-        let p = surface.point(x);
-        if let Some(q) = last {
-            travelled += p.distance(q);
+        let chart = o + DVec2::X * u;
+        let point = surface.point(chart);
+        if let Some(last_point) = last {
+            travelled += point.distance(last_point);
         }
         if u <= 0.0 {
             at_centre = travelled;
         }
-        last = Some(p);
+        last = Some(point);
         distance.push(travelled);
-        weight.push(rho(x).map_or(0.0, plate::weight));
+        weight.push(rho(chart).map_or(0.0, plate::weight));
         if let Some(exact) = exact {
-            exact_weight.push(exact(x).unwrap_or(0.0));
+            exact_weight.push(exact(chart).unwrap_or(0.0));
         }
     }
     Profile {

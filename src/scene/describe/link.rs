@@ -30,6 +30,7 @@ use super::spec::{ForceSpec, SceneSpec, SpecBoundary};
 use crate::geometry::surfaces::{BuiltinSurface, MAX_RESOLUTION};
 use crate::names::UnknownName;
 use crate::plate::ForceDirection;
+use crate::scene::Settings;
 use glam::DVec2;
 use std::fmt::Write;
 
@@ -139,21 +140,17 @@ impl SceneSpec {
                     }
                 }
                 "model" => {
-                    scene.model = Some(
-                        value
-                            .parse()
-                            .map_err(|e: UnknownName| bad("model", e.to_string()))?,
-                    )
+                    scene.settings.model = value
+                        .parse()
+                        .map_err(|e: UnknownName| bad("model", e.to_string()))?
                 }
                 "map" => {
-                    scene.map = Some(
-                        value
-                            .parse()
-                            .map_err(|e: UnknownName| bad("map", e.to_string()))?,
-                    )
+                    scene.settings.map = value
+                        .parse()
+                        .map_err(|e: UnknownName| bad("map", e.to_string()))?
                 }
                 "mirror" => {
-                    scene.mirror = Some(
+                    scene.settings.mirror = Some(
                         value
                             .parse()
                             .map_err(|e: UnknownName| bad("mirror", e.to_string()))?,
@@ -244,13 +241,15 @@ impl SceneSpec {
         if let Some(views) = &self.views {
             put("views", &views.join(","));
         }
-        if let Some(model) = self.model {
-            put("model", model.name());
+        // The settings that a link carries, where they are not the start's.
+        let start = Settings::default();
+        if self.settings.model != start.model {
+            put("model", self.settings.model.name());
         }
-        if let Some(map) = self.map {
-            put("map", map.name());
+        if self.settings.map != start.map {
+            put("map", self.settings.map.name());
         }
-        if let Some(axis) = self.mirror {
+        if let Some(axis) = self.settings.mirror {
             put("mirror", axis.name());
         }
         out
@@ -369,12 +368,12 @@ mod tests {
             },
             camera: Some([-0.5, 0.62, 1.25]),
             views: Some(vec!["mapping", "colours"]),
-            model: Some(crate::scene::Model::Exact),
-            map: Some(crate::scene::MapChoice::Harmonic),
-            mirror: Some(crate::geometry::mirror::Axis::X),
-            compare: false,
-            solve_vertices: None,
-            refine: None,
+            settings: Settings {
+                model: crate::scene::Model::Exact,
+                map: crate::scene::MapChoice::Harmonic,
+                mirror: Some(crate::geometry::mirror::Axis::X),
+                ..Settings::default()
+            },
         };
         let hash = scene.to_link();
         assert_eq!(
@@ -463,10 +462,12 @@ mod tests {
             },
             camera: Some([-(f32::MAX as f64), -(f32::MAX as f64), f32::MAX as f64]),
             views: Some(VIEWS.to_vec()),
-            model: Some(crate::scene::Model::SizeAware),
-            map: Some(crate::scene::MapChoice::Harmonic),
-            mirror: Some(crate::geometry::mirror::Axis::X),
-            ..SceneSpec::default()
+            settings: Settings {
+                model: crate::scene::Model::SizeAware,
+                map: crate::scene::MapChoice::Harmonic,
+                mirror: Some(crate::geometry::mirror::Axis::X),
+                ..Settings::default()
+            },
         };
         let link = scene.to_link();
         assert_eq!(link.len(), 8_693);

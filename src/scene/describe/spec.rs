@@ -8,14 +8,11 @@
 //! out keeps the start's value: a figure's own parameters, or the paper's
 //! base case.
 
-use crate::scene::Refine;
-use crate::scene::{Scene, SceneError};
 use super::presets::{self, CameraPose};
-use crate::scene::{MapChoice, Model};
-use crate::geometry::mirror::Axis;
 use crate::geometry::surfaces::{BuiltinSurface, DEFAULT_RESOLUTION, ResolutionError};
 use crate::names::UnknownName;
 use crate::plate::{ForceDirection, Load, Material, PlateError};
+use crate::scene::{Scene, SceneError, Settings};
 use glam::{DVec2, DVec3};
 
 /// The boundary a spec draws, if any.
@@ -74,7 +71,8 @@ impl Default for ForceSpec {
 }
 
 /// Everything a link or the command line can say about a scene; absent
-/// parts keep the start's values.
+/// parts keep the start's values (the material's and the force's numbers
+/// one by one; the settings are the start's unless changed).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct SceneSpec {
     /// A figure to start from (its id); it wins over `surface`.
@@ -95,19 +93,11 @@ pub struct SceneSpec {
     pub camera: Option<[f64; 3]>,
     /// The teaching views shown (names from [`super::link::VIEWS`]).
     pub views: Option<Vec<&'static str>>,
-    /// The model shown and applied.
-    pub model: Option<Model>,
-    /// The disk map.
-    pub map: Option<MapChoice>,
-    /// The mirror plane, if the mirror is on.
-    pub mirror: Option<Axis>,
-    /// Also solve the exact plate when another model is shown (the command
-    /// line's `--compare`; not part of a link).
-    pub compare: bool,
-    /// Vertices of a chart region's solve mesh (not part of a link).
-    pub solve_vertices: Option<u32>,
-    /// How small regions on a mesh are refined (not part of a link).
-    pub refine: Option<Refine>,
+    /// The scene's settings. Every start has [`Settings::default`] (a
+    /// figure sets none of its own), so a spec that leaves a setting at its
+    /// default leaves it as the start has it; a link carries the model, the
+    /// map and the mirror, the command line every setting but the shading.
+    pub settings: Settings,
 }
 
 /// Why a spec cannot be built. Each shell words the context itself (a
@@ -227,24 +217,9 @@ impl SceneSpec {
         .map_err(SpecError::Material)?;
         let (load, direction) = self.load(scene.load());
         scene.set_plate(material, load).map_err(SpecError::Force)?;
-        if let Some(refine) = self.refine {
-            scene.set_refine(refine);
-        }
-        if let Some(n) = self.solve_vertices {
-            scene.set_solve_vertices(n);
-        }
-        if self.compare {
-            scene.set_compare(true).map_err(SpecError::Setting)?;
-        }
-        if let Some(model) = self.model {
-            scene.set_model(model).map_err(SpecError::Setting)?;
-        }
-        if let Some(map) = self.map {
-            scene.set_map_choice(map).map_err(SpecError::Setting)?;
-        }
-        if self.mirror.is_some() {
-            scene.set_mirror(self.mirror).map_err(SpecError::Setting)?;
-        }
+        scene
+            .set_settings(self.settings)
+            .map_err(SpecError::Setting)?;
         if !self.boundary.is_empty() {
             scene.clear();
             let placed = match &self.boundary {
@@ -339,6 +314,33 @@ mod tests {
         let built = spec.build().unwrap();
         assert!((built.scene.readouts().amplitude.z + 0.6825).abs() < 1e-9);
         assert_eq!(built.preset.as_deref(), Some("fig5c"));
+    }
+
+    #[test]
+    fn every_figure_starts_with_the_default_settings() {
+        // A spec's settings are the built scene's, and a link leaves out
+        // those at their defaults: a figure with settings of its own would
+        // lose them to its own link.
+        for preset in presets::all() {
+            let scene = preset.scene().unwrap();
+            assert_eq!(scene.settings(), Settings::default(), "{}", preset.id);
+        }
+    }
+
+    #[test]
+    fn a_figure_takes_the_settings_a_spec_names() {
+        let spec = SceneSpec {
+            preset: Some("fig5c".into()),
+            settings: Settings {
+                model: crate::scene::Model::SizeAware,
+                ..Settings::default()
+            },
+            ..SceneSpec::default()
+        };
+        let scene = spec.build().unwrap().scene;
+        assert_eq!(scene.model(), crate::scene::Model::SizeAware);
+        assert_eq!(scene.readouts().shown, crate::scene::Model::SizeAware);
+        assert_eq!(scene.map_choice(), crate::scene::MapChoice::Auto);
     }
 
     #[test]

@@ -4,9 +4,7 @@
 //! each part covers and their weights. Like every edit, a refused close
 //! leaves the scene as it was.
 
-use super::points::{Scene, SceneError};
-use super::region::{self, ClosedRegion, MapChoice, MapKind, Model, RegionPart, Shading};
-use super::solves::overlap;
+use super::region::{self, ClosedRegion, RegionPart};
 use crate::geometry::mesh::Mesh;
 use crate::geometry::metric;
 use crate::geometry::mirror::{Axis, MirrorPlane};
@@ -15,67 +13,8 @@ use crate::geometry::refine::{self, Refinement};
 use crate::geometry::surfaces::Parametrization;
 use crate::map::outline::{self, Outline, RegionChart, Trace};
 use crate::map::weights::Weights;
-use crate::names::UnknownName;
+use crate::scene::{MapChoice, MapKind, Model, Scene, SceneError, Shading};
 use glam::DVec2;
-
-/// How small regions on a mesh are refined before they deform.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Refine {
-    /// To [`Refine::AUTO_VERTICES`] where a region holds fewer.
-    #[default]
-    Auto,
-    /// Never.
-    Off,
-    /// To this many vertices where a region holds fewer.
-    Vertices(usize),
-}
-
-impl Refine {
-    /// The vertices "auto" refines a region to: enough for a bulge that
-    /// looks smooth at the page's size (about 40 vertices across).
-    pub const AUTO_VERTICES: usize = 1500;
-
-    /// The most vertices a region may be refined to.
-    pub const MAX_VERTICES: usize = 1_000_000;
-
-    /// The vertex count a region is refined to, if any.
-    pub fn target(self) -> Option<usize> {
-        match self {
-            Refine::Auto => Some(Self::AUTO_VERTICES),
-            Refine::Off => None,
-            Refine::Vertices(n) => Some(n),
-        }
-    }
-
-    /// "auto", "off" or the count.
-    pub fn name(self) -> String {
-        match self {
-            Refine::Auto => "auto".into(),
-            Refine::Off => "off".into(),
-            Refine::Vertices(n) => n.to_string(),
-        }
-    }
-}
-
-impl std::str::FromStr for Refine {
-    type Err = UnknownName;
-
-    /// "auto", "off" or a vertex count from 1 to a million.
-    fn from_str(text: &str) -> Result<Self, UnknownName> {
-        match text {
-            "auto" => Ok(Refine::Auto),
-            "off" => Ok(Refine::Off),
-            n => match n.parse::<usize>() {
-                Ok(n) if (1..=Self::MAX_VERTICES).contains(&n) => Ok(Refine::Vertices(n)),
-                _ => Err(UnknownName::new(
-                    "refinement",
-                    text,
-                    ["auto", "off", "a vertex count"],
-                )),
-            },
-        }
-    }
-}
 
 impl Scene {
     /// Closes the boundary from the last point to the first and computes
@@ -104,7 +43,7 @@ impl Scene {
     fn close_on_drawn_mesh(&mut self) -> Result<(), SceneError> {
         let chart = self.outline.region(self.sculpted(), &self.mesh)?;
         let mut charts = vec![(chart, false)];
-        if let Some(axis) = self.mirror {
+        if let Some(axis) = self.settings.mirror {
             charts.push((self.mirrored_chart(axis)?, true));
         }
         let refined = self.refine_for(&mut charts)?;
@@ -133,7 +72,7 @@ impl Scene {
         &mut self,
         charts: &mut [(RegionChart, bool)],
     ) -> Result<Option<(Refinement, Mesh)>, SceneError> {
-        let Some(target) = self.refine.target() else {
+        let Some(target) = self.settings.refine.target() else {
             return Ok(None);
         };
         let mut faces: Vec<u32> = charts
@@ -222,7 +161,8 @@ impl Scene {
         self.generation += 1;
         // The paper's weights of one radial region are the ones its map
         // just gave: no second pass over the mesh.
-        let fast = self.model == Model::Paper && self.shading == Shading::Displacement;
+        let fast =
+            self.settings.model == Model::Paper && self.settings.shading == Shading::Displacement;
         let (weights, fresh) = match dense.filter(|_| fast) {
             Some(weights) => (weights, false),
             None => (self.spare.take().unwrap_or_else(|| Weights::none(0)), true),
@@ -236,12 +176,12 @@ impl Scene {
             summary: Default::default(),
         };
         if fresh {
-            region.reweigh(&self.mesh, self.model, self.shading);
+            region.reweigh(&self.mesh, self.settings.model, self.settings.shading);
         } else {
             region.summarise();
         }
         let empty = region.parts.iter().any(|p| p.targets.is_empty())
-            || (!region.solving(self.model) && region.weights.region_vertices() == 0);
+            || (!region.solving(self.settings.model) && region.weights.region_vertices() == 0);
         if empty {
             self.spare = Some(region.weights);
             return Err(SceneError::EmptyRegion);
@@ -258,7 +198,7 @@ impl Scene {
         chart: RegionChart,
         mirrored: bool,
     ) -> Result<(RegionPart, Option<Weights>), SceneError> {
-        let kind = match (self.map_choice, &chart.radial) {
+        let kind = match (self.settings.map, &chart.radial) {
             (MapChoice::Radial, Err(e)) => return Err(SceneError::from(e.clone())),
             (MapChoice::Radial, Ok(_)) | (MapChoice::Auto, Ok(_)) => MapKind::Radial,
             (MapChoice::Harmonic, _) | (MapChoice::Auto, Err(_)) => MapKind::Harmonic,
@@ -317,13 +257,13 @@ impl Scene {
                 (targets, points, None)
             }
         };
-        let centre = chart.centroid;
+        let centre_chart = chart.centroid;
         let estimate = match self.sculpted() {
             Some(surface) if !surface.is_flat() => {
                 let measure = |a: DVec2, b: DVec2| metric::segment_length(surface, a, b);
-                region::estimate_for(&chart, centre, Some(&measure))
+                region::estimate_for(&chart, centre_chart, Some(&measure))
             }
-            _ => region::estimate_for(&chart, centre, None),
+            _ => region::estimate_for(&chart, centre_chart, None),
         };
         let part = RegionPart {
             chart,
@@ -357,8 +297,8 @@ impl Scene {
                     .map_err(SceneError::Mirror)?;
                 let mut outline = Outline::default();
                 for p in self.outline.points() {
-                    if let Some(chart) = p.chart {
-                        outline.push_chart(surface, mirror(chart));
+                    if let Some(drawn_chart) = p.chart {
+                        outline.push_chart(surface, mirror(drawn_chart));
                     }
                 }
                 Ok(outline.region(Some(surface), &self.mesh)?)
@@ -368,11 +308,29 @@ impl Scene {
                 let plane = MirrorPlane::for_box(lo.as_dvec3(), hi.as_dvec3(), Some(axis));
                 let mut outline = Outline::default();
                 for p in self.outline.points() {
-                    let image = plane.point(p.position.as_dvec3()).as_vec3();
-                    outline.push_vertex(&self.mesh, pick::closest_point(&self.mesh, image))?;
+                    let image_point = plane.point(p.position.as_dvec3()).as_vec3();
+                    outline
+                        .push_vertex(&self.mesh, pick::closest_point(&self.mesh, image_point))?;
                 }
                 Ok(outline.region(None, &self.mesh)?)
             }
         }
     }
+}
+
+/// How many vertices two sorted lists share.
+fn overlap(a: &[u32], b: &[u32]) -> usize {
+    let (mut i, mut j, mut shared) = (0, 0, 0);
+    while i < a.len() && j < b.len() {
+        match a[i].cmp(&b[j]) {
+            std::cmp::Ordering::Less => i += 1,
+            std::cmp::Ordering::Greater => j += 1,
+            std::cmp::Ordering::Equal => {
+                shared += 1;
+                i += 1;
+                j += 1;
+            }
+        }
+    }
+    shared
 }

@@ -14,112 +14,11 @@ use crate::geometry::mesh::Mesh;
 use crate::geometry::periodic::nearest_copy;
 use crate::map::outline::RegionChart;
 use crate::map::weights::{Entry, Weights};
-use crate::names::UnknownName;
 use crate::plate::{self, estimate};
+use crate::scene::{MapKind, Model, Shading};
 use crate::solve::job::{ExactAnswer, Field, HarmonicAnswer};
 use glam::{DVec2, DVec3, Vec2};
 use std::sync::OnceLock;
-
-/// Which deformation is shown (and applied).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Model {
-    /// The paper's closed form through the disk map: m (ρ² − 1)².
-    #[default]
-    Paper,
-    /// The paper's shape scaled to the region's size: m R⁴ (ρ² − 1)².
-    SizeAware,
-    /// The clamped plate solved on the region itself.
-    Exact,
-}
-
-impl Model {
-    /// Every model, in menu order.
-    pub const ALL: [Model; 3] = [Model::Paper, Model::SizeAware, Model::Exact];
-
-    /// "paper", "size-aware" or "exact".
-    pub fn name(self) -> &'static str {
-        match self {
-            Model::Paper => "paper",
-            Model::SizeAware => "size-aware",
-            Model::Exact => "exact",
-        }
-    }
-}
-
-impl std::str::FromStr for Model {
-    type Err = UnknownName;
-
-    /// The model with this [`Model::name`].
-    fn from_str(name: &str) -> Result<Self, UnknownName> {
-        crate::names::lookup("model", name, &Self::ALL, Self::name)
-    }
-}
-
-/// Which disk map a region is asked to use.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum MapChoice {
-    /// The paper's rays from the centre; refused where the region is not
-    /// star-shaped from it.
-    Radial,
-    /// The harmonic map on the region's triangulation, any simple region.
-    Harmonic,
-    /// Radial where the region is star-shaped from its centre, else harmonic.
-    #[default]
-    Auto,
-}
-
-impl MapChoice {
-    /// Every choice, in menu order.
-    pub const ALL: [MapChoice; 3] = [MapChoice::Auto, MapChoice::Radial, MapChoice::Harmonic];
-
-    /// "radial", "harmonic" or "auto".
-    pub fn name(self) -> &'static str {
-        match self {
-            MapChoice::Radial => "radial",
-            MapChoice::Harmonic => "harmonic",
-            MapChoice::Auto => "auto",
-        }
-    }
-}
-
-impl std::str::FromStr for MapChoice {
-    type Err = UnknownName;
-
-    /// The choice with this [`MapChoice::name`].
-    fn from_str(name: &str) -> Result<Self, UnknownName> {
-        crate::names::lookup("disk map", name, &Self::ALL, Self::name)
-    }
-}
-
-/// The map a part ended up with.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum MapKind {
-    /// The paper's radial map.
-    Radial,
-    /// The harmonic map.
-    Harmonic,
-}
-
-impl MapKind {
-    /// "radial" or "harmonic".
-    pub fn name(self) -> &'static str {
-        match self {
-            MapKind::Radial => "radial",
-            MapKind::Harmonic => "harmonic",
-        }
-    }
-}
-
-/// What the colour map shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Shading {
-    /// The displacement of the model shown, over its largest.
-    #[default]
-    Displacement,
-    /// |w_paper − w_exact| over the exact plate's largest w: how far the
-    /// paper's surface is from the real plate's (once solved).
-    Difference,
-}
 
 /// The size-aware estimate of a part: the paper's shape times R⁴.
 #[derive(Debug, Clone, Copy, PartialEq)]

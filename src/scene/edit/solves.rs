@@ -4,62 +4,29 @@
 //! handed to a shell that runs them elsewhere (the browser's worker) and
 //! brings the answers back.
 
-use super::points::{Scene, SceneError};
-use super::region::{MapChoice, MapKind, Model, Shading, SolvedField};
-use crate::geometry::mirror::Axis;
+use super::region::{self, RegionPart, SolvedField};
+use crate::geometry::mirror::{Axis, MirrorPlane};
+use crate::scene::{
+    MapChoice, MapKind, Model, Refine, Scene, SceneError, Settings, Shading, SolveMode,
+};
 use crate::solve::job::{Domain, RegionJob, RegionSolution, SolveFailure};
 use glam::DVec2;
 
-/// Where the scene's solves run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SolveMode {
-    /// At once, in the edit that needs them (a build with the solver).
-    Inline,
-    /// Elsewhere: [`Scene::jobs`] says what to run, [`Scene::finish`] takes
-    /// the answer.
-    Deferred,
-}
-
-impl Default for SolveMode {
-    fn default() -> Self {
-        if cfg!(feature = "solver") {
-            SolveMode::Inline
-        } else {
-            SolveMode::Deferred
-        }
-    }
-}
-
 impl Scene {
-    /// The model shown and applied.
-    pub fn model(&self) -> Model {
-        self.model
-    }
-
     /// Shows (and will apply) `model`; the region's weights follow, once
     /// what the model needs is solved.
     pub fn set_model(&mut self, model: Model) -> Result<(), SceneError> {
-        self.model = model;
+        self.settings.model = model;
         self.reweigh();
         self.solve_inline()
-    }
-
-    /// The disk map asked for.
-    pub fn map_choice(&self) -> MapChoice {
-        self.map_choice
     }
 
     /// Asks for a disk map; a closed region closes again with it (and on
     /// failure, the map choice and the region stay as they were).
     pub fn set_map_choice(&mut self, choice: MapChoice) -> Result<(), SceneError> {
-        let before = self.map_choice;
-        self.map_choice = choice;
-        self.reclose().inspect_err(|_| self.map_choice = before)
-    }
-
-    /// The mirror plane, if the mirror is on.
-    pub fn mirror(&self) -> Option<Axis> {
-        self.mirror
+        let before = self.settings.map;
+        self.settings.map = choice;
+        self.reclose().inspect_err(|_| self.settings.map = before)
     }
 
     /// Turns the mirror on across `axis` (through the surface's or the
@@ -69,9 +36,10 @@ impl Scene {
         if let (Some(axis), Some(surface)) = (axis, self.base_surface()) {
             surface.mirror_chart(axis).map_err(SceneError::Mirror)?;
         }
-        let before = self.mirror;
-        self.mirror = axis;
-        self.reclose().inspect_err(|_| self.mirror = before)
+        let before = self.settings.mirror;
+        self.settings.mirror = axis;
+        self.reclose()
+            .inspect_err(|_| self.settings.mirror = before)
     }
 
     /// The axis the mirror uses when turned on without one: x on the
@@ -86,34 +54,23 @@ impl Scene {
                 .unwrap_or(Axis::X),
             None => {
                 let (lo, hi) = self.mesh.bounds();
-                crate::geometry::mirror::MirrorPlane::for_box(lo.as_dvec3(), hi.as_dvec3(), None)
-                    .axis
+                MirrorPlane::for_box(lo.as_dvec3(), hi.as_dvec3(), None).axis
             }
         }
-    }
-
-    /// What the colour map shows.
-    pub fn shading(&self) -> Shading {
-        self.shading
     }
 
     /// Colours by the displacement, or by the difference from the exact
     /// plate (which is then solved).
     pub fn set_shading(&mut self, shading: Shading) -> Result<(), SceneError> {
-        self.shading = shading;
+        self.settings.shading = shading;
         self.reweigh();
         self.solve_inline()
     }
 
     /// Also solves the exact plate when another model is shown (to compare).
     pub fn set_compare(&mut self, compare: bool) -> Result<(), SceneError> {
-        self.compare = compare;
+        self.settings.compare = compare;
         self.solve_inline()
-    }
-
-    /// Where solves run.
-    pub fn solve_mode(&self) -> SolveMode {
-        self.solve_mode
     }
 
     /// Runs solves at once or hands them out; [`SolveMode::Inline`] needs
@@ -122,21 +79,65 @@ impl Scene {
         self.solve_mode = mode;
     }
 
-    /// Vertices of a chart region's solve mesh.
-    pub fn solve_vertices(&self) -> u32 {
-        self.solve_vertices
-    }
-
     /// Sets the vertices of a chart region's solve mesh (for the next close).
     pub fn set_solve_vertices(&mut self, vertices: u32) {
-        self.solve_vertices = vertices.clamp(64, crate::solve::job::MAX_SOLVE_VERTICES);
+        self.settings.solve_vertices = vertices.clamp(64, crate::solve::job::MAX_SOLVE_VERTICES);
+    }
+
+    /// Sets how small regions on a mesh are refined (from the next close).
+    pub fn set_refine(&mut self, refine: Refine) {
+        self.settings.refine = match refine {
+            Refine::Vertices(n) => Refine::Vertices(n.clamp(1, Refine::MAX_VERTICES)),
+            other => other,
+        };
+    }
+
+    /// Sets every setting that differs from the scene's, one after the
+    /// other through its own setter (the refinement and the solve mesh,
+    /// then compare, model, map, mirror and shading), so that a closed
+    /// region is solved, reweighed or closed again only for what changed.
+    /// Stops at the first setting refused (an asymmetric surface for the
+    /// mirror, a map the region cannot take); those before it stay set.
+    pub fn set_settings(&mut self, settings: Settings) -> Result<(), SceneError> {
+        let Settings {
+            model,
+            map,
+            mirror,
+            shading,
+            compare,
+            solve_vertices,
+            refine,
+        } = settings;
+        let now = self.settings;
+        if refine != now.refine {
+            self.set_refine(refine);
+        }
+        if solve_vertices != now.solve_vertices {
+            self.set_solve_vertices(solve_vertices);
+        }
+        if compare != now.compare {
+            self.set_compare(compare)?;
+        }
+        if model != now.model {
+            self.set_model(model)?;
+        }
+        if map != now.map {
+            self.set_map_choice(map)?;
+        }
+        if mirror != now.mirror {
+            self.set_mirror(mirror)?;
+        }
+        if shading != now.shading {
+            self.set_shading(shading)?;
+        }
+        Ok(())
     }
 
     /// True while the region waits for a solve the model needs.
     pub fn solving(&self) -> bool {
         self.closed.as_ref().is_some_and(|r| {
-            r.solving(self.model)
-                || ((self.compare || self.shading == Shading::Difference)
+            r.solving(self.settings.model)
+                || ((self.settings.compare || self.settings.shading == Shading::Difference)
                     && r.parts
                         .iter()
                         .any(|p| p.exact.is_none() && p.failure.is_none()))
@@ -148,8 +149,9 @@ impl Scene {
         let Some(region) = &self.closed else {
             return Vec::new();
         };
-        let want_exact =
-            self.model == Model::Exact || self.compare || self.shading == Shading::Difference;
+        let want_exact = self.settings.model == Model::Exact
+            || self.settings.compare
+            || self.settings.shading == Shading::Difference;
         region
             .parts
             .iter()
@@ -180,13 +182,13 @@ impl Scene {
                         p.target_chart.clone()
                     },
                     domain,
-                    solve_vertices: self.solve_vertices,
+                    solve_vertices: self.settings.solve_vertices,
                 })
             })
             .collect()
     }
 
-    fn mesh_domain(&self, part: &super::region::RegionPart, faces: &[u32]) -> Domain {
+    fn mesh_domain(&self, part: &RegionPart, faces: &[u32]) -> Domain {
         let local = |v: u32| {
             part.targets
                 .binary_search(&v)
@@ -243,8 +245,8 @@ impl Scene {
             );
             part.harmonic = Some(h);
             if part.kind == MapKind::Harmonic {
-                let centre = part.centre_chart();
-                part.estimate = super::region::estimate_for(&part.chart, centre, None);
+                let centre_chart = part.centre_chart();
+                part.estimate = region::estimate_for(&part.chart, centre_chart, None);
             }
         }
         if let Some(e) = solution.exact {
@@ -286,7 +288,7 @@ impl Scene {
     /// Recomputes the shown weights (after a model, a shading or an answer).
     pub(super) fn reweigh(&mut self) {
         if let Some(region) = &mut self.closed {
-            region.reweigh(&self.mesh, self.model, self.shading);
+            region.reweigh(&self.mesh, self.settings.model, self.settings.shading);
         }
     }
 
@@ -321,15 +323,6 @@ impl Scene {
         }
         Ok(())
     }
-
-    /// The exact plate's w = 64 φ at a chart point of the region, once solved.
-    pub fn exact_weight_at(&self, chart: DVec2) -> Option<f64> {
-        self.closed
-            .as_ref()?
-            .parts
-            .iter()
-            .find_map(|p| p.exact_at(chart))
-    }
 }
 
 /// Seconds since some fixed moment, where the platform has a clock the
@@ -349,23 +342,6 @@ fn clock() -> Option<fn() -> f64> {
     {
         None
     }
-}
-
-/// How many vertices two sorted lists share.
-pub(super) fn overlap(a: &[u32], b: &[u32]) -> usize {
-    let (mut i, mut j, mut shared) = (0, 0, 0);
-    while i < a.len() && j < b.len() {
-        match a[i].cmp(&b[j]) {
-            std::cmp::Ordering::Less => i += 1,
-            std::cmp::Ordering::Greater => j += 1,
-            std::cmp::Ordering::Equal => {
-                shared += 1;
-                i += 1;
-                j += 1;
-            }
-        }
-    }
-    shared
 }
 
 /// Whether a solution fits a part of `targets` vertices: one value per
@@ -407,6 +383,39 @@ mod tests {
     use crate::geometry::surfaces::BuiltinSurface;
     use crate::solve::job::{ExactAnswer, Field};
     use glam::DVec3;
+
+    #[test]
+    fn settings_set_together_change_in_order_and_stop_at_the_first_refusal() {
+        // The wave is not symmetric across x: its mirror is refused after
+        // the model is set and before the shading.
+        let mut scene = Scene::new(BuiltinSurface::Wave, 16);
+        scene.set_solve_mode(SolveMode::Deferred);
+        let settings = Settings {
+            model: Model::SizeAware,
+            mirror: Some(Axis::X),
+            shading: Shading::Difference,
+            solve_vertices: 10,
+            ..Settings::default()
+        };
+        let err = scene.set_settings(settings).unwrap_err();
+        assert!(matches!(err, SceneError::Mirror(_)), "{err}");
+        assert_eq!(scene.model(), Model::SizeAware);
+        assert_eq!(scene.solve_vertices(), 64, "clamped as its own setter does");
+        assert_eq!(scene.mirror(), None);
+        assert_eq!(scene.shading(), Shading::Displacement);
+        let fine = Settings {
+            mirror: Some(Axis::Y),
+            ..settings
+        };
+        scene.set_settings(fine).unwrap();
+        assert_eq!(
+            scene.settings(),
+            Settings {
+                solve_vertices: 64,
+                ..fine
+            }
+        );
+    }
 
     /// A deferred scene with a closed triangle waiting for its exact plate.
     fn waiting() -> (Scene, RegionJob) {

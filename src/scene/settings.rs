@@ -1,0 +1,226 @@
+//! The scene's settings: what a visitor chooses beside the plate — the
+//! model shown, the disk map asked for, the mirror, the colour map's view,
+//! whether the exact plate is solved to compare, the solve mesh's size and
+//! how small mesh regions are refined — each as its own type, and all of
+//! them together as [`Settings`], the one list that a scene holds and a
+//! [`crate::scene::SceneSpec`] carries.
+
+use crate::geometry::mirror::Axis;
+use crate::names::UnknownName;
+use crate::solve::job::DEFAULT_SOLVE_VERTICES;
+
+/// The settings of a scene, all together. Every scene starts with
+/// [`Settings::default`]: a built-in surface, a mesh file and every figure
+/// of the paper alike.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Settings {
+    /// The model shown and applied.
+    pub model: Model,
+    /// The disk map asked for.
+    pub map: MapChoice,
+    /// The mirror plane, if the mirror is on.
+    pub mirror: Option<Axis>,
+    /// What the colour map shows.
+    pub shading: Shading,
+    /// Also solve the exact plate when another model is shown (to compare).
+    pub compare: bool,
+    /// Vertices of a chart region's solve mesh.
+    pub solve_vertices: u32,
+    /// How small regions on a mesh are refined.
+    pub refine: Refine,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            model: Model::default(),
+            map: MapChoice::default(),
+            mirror: None,
+            shading: Shading::default(),
+            compare: false,
+            solve_vertices: DEFAULT_SOLVE_VERTICES,
+            refine: Refine::default(),
+        }
+    }
+}
+
+/// Which deformation is shown (and applied).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Model {
+    /// The paper's closed form through the disk map: m (ρ² − 1)².
+    #[default]
+    Paper,
+    /// The paper's shape scaled to the region's size: m R⁴ (ρ² − 1)².
+    SizeAware,
+    /// The clamped plate solved on the region itself.
+    Exact,
+}
+
+impl Model {
+    /// Every model, in menu order.
+    pub const ALL: [Model; 3] = [Model::Paper, Model::SizeAware, Model::Exact];
+
+    /// "paper", "size-aware" or "exact".
+    pub fn name(self) -> &'static str {
+        match self {
+            Model::Paper => "paper",
+            Model::SizeAware => "size-aware",
+            Model::Exact => "exact",
+        }
+    }
+}
+
+impl std::str::FromStr for Model {
+    type Err = UnknownName;
+
+    /// The model with this [`Model::name`].
+    fn from_str(name: &str) -> Result<Self, UnknownName> {
+        crate::names::lookup("model", name, &Self::ALL, Self::name)
+    }
+}
+
+/// Which disk map a region is asked to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MapChoice {
+    /// The paper's rays from the centre; refused where the region is not
+    /// star-shaped from it.
+    Radial,
+    /// The harmonic map on the region's triangulation, any simple region.
+    Harmonic,
+    /// Radial where the region is star-shaped from its centre, else harmonic.
+    #[default]
+    Auto,
+}
+
+impl MapChoice {
+    /// Every choice, in menu order.
+    pub const ALL: [MapChoice; 3] = [MapChoice::Auto, MapChoice::Radial, MapChoice::Harmonic];
+
+    /// "radial", "harmonic" or "auto".
+    pub fn name(self) -> &'static str {
+        match self {
+            MapChoice::Radial => "radial",
+            MapChoice::Harmonic => "harmonic",
+            MapChoice::Auto => "auto",
+        }
+    }
+}
+
+impl std::str::FromStr for MapChoice {
+    type Err = UnknownName;
+
+    /// The choice with this [`MapChoice::name`].
+    fn from_str(name: &str) -> Result<Self, UnknownName> {
+        crate::names::lookup("disk map", name, &Self::ALL, Self::name)
+    }
+}
+
+/// The map a part ended up with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MapKind {
+    /// The paper's radial map.
+    Radial,
+    /// The harmonic map.
+    Harmonic,
+}
+
+impl MapKind {
+    /// "radial" or "harmonic".
+    pub fn name(self) -> &'static str {
+        match self {
+            MapKind::Radial => "radial",
+            MapKind::Harmonic => "harmonic",
+        }
+    }
+}
+
+/// What the colour map shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Shading {
+    /// The displacement of the model shown, over its largest.
+    #[default]
+    Displacement,
+    /// |w_paper − w_exact| over the exact plate's largest w: how far the
+    /// paper's surface is from the real plate's (once solved).
+    Difference,
+}
+
+/// How small regions on a mesh are refined before they deform.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Refine {
+    /// To [`Refine::AUTO_VERTICES`] where a region holds fewer.
+    #[default]
+    Auto,
+    /// Never.
+    Off,
+    /// To this many vertices where a region holds fewer.
+    Vertices(usize),
+}
+
+impl Refine {
+    /// The vertices "auto" refines a region to: enough for a bulge that
+    /// looks smooth at the page's size (about 40 vertices across).
+    pub const AUTO_VERTICES: usize = 1500;
+
+    /// The most vertices a region may be refined to.
+    pub const MAX_VERTICES: usize = 1_000_000;
+
+    /// The vertex count a region is refined to, if any.
+    pub fn target(self) -> Option<usize> {
+        match self {
+            Refine::Auto => Some(Self::AUTO_VERTICES),
+            Refine::Off => None,
+            Refine::Vertices(n) => Some(n),
+        }
+    }
+
+    /// "auto", "off" or the count.
+    pub fn name(self) -> String {
+        match self {
+            Refine::Auto => "auto".into(),
+            Refine::Off => "off".into(),
+            Refine::Vertices(n) => n.to_string(),
+        }
+    }
+}
+
+impl std::str::FromStr for Refine {
+    type Err = UnknownName;
+
+    /// "auto", "off" or a vertex count from 1 to a million.
+    fn from_str(text: &str) -> Result<Self, UnknownName> {
+        match text {
+            "auto" => Ok(Refine::Auto),
+            "off" => Ok(Refine::Off),
+            n => match n.parse::<usize>() {
+                Ok(n) if (1..=Self::MAX_VERTICES).contains(&n) => Ok(Refine::Vertices(n)),
+                _ => Err(UnknownName::new(
+                    "refinement",
+                    text,
+                    ["auto", "off", "a vertex count"],
+                )),
+            },
+        }
+    }
+}
+
+/// Where the scene's solves run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SolveMode {
+    /// At once, in the edit that needs them (a build with the solver).
+    Inline,
+    /// Elsewhere: [`crate::scene::Scene::jobs`] says what to run,
+    /// [`crate::scene::Scene::finish`] takes
+    /// the answer.
+    Deferred,
+}
+
+impl Default for SolveMode {
+    fn default() -> Self {
+        if cfg!(feature = "solver") {
+            SolveMode::Inline
+        } else {
+            SolveMode::Deferred
+        }
+    }
+}

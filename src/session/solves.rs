@@ -1,0 +1,120 @@
+//! A session's settings by name, as a shell passes them, and its solves as
+//! bytes: the jobs a worker runs, and its answers and failures taken back.
+
+use super::{Session, SessionError};
+use crate::geometry::mirror::Axis;
+use crate::scene::{MapChoice, Model, Shading};
+
+/// A solve for a worker: which region and part it is for, and its bytes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JobBytes {
+    /// The region's generation.
+    pub generation: u64,
+    /// The part.
+    pub part: u32,
+    /// The job, encoded.
+    pub bytes: Vec<u8>,
+}
+
+impl Session {
+    /// Runs solves at once (a native build with the solver) or hands them
+    /// out as [`Session::jobs`] (the browser, whose worker runs them).
+    pub fn set_solve_mode(&mut self, mode: crate::scene::SolveMode) {
+        self.scene.set_solve_mode(mode);
+    }
+
+    /// Shows (and will apply) the model named `name`: "paper",
+    /// "size-aware" or "exact".
+    pub fn set_model(&mut self, name: &str) -> Result<(), SessionError> {
+        let model: Model = name.parse()?;
+        self.scene.set_model(model)?;
+        self.region_changed();
+        Ok(())
+    }
+
+    /// Asks for the disk map named `name`: "radial", "harmonic" or "auto".
+    /// A closed region closes again with it; on failure nothing changes.
+    pub fn set_map(&mut self, name: &str) -> Result<(), SessionError> {
+        let choice: MapChoice = name.parse()?;
+        self.scene.set_map_choice(choice)?;
+        self.region_changed();
+        Ok(())
+    }
+
+    /// Turns the mirror on across the plane named `axis` ("x", "y", "z",
+    /// or "" for the surface's own default) or off (None).
+    pub fn set_mirror(&mut self, axis: Option<&str>) -> Result<(), SessionError> {
+        let axis = match axis {
+            None => None,
+            Some("") => Some(self.scene.default_mirror_axis()),
+            Some(name) => Some(name.parse::<Axis>()?),
+        };
+        self.scene.set_mirror(axis)?;
+        self.region_changed();
+        Ok(())
+    }
+
+    /// Colours by the difference from the exact plate (the colour map's
+    /// "difference" view) or by the displacement.
+    pub fn set_difference(&mut self, on: bool) -> Result<(), SessionError> {
+        let shading = if on {
+            Shading::Difference
+        } else {
+            Shading::Displacement
+        };
+        self.scene.set_shading(shading)?;
+        self.region_changed();
+        Ok(())
+    }
+
+    /// The solves the region needs, each as the bytes a solver worker takes.
+    pub fn jobs(&self) -> Vec<JobBytes> {
+        self.scene
+            .jobs()
+            .iter()
+            .map(|j| JobBytes {
+                generation: j.generation,
+                part: j.part,
+                bytes: j.encode(),
+            })
+            .collect()
+    }
+
+    /// Takes a solver worker's answer (its bytes); true if it was for the
+    /// current region.
+    pub fn finish_solve(&mut self, bytes: &[u8]) -> Result<bool, SessionError> {
+        let solution = crate::solve::RegionSolution::decode(bytes)
+            .map_err(|e| SessionError::Link(e.to_string()))?;
+        let current = self.scene.finish(solution)?;
+        if current {
+            self.region_changed();
+        }
+        Ok(current)
+    }
+
+    /// Takes a solver worker's failure for region `generation`, part `part`.
+    pub fn fail_solve(&mut self, generation: u64, part: u32, message: &str) -> bool {
+        let current = self.scene.fail(crate::solve::SolveFailure {
+            generation,
+            part,
+            message: message.to_string(),
+        });
+        if current {
+            self.teaching = None;
+        }
+        current
+    }
+
+    /// Vertices of a chart region's solve mesh (the exact plate, the
+    /// harmonic map), from the next solve: 64 to a million.
+    pub fn set_solve_vertices(&mut self, vertices: u32) {
+        self.scene.set_solve_vertices(vertices);
+    }
+
+    /// How small regions on a mesh are refined: "auto", "off" or a vertex
+    /// count (from the next close).
+    pub fn set_refine(&mut self, refine: &str) -> Result<(), SessionError> {
+        self.scene.set_refine(refine.parse()?);
+        Ok(())
+    }
+}
