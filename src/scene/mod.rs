@@ -33,16 +33,17 @@ pub mod settings;
 #[cfg(test)]
 mod tests;
 
+// The paths that code outside `scene` names: the shells, the tests, the
+// benches and the fuzz crate.
 pub use crate::map::outline::BoundaryPoint;
 pub use derived::query::Query;
 pub use derived::readouts::{Readouts, Value};
-pub use derived::{query, readouts, teaching};
+pub use derived::teaching;
 pub use describe::spec::{SceneSpec, SpecError};
 pub use describe::{link, presets, spec};
 pub use edit::history::HISTORY_LIMIT;
 pub use edit::placement::Placement;
 pub use edit::region::ClosedRegion;
-pub use edit::{close, history, placement, region, solves};
 pub use error::SceneError;
 pub use settings::{MapChoice, MapKind, Model, Refine, Settings, Shading, SolveMode};
 

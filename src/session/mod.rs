@@ -9,7 +9,7 @@
 //! drawn offscreen. [`draw`] turns a session into renderer calls for both.
 //!
 //! This file holds the [`Session`] (its state, its accessors, the
-//! boundary, the plate, apply and undo, the camera and the teaching views);
+//! boundary, the plate, apply and undo, and the teaching views);
 //! beside it, by concern:
 //!
 //! - [`links`]: a figure or a link's hash as the session's scene, and the
@@ -17,6 +17,7 @@
 //! - [`surfaces`]: a built-in surface or a mesh file in place of the
 //!   scene's, and the mesh written out;
 //! - [`solves`]: the settings by name, and the solves as bytes for a worker;
+//! - [`view`]: the viewport, the camera and the look of the surface;
 //! - [`draw`]: what the renderer is given for a session, and when;
 //! - `figure` (native): a figure drawn offscreen, for the command line.
 //!
@@ -29,9 +30,11 @@ pub mod figure;
 pub mod links;
 pub mod solves;
 pub mod surfaces;
+pub mod view;
 
 pub use links::{LinkOutcome, preset_menu};
 pub use solves::JobBytes;
+pub use view::Viewport;
 
 use crate::geometry::camera::{CameraPose, OrbitCamera};
 use crate::geometry::mesh::MeshError;
@@ -40,12 +43,12 @@ use crate::geometry::surfaces::{BuiltinSurface, DEFAULT_RESOLUTION, ResolutionEr
 use crate::io::ImportError;
 use crate::names::UnknownName;
 use crate::plate::{ForceDirection, Material, PlateError};
-use crate::render::View;
+
 use crate::scene::spec::SpecError;
 use crate::scene::teaching::{self, MappingView, Profile};
 use crate::scene::{Readouts, Scene, SceneError, SceneSpec, Value};
 use draw::{Changes, OverlayOptions};
-use glam::{Vec2, Vec3};
+use glam::Vec2;
 
 /// A click this close (CSS pixels) to the first point closes the boundary.
 pub const CLOSE_RADIUS: f32 = 12.0;
@@ -80,35 +83,6 @@ pub enum SessionError {
     /// A canvas position that is not a number.
     #[error("the click position is not a number")]
     BadPixel,
-}
-
-/// The canvas's size in CSS pixels and its device pixel ratio.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Viewport {
-    /// Width and height in CSS pixels (at least 1 each).
-    pub css: Vec2,
-    /// Device pixels per CSS pixel, 0.5 to 4.
-    pub pixel_ratio: f32,
-}
-
-impl Viewport {
-    /// A viewport from what a page reports, kept usable whatever it says.
-    pub fn new(css_width: f32, css_height: f32, pixel_ratio: f32) -> Self {
-        let finite = |v: f32, or: f32| if v.is_finite() { v } else { or };
-        Viewport {
-            css: Vec2::new(
-                finite(css_width, 1.0).max(1.0),
-                finite(css_height, 1.0).max(1.0),
-            ),
-            pixel_ratio: finite(pixel_ratio, 1.0).clamp(0.5, 4.0),
-        }
-    }
-
-    /// The canvas's size in device pixels.
-    pub fn device_pixels(&self) -> (u32, u32) {
-        let px = (self.css * self.pixel_ratio).round().max(Vec2::ONE);
-        (px.x as u32, px.y as u32)
-    }
 }
 
 /// What a click did.
@@ -261,11 +235,6 @@ impl Session {
         self.changes = Changes::everything();
     }
 
-    /// What the camera sees, for the renderer.
-    pub fn view(&self) -> View {
-        View::from_camera(&self.camera, self.viewport.css, self.viewport.pixel_ratio)
-    }
-
     /// Handles a click at canvas position `pixel` (CSS pixels): closes the
     /// boundary when it lands on the first point (three points or more),
     /// else adds a point where the ray meets the surface.
@@ -404,18 +373,6 @@ impl Session {
         self.teaching = None;
     }
 
-    /// Colours the surface by displacement instead of tinting the region.
-    pub fn set_colour_map(&mut self, on: bool) {
-        self.colour_map = on;
-        self.changes.look = true;
-    }
-
-    /// Draws on the dark background (a page in dark mode) or the light one.
-    pub fn set_dark_background(&mut self, on: bool) {
-        self.dark_background = on;
-        self.changes.look = true;
-    }
-
     /// The mapping inset's data for the current boundary (closed, or the
     /// region it would close into), or why there is none yet.
     pub fn mapping_view(&mut self) -> Result<&MappingView, String> {
@@ -431,34 +388,6 @@ impl Session {
             .as_ref()
             .map(|(_, profile)| profile)
             .map_err(Clone::clone)
-    }
-
-    /// Turns the camera by a drag of (dx, dy) CSS pixels.
-    pub fn orbit(&mut self, dx: f32, dy: f32) {
-        self.camera.orbit(dx, dy, self.viewport.css.y);
-    }
-
-    /// Zooms by `factor` (below 1 moves closer).
-    pub fn zoom(&mut self, factor: f32) {
-        self.camera.zoom(factor);
-    }
-
-    /// Follows the canvas's CSS size and device pixel ratio.
-    pub fn resize(&mut self, viewport: Viewport) {
-        self.viewport = viewport;
-    }
-
-    /// Where a world point appears on the canvas, in CSS pixels from its
-    /// top-left corner; None behind the eye.
-    pub fn project(&self, point: Vec3) -> Option<Vec2> {
-        self.camera
-            .project(point, self.viewport.css)
-            .filter(|p| p.is_finite())
-    }
-
-    fn show_camera(&mut self, pose: CameraPose) {
-        let (lo, hi) = self.scene.mesh().bounds();
-        self.camera = OrbitCamera::posed(lo, hi, pose);
     }
 
     fn replace_scene(&mut self, mut scene: Scene, pose: CameraPose, overlay: OverlayOptions) {

@@ -4,7 +4,7 @@
 use super::*;
 use crate::geometry::mirror::Axis;
 use crate::plate::Load;
-use glam::DVec3;
+use glam::{DVec3, Vec3};
 
 fn viewport() -> Viewport {
     Viewport::new(800.0, 600.0, 1.0)
