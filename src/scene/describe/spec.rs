@@ -230,8 +230,8 @@ impl SceneSpec {
                 SpecBoundary::Near(points) => {
                     let placement = scene.placement();
                     points.iter().enumerate().try_for_each(|(i, &p)| {
-                        let world = placement.point_to_world(p).as_vec3();
-                        scene.add_point_near(world).map_err(|e| (i, e))
+                        let world_point = placement.point_to_world(p).as_vec3();
+                        scene.add_point_near(world_point).map_err(|e| (i, e))
                     })
                 }
             };

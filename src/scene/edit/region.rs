@@ -113,8 +113,8 @@ impl RegionPart {
             MapKind::Radial => self.chart.radial.as_ref().ok()?.rho(chart),
             MapKind::Harmonic => {
                 let (h, f) = (self.harmonic.as_ref()?, self.field.as_ref()?);
-                let near = nearest_copy(chart, self.chart.centroid, self.chart.periods);
-                f.locator().interpolate_with(&h.field, near)?.length()
+                let near_chart = nearest_copy(chart, self.chart.centroid, self.chart.periods);
+                f.locator().interpolate_with(&h.field, near_chart)?.length()
             }
         };
         (rho <= 1.0 + 1e-9).then_some(rho)
@@ -123,8 +123,8 @@ impl RegionPart {
     /// 64 φ (the exact plate's w) at a chart point, once solved; None outside.
     pub fn exact_at(&self, chart: DVec2) -> Option<f64> {
         let (e, f) = (self.exact.as_ref()?, self.field.as_ref()?);
-        let near = nearest_copy(chart, self.chart.centroid, self.chart.periods);
-        Some(64.0 * f.locator().interpolate(&e.field, near)?)
+        let near_chart = nearest_copy(chart, self.chart.centroid, self.chart.periods);
+        Some(64.0 * f.locator().interpolate(&e.field, near_chart)?)
     }
 
     /// [`RegionPart::exact_at`] at the centre O, without building the
@@ -132,8 +132,9 @@ impl RegionPart {
     /// [`RegionPart::exact_centre`].
     pub fn read_exact_centre(&self) -> Option<f64> {
         let (e, f) = (self.exact.as_ref()?, self.field.as_ref()?);
-        let near = nearest_copy(self.centre_chart(), self.chart.centroid, self.chart.periods);
-        let phi = locate::interpolate_once(&f.field.chart, &f.field.triangles, &e.field, near)?;
+        let near_chart = nearest_copy(self.centre_chart(), self.chart.centroid, self.chart.periods);
+        let phi =
+            locate::interpolate_once(&f.field.chart, &f.field.triangles, &e.field, near_chart)?;
         Some(64.0 * phi)
     }
 
@@ -381,18 +382,18 @@ pub fn chart_targets(chart: &RegionChart, vertex_chart: &[Vec2]) -> (Vec<u32>, V
     let (lo, hi) = chart.boundary.bounding_box();
     let eps = 1e-9 * (hi - lo).max_element();
     let mut targets = Vec::new();
-    let mut points = Vec::new();
+    let mut target_charts = Vec::new();
     for (i, c) in vertex_chart.iter().enumerate() {
-        let p = nearest_copy(c.as_dvec2(), chart.centroid, chart.periods);
-        if p.cmplt(lo).any() || p.cmpgt(hi).any() || !p.is_finite() {
+        let copy_chart = nearest_copy(c.as_dvec2(), chart.centroid, chart.periods);
+        if copy_chart.cmplt(lo).any() || copy_chart.cmpgt(hi).any() || !copy_chart.is_finite() {
             continue;
         }
-        if winding(polygon, p) != 0 && !on_boundary(polygon, p, eps) {
+        if winding(polygon, copy_chart) != 0 && !on_boundary(polygon, copy_chart, eps) {
             targets.push(i as u32);
-            points.push(p);
+            target_charts.push(copy_chart);
         }
     }
-    (targets, points)
+    (targets, target_charts)
 }
 
 /// True when `p` lies within `eps` of an edge of the closed polygon.
