@@ -85,7 +85,8 @@ pub struct Scene {
     closed: Option<ClosedRegion>,
     /// What the visitor chose beside the plate.
     settings: Settings,
-    /// Whether solves run at once here or are handed out as jobs.
+    /// Whether solves run at once here or are handed out as jobs: the
+    /// shell's choice, not the visitor's, so not one of the settings.
     solve_mode: SolveMode,
     /// Counts closed boundaries, so that an answer for an old one is dropped.
     generation: u64,
