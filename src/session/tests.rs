@@ -2,8 +2,9 @@
 //! out, what is refused and what is kept.
 
 use super::*;
+use crate::geometry::mirror::Axis;
 use crate::plate::Load;
-use glam::DVec3;
+use glam::{DVec3, Vec3};
 
 fn viewport() -> Viewport {
     Viewport::new(800.0, 600.0, 1.0)
