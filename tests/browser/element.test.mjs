@@ -8,7 +8,7 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { PNG } from 'pngjs';
-import { BACKENDS, WWW, pageSuite } from './harness.mjs';
+import { BACKENDS, WEBGL2, WEBGPU, WWW, pageSuite } from './harness.mjs';
 
 const ROOT = process.env.PLATE_SCULPT_DIST ?? WWW;
 const ALT = 'Figure 3: a triangle on a flat sheet, bulging';
@@ -280,14 +280,14 @@ for (const backend of BACKENDS) {
       assert.equal(await forced.getAttribute('[data-backend]', 'data-backend'), 'webgl2');
       assert.equal(await forced.evaluate(() => window.plateSculptView.module), 'webgl2');
       const attribute = await suite.open('webgl2.html', {
-        modules: [BACKENDS[1].wasm],
+        modules: [WEBGL2.wasm],
         ready: () => document.getElementById('fig')?.dataset.backend,
       });
       assert.equal(await attribute.getAttribute('#fig', 'data-backend'), 'webgl2');
     });
 
     it('the WebGPU-only module refuses WebGL2 in words, and a browser without WebGPU too', async () => {
-      const page = await suite.open('blank.html', { ready: () => document.body, modules: [BACKENDS[0].wasm] });
+      const page = await suite.open('blank.html', { ready: () => document.body, modules: [WEBGPU.wasm] });
       const messages = await page.evaluate(async () => {
         const glue = await import(new URL('pkg/plate_sculpt.js', location.href).href);
         await glue.default();

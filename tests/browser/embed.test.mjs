@@ -8,7 +8,7 @@ import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import { chromium } from 'playwright-core';
 import {
-  BACKENDS, WWW, pageSuite, serve, afterFrame, readouts, readoutTexts,
+  BACKENDS, WEBGL2, WWW, pageSuite, serve, afterFrame, readouts, readoutTexts,
   clickCanvas, canvasPixels, changedFraction, setInput,
 } from './harness.mjs';
 
@@ -234,7 +234,7 @@ describe('a browser without WebGPU or WebGL2', () => {
     const server = await serve(ROOT);
     const browser = await chromium.launch({
       executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-      args: [...BACKENDS[1].args, '--disable-3d-apis', '--disable-webgl'],
+      args: [...WEBGL2.args, '--disable-3d-apis', '--disable-webgl'],
     });
     try {
       const page = await browser.newPage();

@@ -74,15 +74,25 @@ const BASE_ARGS = ['--disable-quic', '--no-first-run', '--disable-background-net
 // WebGPU on the CPU through SwiftShader's Vulkan.
 const WEBGPU_ARGS = ['--enable-unsafe-webgpu', '--use-angle=swiftshader', '--enable-features=Vulkan', '--use-vulkan=swiftshader'];
 
+/** WebGPU where the browser offers it: the WebGPU-only module. `wasm` is the module's file, the one the loader must pick. */
+export const WEBGPU = { name: 'webgpu', args: [...BASE_ARGS, ...WEBGPU_ARGS], module: 'webgpu', wasm: 'pkg/plate_sculpt_bg.wasm' };
+/** Without WebGPU: the WebGL2 module. */
+export const WEBGL2 = { name: 'webgl2', args: BASE_ARGS, module: 'webgl2', wasm: 'pkg/plate_sculpt_webgl2_bg.wasm' };
+
 /**
- * The two ways the page must work: WebGPU where the browser offers it (the
- * WebGPU-only module), WebGL2 where not (the WebGL2 module). `wasm` is the
- * module's file, the one the loader must pick.
+ * The ways the page must work, which the suites run on: both, or the one
+ * PLATE_SCULPT_BACKEND names (webgpu or webgl2; the quick loop of
+ * docs/testing.md).
  */
-export const BACKENDS = [
-  { name: 'webgpu', args: [...BASE_ARGS, ...WEBGPU_ARGS], module: 'webgpu', wasm: 'pkg/plate_sculpt_bg.wasm' },
-  { name: 'webgl2', args: BASE_ARGS, module: 'webgl2', wasm: 'pkg/plate_sculpt_webgl2_bg.wasm' },
-];
+export const BACKENDS = chosenBackends(process.env.PLATE_SCULPT_BACKEND);
+
+function chosenBackends(name) {
+  const all = [WEBGPU, WEBGL2];
+  if (!name) return all;
+  const chosen = all.filter((backend) => backend.name === name);
+  if (chosen.length === 0) throw new Error(`PLATE_SCULPT_BACKEND=${name}: choose webgpu or webgl2`);
+  return chosen;
+}
 
 /** The wasm modules a page requested, as paths like 'pkg/plate_sculpt_bg.wasm'. */
 export function trackModules(page) {
@@ -158,7 +168,7 @@ export function pageSuite(backend, root = WWW, pages = {}) {
     for (const { page } of pages) await page.close();
     for (const { problems } of pages) assert.deepEqual(problems, [], 'no console errors or page errors');
     for (const { modules, url, expected } of pages) {
-      const wanted = expected ?? [/[?&]webgl2\b/.test(new URL(url).search) ? BACKENDS[1].wasm : backend.wasm];
+      const wanted = expected ?? [/[?&]webgl2\b/.test(new URL(url).search) ? WEBGL2.wasm : backend.wasm];
       assert.deepEqual([...new Set(modules)].sort(), modules.length ? [...wanted].sort() : [], `${url} loaded ${wanted.join(' and ')} only`);
     }
   });
