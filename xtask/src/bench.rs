@@ -74,7 +74,7 @@ pub fn run() -> Result<(), String> {
         let ns = median_ns(&criterion.join("undo").join(name))?;
         println!("  undo {name:<18} {:>8.2} ms", ns / 1e6);
     }
-    crate::wasm::build()?;
+    crate::wasm::build(&crate::stages::Stages::new(root.join("target/xtask/logs")))?;
     let chromium = tools::ensure_chromium()?;
     tools::step("Browser benchmarks (www/bench.html, headless Chromium)");
     tools::run(

@@ -83,12 +83,35 @@ pub fn run(root: &Path, options: &Options) -> Result<(), String> {
         None => all.iter().map(String::as_str).collect(),
     };
     let started = std::time::Instant::now();
-    ensure_nightly()?;
-    ensure_cargo_fuzz()?;
+    install()?;
     let installed = started.elapsed();
-    tools::step("Fuzz targets: build (cargo fuzz, nightly, no sanitizer)");
-    tools::run(&mut fuzz_command(root, "build"))?;
+    build(root)?;
     let built = started.elapsed();
+    let result = fuzz(root, &targets, options);
+    tools::say(&format!(
+        "fuzz: {:.0} s installing, {:.0} s building, {:.0} s fuzzing",
+        installed.as_secs_f64(),
+        (built - installed).as_secs_f64(),
+        (started.elapsed() - built).as_secs_f64()
+    ));
+    result
+}
+
+/// The nightly toolchain and cargo-fuzz, each installed if missing.
+pub fn install() -> Result<(), String> {
+    ensure_nightly()?;
+    ensure_cargo_fuzz()
+}
+
+/// Builds every target once (`cargo fuzz build`, no sanitizer).
+pub fn build(root: &Path) -> Result<(), String> {
+    tools::step("Fuzz targets: build (cargo fuzz, nightly, no sanitizer)");
+    tools::run(&mut fuzz_command(root, "build"))
+}
+
+/// Runs the built `targets`, `options.parallel` at a time; fails with each
+/// failing target's input and log.
+pub fn fuzz(root: &Path, targets: &[&str], options: &Options) -> Result<(), String> {
     let fuzz = root.join("target/fuzz");
     for dir in ["corpus", "artifacts", "logs"] {
         std::fs::create_dir_all(fuzz.join(dir)).map_err(|e| format!("cannot create {dir}: {e}"))?;
@@ -110,18 +133,12 @@ pub fn run(root: &Path, options: &Options) -> Result<(), String> {
                 .wait()
                 .map_err(|e| format!("fuzz target {target}: {e}"))?;
             let log = std::fs::read_to_string(&log_path).unwrap_or_default();
-            eprintln!("{target:>14}: {}", Summary::of(&log).line());
+            tools::say(&format!("{target:>14}: {}", Summary::of(&log).line()));
             if !status.success() {
                 failures.push(failure(target, &log, &log_path));
             }
         }
     }
-    eprintln!(
-        "fuzz: {:.0} s installing, {:.0} s building, {:.0} s fuzzing",
-        installed.as_secs_f64(),
-        (built - installed).as_secs_f64(),
-        (started.elapsed() - built).as_secs_f64()
-    );
     if failures.is_empty() {
         Ok(())
     } else {

@@ -9,6 +9,8 @@ mod lint;
 mod package;
 mod serve;
 mod size;
+mod stages;
+mod test;
 mod tools;
 mod wasm;
 
@@ -39,8 +41,20 @@ enum Command {
     /// Run every test: the lint gate (rustfmt, clippy natively and for
     /// wasm32, the TypeScript check of www/), Rust (unit, integration, CLI,
     /// benchmarks once), a few seconds of every fuzz target and the browser
-    /// tests in headless Chromium on WebGPU and WebGL2.
-    Test,
+    /// tests in headless Chromium on WebGPU and WebGL2; prints how long each
+    /// stage took. With --suite or --backend, the quick loop: only the
+    /// modules into www/pkg and those browser suites.
+    Test {
+        /// Only this browser suite (tests/browser/NAME.test.mjs), from www/.
+        #[arg(long)]
+        suite: Option<String>,
+        /// Only this backend in the browser suites.
+        #[arg(long, value_enum)]
+        backend: Option<test::Backend>,
+        /// Browser suites run at the same time.
+        #[arg(long, default_value_t = test::SUITES_AT_ONCE)]
+        suites_at_once: usize,
+    },
     /// Measure: the native benchmarks (criterion) and the same steps in
     /// headless Chromium; prints ns/vertex for both.
     Bench,
@@ -77,13 +91,21 @@ pub fn root() -> PathBuf {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Build => wasm::build(),
+        Command::Build => timed(wasm::build),
         Command::Serve { port, host } => {
-            wasm::build().and_then(|_| serve::serve(&root().join("www"), &host, port))
+            timed(wasm::build).and_then(|_| serve::serve(&root().join("www"), &host, port))
         }
-        Command::Test => test(),
+        Command::Test {
+            suite,
+            backend,
+            suites_at_once,
+        } => test::run(&test::Options {
+            suite,
+            backend,
+            at_once: suites_at_once,
+        }),
         Command::Bench => bench::run(),
-        Command::Dist => wasm::dist().and_then(|dir| size::report(&dir)),
+        Command::Dist => timed(wasm::dist).and_then(|dir| size::report(&dir)),
         Command::Fuzz {
             seconds,
             parallel,
@@ -108,68 +130,10 @@ fn main() -> ExitCode {
     }
 }
 
-fn test() -> Result<(), String> {
-    let root = root();
-    let browser_tests = root.join("tests/browser");
-    // The npm packages come first: the Rust tests read the bunny they hold.
-    let bunny = tools::bunny_obj(&root)?;
-    lint::rust(&root)?;
-    tools::step("Rust tests");
-    tools::run(
-        tools::cargo()
-            .args(["test", "--workspace", "--all-targets"])
-            .env("PLATE_SCULPT_BUNNY", &bunny)
-            .current_dir(&root),
-    )?;
-    // The bunny tests are ignored in a plain `cargo test`, which has no bunny.
-    tools::run(
-        tools::cargo()
-            .args(["test", "--test", "bunny", "--", "--include-ignored"])
-            .env("PLATE_SCULPT_BUNNY", &bunny)
-            .current_dir(&root),
-    )?;
-    tools::run(
-        tools::cargo()
-            .args(["test", "--workspace", "--doc"])
-            .current_dir(&root),
-    )?;
-    // A few seconds each: the seeds, the regressions and what the fuzzer
-    // finds from them in that time (the campaign is docs/hardening.md's).
-    fuzz::run(
-        &root,
-        &fuzz::Options {
-            seconds: fuzz::SMOKE_SECONDS,
-            parallel: 2,
-            runs: None,
-            target: None,
-        },
-    )?;
-    wasm::build()?;
-    lint::types(&root)?;
-    let dist = wasm::dist()?;
-    tools::step("Sizes of dist/'s files");
-    size::report(&dist)?;
-    let chromium = tools::ensure_chromium()?;
-    let node = |args: &[&str]| {
-        let mut command = std::process::Command::new("node");
-        command
-            .args(args)
-            .env("CHROMIUM", &chromium)
-            .env("PLATE_SCULPT_WWW", root.join("www"))
-            .env("PLATE_SCULPT_DIST", &dist)
-            .current_dir(&browser_tests);
-        command
-    };
-    tools::step("Browser tests (headless Chromium: WebGPU and WebGL2)");
-    tools::run(&mut node(&[
-        "--test",
-        "--test-concurrency=1",
-        "--test-reporter=spec",
-    ]))?;
-    tools::step("Budgets: what the browser fetched per page load, gzipped (dist/)");
-    tools::run(&mut node(&["budget.mjs"]))?;
-    tools::step("First frame (dist/; printed, not asserted)");
-    tools::run(&mut node(&["first-frame.mjs"]))?;
-    tools::step("All tests passed");
-    Ok(())
+/// Runs `work` as stages and prints their table.
+fn timed<T>(work: impl FnOnce(&stages::Stages) -> Result<T, String>) -> Result<T, String> {
+    let stages = stages::Stages::new(root().join("target/xtask/logs"));
+    let result = work(&stages);
+    eprintln!("\n{}", stages.table());
+    result
 }

@@ -90,7 +90,7 @@ pub fn write(root: &Path, dist: &Path) -> Result<(), String> {
         format!("{{\n{}\n}}\n", body.join(",\n")),
     )
     .map_err(|e| format!("cannot write package.json: {e}"))?;
-    eprintln!("wrote {} (npm pack it there)", out.display());
+    crate::tools::say(&format!("wrote {} (npm pack it there)", out.display()));
     Ok(())
 }
 

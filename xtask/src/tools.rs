@@ -1,11 +1,104 @@
-//! Finding and installing the tools the build needs.
+//! Finding and installing the tools the build needs, and running commands:
+//! to the terminal, or to the log of the stage a thread is running, at the
+//! priority that thread asks for, and stopped when another stage fails.
 
+use std::cell::RefCell;
+use std::fs::File;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
+
+/// What `run` answers for a command it did not start, or killed, because
+/// another stage failed.
+pub const STOPPED: &str = "stopped: another stage failed";
+
+/// Set once a stage fails: commands still running are killed, no new one starts.
+static STOP: AtomicBool = AtomicBool::new(false);
+
+/// Stops every command `run` started, in every thread, and any it would start.
+pub fn stop_all() {
+    STOP.store(true, Ordering::SeqCst);
+}
+
+/// Whether a stage has failed.
+pub fn stopping() -> bool {
+    STOP.load(Ordering::SeqCst)
+}
+
+/// Where this thread's commands write and how nice they are.
+#[derive(Default)]
+struct Context {
+    log: Option<File>,
+    nice: u8,
+}
+
+thread_local! {
+    static CONTEXT: RefCell<Context> = RefCell::new(Context::default());
+}
+
+/// Runs `work` with this thread's commands and notes written to `log`
+/// instead of the terminal (for stages running side by side).
+pub fn logged_to<T>(log: File, work: impl FnOnce() -> T) -> T {
+    let before = CONTEXT.with(|c| c.borrow_mut().log.replace(log));
+    let result = work();
+    CONTEXT.with(|c| c.borrow_mut().log = before);
+    result
+}
+
+/// Runs `work` with this thread's commands started under `nice -n level`:
+/// work nothing waits for takes the cores only when the rest leaves them.
+pub fn niced<T>(level: u8, work: impl FnOnce() -> T) -> T {
+    let before = CONTEXT.with(|c| std::mem::replace(&mut c.borrow_mut().nice, level));
+    let result = work();
+    CONTEXT.with(|c| c.borrow_mut().nice = before);
+    result
+}
+
+/// A thread's log and priority, handed to a thread it starts.
+pub struct Inherited {
+    log: Option<File>,
+    nice: u8,
+}
+
+/// This thread's log and priority, for a thread it is about to start.
+pub fn inherit() -> Inherited {
+    CONTEXT.with(|c| {
+        let c = c.borrow();
+        Inherited {
+            log: c.log.as_ref().and_then(|f| f.try_clone().ok()),
+            nice: c.nice,
+        }
+    })
+}
+
+impl Inherited {
+    /// Runs `work` in this thread with the log and priority of the thread
+    /// that made `self`.
+    pub fn apply<T>(self, work: impl FnOnce() -> T) -> T {
+        let nice = self.nice;
+        match self.log {
+            Some(log) => logged_to(log, || niced(nice, work)),
+            None => niced(nice, work),
+        }
+    }
+}
+
+/// Prints a line: to this thread's log if it has one, else to stderr.
+pub fn say(line: &str) {
+    CONTEXT.with(|c| match c.borrow_mut().log.as_mut() {
+        Some(log) => {
+            // A log that cannot be written loses a note, not the run.
+            let _ = writeln!(log, "{line}");
+        }
+        None => eprintln!("{line}"),
+    });
+}
 
 /// Prints a step heading.
 pub fn step(title: &str) {
-    eprintln!("\n==> {title}");
+    say(&format!("\n==> {title}"));
 }
 
 /// The cargo that runs us.
@@ -13,11 +106,46 @@ pub fn cargo() -> Command {
     Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
 }
 
-/// Runs a command, failing with its name if it fails.
+/// Runs a command, failing with its name if it fails; killed if another
+/// stage fails meanwhile.
 pub fn run(command: &mut Command) -> Result<(), String> {
-    let status = command
-        .status()
+    if stopping() {
+        return Err(STOPPED.into());
+    }
+    let (log, nice) = CONTEXT.with(|c| {
+        let c = c.borrow();
+        (c.log.as_ref().map(File::try_clone), c.nice)
+    });
+    let mut niced;
+    let command = if nice > 0 {
+        niced = with_nice(command, nice);
+        &mut niced
+    } else {
+        command
+    };
+    if let Some(log) = log {
+        let log = log.map_err(|e| format!("cannot write the log: {e}"))?;
+        let err = log
+            .try_clone()
+            .map_err(|e| format!("cannot write the log: {e}"))?;
+        command.stdout(log).stderr(err);
+    }
+    let mut child = command
+        .spawn()
         .map_err(|e| format!("cannot start {:?}: {e}", command.get_program()))?;
+    let status = loop {
+        match child.try_wait() {
+            Ok(Some(status)) => break status,
+            Ok(None) if stopping() => {
+                // Its own children (rustc, Chromium) end with their work.
+                let _ = child.kill();
+                let _ = child.wait();
+                return Err(STOPPED.into());
+            }
+            Ok(None) => std::thread::sleep(Duration::from_millis(50)),
+            Err(e) => return Err(format!("cannot wait for {:?}: {e}", command.get_program())),
+        }
+    };
     if status.success() {
         Ok(())
     } else {
@@ -27,6 +155,27 @@ pub fn run(command: &mut Command) -> Result<(), String> {
             command.get_args().collect::<Vec<_>>()
         ))
     }
+}
+
+/// The same command under `nice -n level`: its program, arguments,
+/// environment and folder.
+fn with_nice(command: &Command, level: u8) -> Command {
+    let mut niced = Command::new("nice");
+    niced
+        .arg("-n")
+        .arg(level.to_string())
+        .arg(command.get_program())
+        .args(command.get_args());
+    for (key, value) in command.get_envs() {
+        match value {
+            Some(value) => niced.env(key, value),
+            None => niced.env_remove(key),
+        };
+    }
+    if let Some(dir) = command.get_current_dir() {
+        niced.current_dir(dir);
+    }
+    niced
 }
 
 /// Runs a command and returns its standard output, or None if it cannot run.

@@ -6,6 +6,7 @@
 //! with WebGPU load, and WebGL2 only (the `webgl` feature), the fallback.
 //! www/loader.js picks one per page.
 
+use crate::stages::Stages;
 use crate::tools;
 use std::path::{Path, PathBuf};
 
@@ -65,22 +66,74 @@ pub fn all_builds() -> impl Iterator<Item = Build> {
 
 /// Builds the modules with their profiles and runs wasm-bindgen into
 /// www/pkg.
+pub fn build(stages: &Stages) -> Result<(), String> {
+    let root = crate::root();
+    let modules = compile_all(&root, stages)?;
+    stages.run("wasm-bindgen into www/pkg", || {
+        for (build, module) in &modules {
+            bindgen(&root, module, &root.join("www/pkg"), *build, false)?;
+        }
+        Ok(())
+    })
+}
+
+/// Compiles every module, side by side, and installs the wasm-bindgen CLI
+/// meanwhile if it is missing: a module's last steps (link-time
+/// optimisation, one codegen unit) use one core, and each build has its
+/// own profile folders, so they do not wait on each other's lock. Returns
+/// each build with its module's path.
 ///
 /// The library is built as a cdylib alone (`cargo rustc --crate-type
 /// cdylib`): with both crate types, as Cargo.toml lists them for the tests,
 /// link-time optimisation does not apply, and it is worth a fifth of the
 /// module's size.
-pub fn build() -> Result<(), String> {
-    let root = crate::root();
-    for build in all_builds() {
-        let module = compile(&root, build)?;
-        bindgen(&root, &module, &root.join("www/pkg"), build, false)?;
+pub fn compile_all(root: &Path, stages: &Stages) -> Result<Vec<(Build, PathBuf)>, String> {
+    tools::ensure_wasm_target()?;
+    std::thread::scope(|scope| {
+        let bindgen_cli = scope.spawn(|| {
+            stages.logged("wasm-bindgen CLI (installed if missing)", || {
+                tools::ensure_wasm_bindgen(root).map(|_| ())
+            })
+        });
+        let builds: Vec<_> = all_builds()
+            .map(|build| {
+                scope.spawn(move || {
+                    stages.logged(&format!("wasm build: {}", build.label), || {
+                        compile(root, build).map(|module| (build, module))
+                    })
+                })
+            })
+            .collect();
+        let modules = builds
+            .into_iter()
+            .map(|b| b.join().expect("a build thread does not panic"))
+            .collect::<Vec<_>>();
+        let cli = bindgen_cli
+            .join()
+            .expect("the install thread does not panic");
+        let modules = first_error(modules)?;
+        cli.map(|()| modules)
+    })
+}
+
+/// The values, or the first error that is not a stop caused by another.
+pub fn first_error<T>(results: Vec<Result<T, String>>) -> Result<Vec<T>, String> {
+    let mut values = Vec::new();
+    let mut stopped = None;
+    for result in results {
+        match result {
+            Ok(value) => values.push(value),
+            Err(e) if e == tools::STOPPED => stopped = Some(e),
+            Err(e) => return Err(e),
+        }
     }
-    Ok(())
+    match stopped {
+        Some(e) => Err(e),
+        None => Ok(values),
+    }
 }
 
 fn compile(root: &Path, build: Build) -> Result<PathBuf, String> {
-    tools::ensure_wasm_target()?;
     tools::step(&format!(
         "Building the WebAssembly module: {} ({})",
         build.label, build.name
@@ -147,7 +200,9 @@ fn compile(root: &Path, build: Build) -> Result<PathBuf, String> {
         .join("plate_sculpt.wasm"))
 }
 
-fn bindgen(
+/// wasm-bindgen on `module` into `out_dir` (`strip`: without the name and
+/// producers sections, for dist/); returns the bound module's path.
+pub fn bindgen(
     root: &Path,
     module: &Path,
     out_dir: &Path,
@@ -163,7 +218,11 @@ fn bindgen(
     tools::run(command.arg("--out-dir").arg(out_dir).arg(module))?;
     let built = out_dir.join(format!("{}_bg.wasm", build.name));
     let size = std::fs::metadata(&built).map(|m| m.len()).unwrap_or(0);
-    eprintln!("wrote {} ({:.2} MB)", built.display(), size as f64 / 1e6);
+    tools::say(&format!(
+        "wrote {} ({:.2} MB)",
+        built.display(),
+        size as f64 / 1e6
+    ));
     Ok(built)
 }
 
@@ -198,11 +257,17 @@ pub const SHIPPED: [&str; 21] = [
 /// optimised with binaryen's wasm-opt (the npm package; Debian's wasm-opt
 /// breaks the module), the scripts minified by terser, and the npm package
 /// (dist/package/). Returns dist/'s path.
-pub fn dist() -> Result<PathBuf, String> {
+pub fn dist(stages: &Stages) -> Result<PathBuf, String> {
     let root = crate::root();
-    let modules = all_builds()
-        .map(|build| compile(&root, build).map(|module| (build, module)))
-        .collect::<Result<Vec<_>, _>>()?;
+    let modules = compile_all(&root, stages)?;
+    stages.run("dist/: wasm-opt, terser, npm package", || {
+        package(&root, &modules)
+    })
+}
+
+/// dist/ from the compiled `modules` (see `dist`); the modules are
+/// optimised side by side.
+pub fn package(root: &Path, modules: &[(Build, PathBuf)]) -> Result<PathBuf, String> {
     let dist = root.join("dist");
     if dist.exists() {
         std::fs::remove_dir_all(&dist)
@@ -212,14 +277,28 @@ pub fn dist() -> Result<PathBuf, String> {
     std::fs::create_dir_all(&pkg).map_err(|e| format!("cannot create {}: {e}", pkg.display()))?;
     let tools_dir = root.join("xtask");
     tools::ensure_npm_packages(&tools_dir)?;
-    for (build, module) in modules {
-        let bound = bindgen(&root, &module, &pkg, build, true)?;
-        tools::step(&format!(
-            "Optimising the module: {} (wasm-opt {})",
-            build.label, build.opt
-        ));
-        optimise(&tools_dir, &bound, build.opt)?;
-    }
+    let optimised = std::thread::scope(|scope| {
+        let jobs: Vec<_> = modules
+            .iter()
+            .map(|(build, module)| {
+                let (pkg, tools_dir, context) = (&pkg, &tools_dir, tools::inherit());
+                scope.spawn(move || {
+                    context.apply(|| {
+                        let bound = bindgen(root, module, pkg, *build, true)?;
+                        tools::step(&format!(
+                            "Optimising the module: {} (wasm-opt {})",
+                            build.label, build.opt
+                        ));
+                        optimise(tools_dir, &bound, build.opt)
+                    })
+                })
+            })
+            .collect();
+        jobs.into_iter()
+            .map(|j| j.join().expect("an optimiser thread does not panic"))
+            .collect::<Vec<_>>()
+    });
+    first_error(optimised)?;
     std::fs::create_dir_all(dist.join("figures"))
         .map_err(|e| format!("cannot create dist/figures: {e}"))?;
     for name in SHIPPED {
@@ -241,7 +320,7 @@ pub fn dist() -> Result<PathBuf, String> {
                 .arg(&script),
         )?;
     }
-    crate::package::write(&root, &dist)?;
+    crate::package::write(root, &dist)?;
     Ok(dist)
 }
 

@@ -1,0 +1,428 @@
+//! `cargo xtask test`: every check, in three lanes side by side so that the
+//! two cores are kept busy — the browser's (wasm builds, dist/, the browser
+//! suites two at a time, the budgets), the native one (clippy on the Rust
+//! test build, the Rust tests, clippy for wasm32) and the fuzz smoke — then
+//! the first frame alone; a table of every stage's time at the end.
+//!
+//! `cargo xtask test --suite NAME --backend webgpu|webgl2` is the quick
+//! loop: the modules into www/pkg and that browser suite only.
+
+use crate::stages::Stages;
+use crate::{fuzz, lint, tools, wasm};
+use std::collections::VecDeque;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::Mutex;
+
+/// The priority of the lanes nothing waits for (the native checks, the fuzz
+/// build): they take what the browser's lane leaves of the cores.
+const BACKGROUND_NICE: u8 = 10;
+
+/// Browser suites run at the same time (each has its own server and Chromium).
+pub const SUITES_AT_ONCE: usize = 2;
+
+/// The browser's backends, as `--backend` and the harness
+/// (PLATE_SCULPT_BACKEND) name them.
+#[derive(Clone, Copy, Debug, PartialEq, clap::ValueEnum)]
+pub enum Backend {
+    /// WebGPU (on SwiftShader), the WebGPU-only module.
+    Webgpu,
+    /// Without WebGPU: the WebGL2 module.
+    Webgl2,
+}
+
+impl Backend {
+    fn name(self) -> &'static str {
+        match self {
+            Backend::Webgpu => "webgpu",
+            Backend::Webgl2 => "webgl2",
+        }
+    }
+}
+
+/// What `cargo xtask test` is asked for.
+pub struct Options {
+    /// One browser suite (its file's name without `.test.mjs`): the quick loop.
+    pub suite: Option<String>,
+    /// One backend for the browser suites: the quick loop.
+    pub backend: Option<Backend>,
+    /// Browser suites at the same time.
+    pub at_once: usize,
+}
+
+/// Runs the whole test, or the quick loop when a suite or a backend is
+/// named; prints the table of stages at the end either way.
+pub fn run(options: &Options) -> Result<(), String> {
+    let root = crate::root();
+    let stages = Stages::new(root.join("target/xtask/logs"));
+    let result = if options.suite.is_some() || options.backend.is_some() {
+        quick(&root, &stages, options)
+    } else {
+        full(&root, &stages, options)
+    };
+    eprintln!("\n{}", stages.table());
+    match result {
+        Ok(()) => {
+            eprintln!("All tests passed");
+            Ok(())
+        }
+        Err(e) => Err(e),
+    }
+}
+
+fn full(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
+    // The npm packages come first: the Rust tests read the bunny they hold.
+    let bunny = stages.run("npm packages (browser tests), the bunny as OBJ", || {
+        tools::bunny_obj(root)
+    })?;
+    stages.run("lint: cargo fmt --check", || lint::fmt(root))?;
+    // Once, before the lanes: two rustups adding it at once would collide.
+    tools::ensure_wasm_target()?;
+    let results = std::thread::scope(|scope| {
+        let native = scope.spawn(|| tools::niced(BACKGROUND_NICE, || native(root, &bunny, stages)));
+        let fuzz = scope.spawn(|| fuzz_smoke(root, stages));
+        let browser = browser(root, stages, options);
+        vec![
+            browser,
+            native.join().expect("the native lane does not panic"),
+            fuzz.join().expect("the fuzz lane does not panic"),
+        ]
+    });
+    wasm::first_error(results)?;
+    // Alone, as it measures how soon the page draws.
+    let dist = root.join("dist");
+    let chromium = tools::ensure_chromium()?;
+    stages.run("first frame (dist/; printed, not asserted)", || {
+        tools::step("First frame (dist/; printed, not asserted)");
+        tools::run(node(root, &chromium, Some(&dist), None).arg("first-frame.mjs"))
+    })?;
+    Ok(())
+}
+
+/// Clippy natively on the Rust test build, the Rust tests (unit,
+/// integration, CLI, benchmarks once, the bunny, the doc tests), then
+/// clippy for wasm32 (after the native builds: it shares their folder for
+/// the build scripts and macros).
+fn native(root: &Path, bunny: &Path, stages: &Stages) -> Result<(), String> {
+    let cargo = |args: &[&str]| -> Result<Command, String> {
+        let mut command = tools::cargo();
+        command
+            .args(args)
+            .env("PLATE_SCULPT_BUNNY", bunny)
+            .current_dir(root);
+        lint::with_clippy(&mut command)?;
+        Ok(command)
+    };
+    stages.logged(
+        "lint + build: clippy native (all targets) on the Rust test build",
+        || {
+            tools::step(
+                "Lint: clippy (native, all targets, warnings are errors), building the tests",
+            );
+            tools::run(&mut cargo(&[
+                "test",
+                "--workspace",
+                "--all-targets",
+                "--no-run",
+            ])?)
+        },
+    )?;
+    stages.logged(
+        "Rust tests (unit, integration, CLI, benchmarks once)",
+        || {
+            tools::step("Rust tests");
+            tools::run(&mut cargo(&["test", "--workspace", "--all-targets"])?)
+        },
+    )?;
+    // The bunny tests are ignored in a plain `cargo test`, which has no bunny.
+    stages.logged("Rust tests: the bunny", || {
+        tools::run(&mut cargo(&[
+            "test",
+            "--test",
+            bunny_binary(root),
+            "bunny",
+            "--",
+            "--include-ignored",
+        ])?)
+    })?;
+    stages.logged("Rust doc tests", || {
+        tools::run(&mut cargo(&["test", "--workspace", "--doc"])?)
+    })?;
+    for (name, features) in lint::WASM {
+        stages.logged(&format!("lint: clippy wasm32 {name} (all targets)"), || {
+            lint::wasm(root, name, features)
+        })?;
+    }
+    Ok(())
+}
+
+/// The test binary holding the bunny tests: `suite`, where the integration
+/// tests are one binary, else `bunny`.
+fn bunny_binary(root: &Path) -> &'static str {
+    if root.join("tests/bunny.rs").exists() {
+        "bunny"
+    } else {
+        "suite"
+    }
+}
+
+/// A few seconds of every fuzz target: the seeds, the regressions and what
+/// the fuzzer finds from them in that time (the campaign is
+/// docs/hardening.md's). The install and the build take what the other
+/// lanes leave; the fuzzing itself runs at full priority (its time is the
+/// clock's).
+fn fuzz_smoke(root: &Path, stages: &Stages) -> Result<(), String> {
+    tools::niced(BACKGROUND_NICE, || {
+        stages.logged(
+            "fuzz: nightly, cargo-fuzz (installed if missing)",
+            fuzz::install,
+        )?;
+        stages.logged("fuzz: build the targets", || fuzz::build(root))
+    })?;
+    let targets = fuzz::targets(root)?;
+    let targets: Vec<&str> = targets.iter().map(String::as_str).collect();
+    stages.logged(
+        &format!(
+            "fuzz smoke: {} targets, {} s each, 2 at a time",
+            targets.len(),
+            fuzz::SMOKE_SECONDS
+        ),
+        || {
+            fuzz::fuzz(
+                root,
+                &targets,
+                &fuzz::Options {
+                    seconds: fuzz::SMOKE_SECONDS,
+                    parallel: 2,
+                    runs: None,
+                    target: None,
+                },
+            )
+        },
+    )
+}
+
+/// The wasm modules, www/pkg and the TypeScript check, dist/ and its sizes,
+/// then every browser suite on both backends from dist/.
+fn browser(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
+    let (modules, chromium) = std::thread::scope(|scope| {
+        let chromium = scope
+            .spawn(|| stages.logged("Chromium (installed if missing)", tools::ensure_chromium));
+        let npm = scope.spawn(|| {
+            stages.logged("npm packages (build tools)", || {
+                tools::ensure_npm_packages(&root.join("xtask"))
+            })
+        });
+        let modules = wasm::compile_all(root, stages);
+        let chromium = chromium.join().expect("the Chromium thread does not panic");
+        let npm = npm.join().expect("the npm thread does not panic");
+        let (modules, chromium) = (modules?, chromium?);
+        npm.map(|()| (modules, chromium))
+    })?;
+    stages.logged("wasm-bindgen into www/pkg", || {
+        for (build, module) in &modules {
+            wasm::bindgen(root, module, &root.join("www/pkg"), *build, false)?;
+        }
+        Ok(())
+    })?;
+    stages.logged("lint: TypeScript check of www/", || lint::types(root))?;
+    let dist = stages.logged("dist/: wasm-opt, terser, npm package", || {
+        wasm::package(root, &modules)
+    })?;
+    stages.run("sizes of dist/'s files", || {
+        tools::step("Sizes of dist/'s files");
+        crate::size::report(&dist)
+    })?;
+    suites(
+        root,
+        stages,
+        &chromium,
+        Some(&dist),
+        None,
+        &all_suites(root)?,
+        options.at_once,
+    )?;
+    // Bytes, not times: the other lanes may still run.
+    stages.run("budgets (dist/, gzipped)", || {
+        tools::step("Budgets: what the browser fetched per page load, gzipped (dist/)");
+        tools::run(node(root, &chromium, Some(&dist), None).arg("budget.mjs"))
+    })
+}
+
+/// The quick loop: the modules into www/pkg (dist/ too for the package
+/// suite) and the named suite, or every suite, on the named backend, or both.
+fn quick(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
+    let all = all_suites(root)?;
+    let chosen = match &options.suite {
+        Some(name) => {
+            let name = name.trim_end_matches(".mjs").trim_end_matches(".test");
+            if !all.iter().any(|s| s == name) {
+                return Err(format!(
+                    "no browser suite {name}; choose one of {}",
+                    all.join(", ")
+                ));
+            }
+            vec![name.to_string()]
+        }
+        None => all,
+    };
+    stages.run("npm packages (browser tests)", || {
+        tools::ensure_npm_packages(&root.join("tests/browser"))
+    })?;
+    let chromium = stages.run("Chromium (installed if missing)", tools::ensure_chromium)?;
+    // The package suite installs dist/package/; the others serve www/.
+    let dist = if chosen.iter().any(|s| s == "package") {
+        Some(wasm::dist(stages)?)
+    } else {
+        wasm::build(stages)?;
+        None
+    };
+    suites(
+        root,
+        stages,
+        &chromium,
+        dist.as_deref(),
+        options.backend,
+        &chosen,
+        options.at_once,
+    )
+}
+
+/// The browser suites: every `tests/browser/NAME.test.mjs`, by NAME.
+fn all_suites(root: &Path) -> Result<Vec<String>, String> {
+    let dir = root.join("tests/browser");
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .map_err(|e| format!("cannot list {}: {e}", dir.display()))?
+        .filter_map(|entry| {
+            let name = entry.ok()?.file_name().into_string().ok()?;
+            name.strip_suffix(".test.mjs").map(String::from)
+        })
+        .collect();
+    names.sort();
+    Ok(names)
+}
+
+/// Where the last run's time of each suite is kept: the longest start first.
+fn times_file(root: &Path) -> PathBuf {
+    root.join("target/xtask/suite-seconds.txt")
+}
+
+/// The suites in the order to start them: longest first by the last run's
+/// times (unknown ones first, by name), so that two at a time end together.
+fn longest_first(root: &Path, suites: &[String]) -> Vec<String> {
+    let known = read_times(root);
+    let mut ordered = suites.to_vec();
+    ordered.sort_by(|a, b| {
+        let time = |s: &String| known.iter().find(|(n, _)| n == s).map(|(_, t)| *t);
+        match (time(a), time(b)) {
+            (Some(x), Some(y)) => y.total_cmp(&x),
+            (None, Some(_)) => std::cmp::Ordering::Less,
+            (Some(_), None) => std::cmp::Ordering::Greater,
+            (None, None) => a.cmp(b),
+        }
+    });
+    ordered
+}
+
+fn read_times(root: &Path) -> Vec<(String, f64)> {
+    std::fs::read_to_string(times_file(root))
+        .unwrap_or_default()
+        .lines()
+        .filter_map(|line| {
+            let (name, seconds) = line.split_once(' ')?;
+            Some((name.to_string(), seconds.parse().ok()?))
+        })
+        .collect()
+}
+
+fn write_times(root: &Path, times: &[(String, f64)]) {
+    let mut all = read_times(root);
+    for (name, seconds) in times {
+        all.retain(|(n, _)| n != name);
+        all.push((name.clone(), *seconds));
+    }
+    let text: String = all.iter().map(|(n, s)| format!("{n} {s:.1}\n")).collect();
+    // Only the order of the next run depends on it.
+    let _ = std::fs::write(times_file(root), text);
+}
+
+/// Runs `suites`, `at_once` at a time, each a stage of its own; from
+/// `dist` if given (else www/), on `backend` if given (else both).
+fn suites(
+    root: &Path,
+    stages: &Stages,
+    chromium: &Path,
+    dist: Option<&Path>,
+    backend: Option<Backend>,
+    suites: &[String],
+    at_once: usize,
+) -> Result<(), String> {
+    let queue = Mutex::new(VecDeque::from(longest_first(root, suites)));
+    let times = Mutex::new(Vec::new());
+    let on = backend.map_or("WebGPU and WebGL2", |b| b.name());
+    let results = std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..at_once.max(1))
+            .map(|_| {
+                scope.spawn(|| -> Result<(), String> {
+                    loop {
+                        let Some(suite) = queue.lock().expect("no worker panics").pop_front()
+                        else {
+                            return Ok(());
+                        };
+                        let started = std::time::Instant::now();
+                        stages.logged(&format!("browser: {suite} ({on})"), || {
+                            tools::run(
+                                node(root, chromium, dist, backend)
+                                    .args(["--test", "--test-reporter=spec"])
+                                    .arg(format!("{suite}.test.mjs")),
+                            )
+                        })?;
+                        times
+                            .lock()
+                            .expect("no worker panics")
+                            .push((suite, started.elapsed().as_secs_f64()));
+                    }
+                })
+            })
+            .collect();
+        workers
+            .into_iter()
+            .map(|w| w.join().expect("a suite worker does not panic"))
+            .collect::<Vec<_>>()
+    });
+    if backend.is_none() {
+        write_times(root, &times.into_inner().expect("no worker panics"));
+    }
+    wasm::first_error(results).map(|_| ())
+}
+
+/// `node` in tests/browser with the harness's settings: Chromium, www/,
+/// dist/ if given, the one backend if given.
+fn node(root: &Path, chromium: &Path, dist: Option<&Path>, backend: Option<Backend>) -> Command {
+    let mut command = Command::new("node");
+    command
+        .env("CHROMIUM", chromium)
+        .env("PLATE_SCULPT_WWW", root.join("www"))
+        .current_dir(root.join("tests/browser"));
+    if let Some(dist) = dist {
+        command.env("PLATE_SCULPT_DIST", dist);
+    }
+    if let Some(backend) = backend {
+        command.env("PLATE_SCULPT_BACKEND", backend.name());
+    }
+    command
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_browser_suite_is_found_by_name() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap();
+        let suites = all_suites(root).unwrap();
+        assert!(suites.contains(&"page".to_string()), "{suites:?}");
+        assert!(suites.contains(&"longrun".to_string()), "{suites:?}");
+        assert!(suites.iter().all(|s| !s.ends_with(".mjs")), "{suites:?}");
+    }
+}
