@@ -17,7 +17,7 @@ use std::sync::Mutex;
 /// The priority of the lanes nothing waits for (the native checks, the fuzz
 /// build): a little below the browser's lane, which ends the run. Only a
 /// little: on a machine busy with other work, a lane at nice 10 waits for
-/// every other build there (seen: clippy on the crate took 14 minutes).
+/// every other build there (seen: clippy on the crate was not done after 30 minutes).
 const BACKGROUND_NICE: u8 = 3;
 
 /// Browser suites run at the same time (each has its own server and Chromium).
