@@ -19,6 +19,22 @@
 //!   loop's inside, the projection chart, folds;
 //! - [`outline`]: the boundary as drawn (chart points or mesh vertices) and
 //!   the region it closes into.
+//!
+//! A region passes through these types, one per concept, from the click to
+//! the weights (the solve's and the scene's are named here too, so that
+//! the chain reads in one place):
+//!
+//! | concept | type | where |
+//! |---|---|---|
+//! | the boundary being drawn | [`outline::Outline`] of [`outline::BoundaryPoint`]s | here |
+//! | a closed polygon in a chart, with its arc length | [`region::Boundary`] | here |
+//! | a boundary with its centre, star-shaped from it | [`region::Region`] | here |
+//! | a region cut out of a mesh by a loop of edges, and its projection chart | [`mesh_region::MeshRegion`] | here |
+//! | a closed region in its chart, ready for a disk map | [`outline::RegionChart`] | here |
+//! | a chart region triangulated for a solve | `geometry::triangulate::ChartMesh` | geometry |
+//! | a region's solve, asked and answered | `solve::RegionJob`, `solve::RegionSolution` | solve |
+//! | one region of a scene (the drawn one or its mirror image) | `scene::RegionPart` | scene |
+//! | the scene's closed region: its parts and the weights shown | `scene::ClosedRegion` | scene |
 
 mod gradient;
 #[cfg(feature = "solver")]
