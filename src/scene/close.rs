@@ -14,9 +14,10 @@ use crate::geometry::pick;
 use crate::geometry::refine::{self, Refinement};
 use crate::geometry::surfaces::Parametrization;
 use crate::map::outline::{self, Outline, RegionChart, Trace};
+use crate::map::radial::RadialMap;
 use crate::map::weights::Weights;
 use crate::names::UnknownName;
-use glam::DVec2;
+use glam::{DVec2, Vec2};
 
 /// How small regions on a mesh are refined before they deform.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -202,11 +203,26 @@ impl Scene {
         let single = charts.len() == 1;
         let mut parts = Vec::with_capacity(charts.len());
         let mut dense = None;
+        // The buffers of a region no longer shown: the weights are written
+        // into them rather than into fresh ones, which a large mesh would
+        // page-fault in (most of a close's time at a million vertices).
+        let mut buffers = self.spare.take();
         for (chart, mirrored) in charts {
-            let (part, weights) = self.part(chart, mirrored)?;
+            let (part, weights) = match self.part(chart, mirrored, &mut buffers) {
+                Ok(found) => found,
+                Err(e) => {
+                    self.spare = buffers;
+                    return Err(e);
+                }
+            };
             parts.push(part);
-            dense = weights.filter(|_| single);
+            match weights {
+                Some(weights) if single => dense = Some(weights),
+                Some(weights) => buffers = Some(weights),
+                None => {}
+            }
         }
+        self.spare = buffers;
         if let [a, b] = &parts[..] {
             let shared = overlap(&a.targets, &b.targets);
             if shared > 0 {
@@ -253,10 +269,14 @@ impl Scene {
     /// One part of a region: its map, the display vertices it covers and,
     /// for the radial map, ρ there at once (with the paper's weights of the
     /// whole mesh, which a region of one radial part shows as they are).
+    ///
+    /// `buffers` are recycled weights: taken for the paper's weights
+    /// returned, used and given back for a mirror image's.
     fn part(
         &self,
         chart: RegionChart,
         mirrored: bool,
+        buffers: &mut Option<Weights>,
     ) -> Result<(RegionPart, Option<Weights>), SceneError> {
         let kind = match (self.map_choice, &chart.radial) {
             (MapChoice::Radial, Err(e)) => return Err(SceneError::from(e.clone())),
@@ -271,7 +291,7 @@ impl Scene {
         let mut dense = None;
         if let (MapKind::Radial, Ok(map)) = (kind, &chart.radial) {
             if !mirrored {
-                let mut weights = self.spare_weights();
+                let mut weights = buffers.take().unwrap_or_else(|| Weights::none(0));
                 weights.recompute(&self.mesh, vertex_chart, map);
                 dense = Some(weights);
             }
@@ -292,26 +312,16 @@ impl Scene {
                 };
                 (vertices, points, rho)
             }
-            (None, MapKind::Radial, Ok(map)) => {
-                let weights = match &dense {
-                    Some(weights) => weights.clone(),
-                    None => {
-                        let mut weights = Weights::none(0);
-                        weights.recompute(&self.mesh, vertex_chart, map);
-                        weights
-                    }
-                };
-                let inside = weights.inside().to_vec();
-                let points: Vec<DVec2> = inside
-                    .iter()
-                    .map(|&v| map.nearest_copy(vertex_chart[v as usize].as_dvec2()))
-                    .collect();
-                let rho = inside
-                    .iter()
-                    .map(|&v| weights.samples()[v as usize].rho)
-                    .collect();
-                (inside, points, Some(rho))
-            }
+            (None, MapKind::Radial, Ok(map)) => match &dense {
+                Some(weights) => radial_targets(weights, map, vertex_chart),
+                None => {
+                    let mut weights = buffers.take().unwrap_or_else(|| Weights::none(0));
+                    weights.recompute(&self.mesh, vertex_chart, map);
+                    let found = radial_targets(&weights, map, vertex_chart);
+                    *buffers = Some(weights);
+                    found
+                }
+            },
             (None, _, _) => {
                 let (targets, points) = region::chart_targets(&chart, vertex_chart);
                 (targets, points, None)
@@ -342,11 +352,6 @@ impl Scene {
         Ok((part, dense))
     }
 
-    /// Buffers for a region's weights: the last region's if there are any.
-    fn spare_weights(&self) -> Weights {
-        Weights::none(0)
-    }
-
     /// The mirror image of the current boundary's region across `axis`.
     fn mirrored_chart(&self, axis: Axis) -> Result<RegionChart, SceneError> {
         match self.sculpted() {
@@ -375,4 +380,21 @@ impl Scene {
             }
         }
     }
+}
+
+/// The display vertices a radial part covers (those its weights put
+/// inside), at their chart copies nearest O, with ρ there.
+fn radial_targets(
+    weights: &Weights,
+    map: &RadialMap,
+    vertex_chart: &[Vec2],
+) -> (Vec<u32>, Vec<DVec2>, Option<Vec<f32>>) {
+    let inside = weights.inside().to_vec();
+    let samples = weights.samples();
+    let points = inside
+        .iter()
+        .map(|&v| map.nearest_copy(vertex_chart[v as usize].as_dvec2()))
+        .collect();
+    let rho = inside.iter().map(|&v| samples[v as usize].rho).collect();
+    (inside, points, Some(rho))
 }
