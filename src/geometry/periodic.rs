@@ -12,12 +12,28 @@ pub type Periods = [Option<f64>; 2];
 #[inline]
 pub fn wrap_offset(mut d: DVec2, periods: Periods) -> DVec2 {
     if let Some(p) = periods[0] {
-        d.x -= (d.x / p).round() * p;
+        d.x -= round(d.x / p) * p;
     }
     if let Some(p) = periods[1] {
-        d.y -= (d.y / p).round() * p;
+        d.y -= round(d.y / p) * p;
     }
     d
+}
+
+/// `x.round()` (halves away from zero) without a call: `f64::round` is a
+/// library call on x86-64 without SSE4.1 and in wasm32, and this runs for
+/// every vertex of a region on a wrapping chart.
+#[inline]
+fn round(x: f64) -> f64 {
+    // Below 2⁵² the integer part converts exactly and the fraction is exact.
+    if x.abs() < 4_503_599_627_370_496.0 {
+        let whole = x as i64;
+        let fraction = x - whole as f64;
+        let rounded = whole + (fraction >= 0.5) as i64 - (fraction <= -0.5) as i64;
+        (rounded as f64).copysign(x)
+    } else {
+        x.round()
+    }
 }
 
 /// The copy of chart point `x` nearest `near` (x itself on a chart that
@@ -31,6 +47,35 @@ pub fn nearest_copy(x: DVec2, near: DVec2, periods: Periods) -> DVec2 {
 mod tests {
     use super::*;
     use std::f64::consts::TAU;
+
+    #[test]
+    fn rounding_matches_the_standard_library() {
+        let cases = [
+            0.0,
+            -0.0,
+            0.3,
+            -0.3,
+            0.5,
+            -0.5,
+            0.49999999999999994,
+            1.5,
+            -2.5,
+            2.5000001,
+            -7.4999,
+            1e15 + 0.5,
+            4.5e15,
+            -1e300,
+            f64::INFINITY,
+            f64::NAN,
+        ];
+        for x in cases {
+            let (ours, std) = (round(x), x.round());
+            assert!(
+                ours.to_bits() == std.to_bits() || (ours.is_nan() && std.is_nan()),
+                "{x}: {ours} vs {std}"
+            );
+        }
+    }
 
     #[test]
     fn copies_are_taken_within_half_a_period() {

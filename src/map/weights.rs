@@ -203,14 +203,23 @@ impl Weights {
         // A seam point is one point: all its vertices take the
         // representative's sample (their chart coordinates differ by a
         // period, which rounds differently).
-        let mut changed = false;
+        // The inside list and the largest w still hold unless a vertex
+        // changes sides or the largest w may change (a seam vertex on the
+        // boundary, or at the top): only then is every sample read again,
+        // which would otherwise be a second pass over the mesh for every
+        // region across a seam.
+        let mut rescan = false;
         for &[other, rep] in mesh.seams() {
             let shared = self.samples[rep as usize];
             let sample = &mut self.samples[other as usize];
-            changed |= *sample != shared;
-            *sample = shared;
+            if *sample != shared {
+                rescan |= sample.is_inside() != shared.is_inside()
+                    || (sample.is_inside() && sample.weight.abs() >= max_weight)
+                    || (shared.is_inside() && shared.weight.abs() > max_weight);
+                *sample = shared;
+            }
         }
-        if changed {
+        if rescan {
             inside.clear();
             max_weight = 0.0;
             for (i, sample) in self.samples.iter().enumerate() {
@@ -388,6 +397,43 @@ mod tests {
             }
         }
         assert!(checked > 100);
+    }
+
+    #[test]
+    fn a_region_across_the_seam_lists_what_its_samples_say() {
+        use crate::map::outline::Outline;
+        let surface = crate::geometry::sculpted::SculptedSurface::new(BuiltinSurface::Sphere, 40);
+        let mesh = BuiltinSurface::Sphere.tessellate(40);
+        let mut outline = Outline::default();
+        for k in 0..16 {
+            let t = std::f64::consts::TAU * k as f64 / 16.0;
+            outline.push_chart(&surface, DVec2::new(0.9 * t.cos(), 0.2 + 0.6 * t.sin()));
+        }
+        let chart = outline.region(Some(&surface), &mesh).unwrap();
+        let w = Weights::compute(&mesh, mesh.chart().unwrap(), chart.radial.as_ref().unwrap());
+        let samples = w.samples();
+        let inside: Vec<u32> = (0..samples.len() as u32)
+            .filter(|&v| samples[v as usize].is_inside())
+            .collect();
+        assert!(inside.len() > 50);
+        assert_eq!(w.inside(), &inside[..]);
+        assert_eq!(w.region_vertices(), inside.len());
+        let largest = inside
+            .iter()
+            .map(|&v| samples[v as usize].weight)
+            .fold(0.0f32, f32::max);
+        assert_eq!(w.max_weight(), largest);
+        // Both sides of the seam hold the same sample.
+        let crossing = mesh
+            .seams()
+            .iter()
+            .filter(|[other, rep]| {
+                let (a, b) = (samples[*other as usize], samples[*rep as usize]);
+                assert_eq!(a, b);
+                a.is_inside()
+            })
+            .count();
+        assert!(crossing > 0);
     }
 
     #[test]
