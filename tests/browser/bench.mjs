@@ -2,6 +2,7 @@
 // prints its measurements. Used by `cargo xtask bench`; not a test.
 import { BACKENDS, launch, serve } from './harness.mjs';
 import { bunnyObj } from './bunny-obj.mjs';
+import { writeFile } from 'node:fs/promises';
 
 const server = await serve();
 const browser = await launch(BACKENDS[0]);
@@ -14,6 +15,8 @@ try {
   const text = await page.locator('#results').textContent();
   if ((await page.getAttribute('#results', 'data-done')) !== 'true') throw new Error(text);
   const results = JSON.parse(text);
+  // `cargo xtask bench` prints the weights next to the native ones from this.
+  if (process.env.PLATE_SCULPT_BENCH_JSON) await writeFile(process.env.PLATE_SCULPT_BENCH_JSON, text);
   console.log(`browser: ${results.userAgent}`);
   console.log(`backend for the slider runs: ${results.backend}`);
   console.log('boundary -> weights (wasm, median):');

@@ -27,8 +27,10 @@ pub fn run() -> Result<(), String> {
     )?;
     let criterion = root.join("target/criterion");
     println!("\nboundary -> weights (native, median):");
+    let mut native = Vec::new();
     for (name, vertices) in WEIGHTS {
         let ns = median_ns(&criterion.join("weights").join(name))?;
+        native.push((name, ns / vertices));
         println!(
             "  {name:<14} {vertices:>8} vertices  {:>8.2} ms  {:>6.2} ns/vertex",
             ns / 1e6,
@@ -77,13 +79,35 @@ pub fn run() -> Result<(), String> {
     crate::wasm::build()?;
     let chromium = tools::ensure_chromium()?;
     tools::step("Browser benchmarks (www/bench.html, headless Chromium)");
+    let browser = root.join("target/browser-bench.json");
     tools::run(
         std::process::Command::new("node")
             .arg("bench.mjs")
             .env("CHROMIUM", &chromium)
             .env("PLATE_SCULPT_WWW", root.join("www"))
+            .env("PLATE_SCULPT_BENCH_JSON", &browser)
             .current_dir(&browser_tests),
-    )
+    )?;
+    print_comparison(&native, &browser)
+}
+
+/// The weights side by side: native and in the browser, per vertex, and
+/// their ratio (the page's modules are built for size, see
+/// docs/performance.md; the target is at most 1.5).
+fn print_comparison(native: &[(&str, f64)], browser: &Path) -> Result<(), String> {
+    let text = std::fs::read_to_string(browser)
+        .map_err(|e| format!("cannot read {}: {e}", browser.display()))?;
+    let json: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", browser.display()))?;
+    println!("\nboundary -> weights, ns/vertex (median): native, browser, browser / native");
+    for &(name, ns) in native {
+        let Some(wasm) = json["weights"][name]["nsPerVertex"].as_f64() else {
+            println!("  {name:<14} {ns:>8.2}  (not measured in the browser)");
+            continue;
+        };
+        println!("  {name:<14} {ns:>8.2}  {wasm:>8.2}  {:>5.2}", wasm / ns);
+    }
+    Ok(())
 }
 
 /// The median point estimate criterion wrote for one benchmark, in ns.
