@@ -7,11 +7,14 @@
 //! - [`material`]: E, μ, h, validated, and the rigidity D = E h³ / (12 (1 − μ²));
 //! - [`load`]: the force q (along an axis or the normal) and m = q / (64 D);
 //! - [`disk`]: the closed form on the unit disk, w(ρ) = (ρ² − 1)²;
+//! - [`edge`]: clamped or simply supported, and the simply supported
+//!   disk's closed form;
 //! - [`estimate`]: a size-aware amplitude m R⁴ without a solve;
 //! - `exact` (with the `solver` feature): the exact clamped plate on any
 //!   triangle mesh, Δ²φ = 1, by the mixed bi-Laplacian and sparse Cholesky.
 
 pub mod disk;
+pub mod edge;
 pub mod estimate;
 #[cfg(feature = "solver")]
 pub mod exact;
@@ -19,5 +22,6 @@ pub mod load;
 pub mod material;
 
 pub use disk::{weight, weight_slope};
+pub use edge::Edge;
 pub use load::{Amplitude, ForceDirection, Load, MAX_AMPLITUDE};
 pub use material::{Material, PlateError, PlateWarning};

@@ -14,13 +14,19 @@
 //! meshes it solves on come from above: [`crate::solve`] triangulates a
 //! region's chart polygon or takes an imported mesh's own triangles.
 
+mod boundary;
 mod operators;
 mod ordering;
 mod peak;
-mod solver;
+pub(crate) mod solver;
+mod supported;
+#[cfg(test)]
+pub(crate) mod test_meshes;
 
+pub use boundary::{BoundaryGeometry, BoundaryShape};
 pub use operators::{MassKind, Operators, SymmetricCsc, operators};
 pub use peak::Peak;
+pub use supported::{Support, row_weights, supported_solution, supported_solution_with};
 
 use glam::DVec3;
 use std::fmt;
@@ -262,6 +268,22 @@ pub fn unit_load_solution_with(
     options: &SolveOptions,
     progress: &mut dyn FnMut(Stage) -> bool,
 ) -> Result<ExactSolution, ExactError> {
+    solve_weighted(mesh, options, progress, &|_, ops| {
+        ops.mass
+            .iter()
+            .map(|&m| if m > 0.0 { 1.0 / m } else { 0.0 })
+            .collect()
+    })
+}
+
+/// φ minimising `½ φᵀ L W L φ − φᵀ M 1` with φ = 0 on the fixed vertices,
+/// W = diag(`row_weights(mesh, ops)`): the edge condition lives in W alone.
+fn solve_weighted(
+    mesh: &PlateMesh,
+    options: &SolveOptions,
+    progress: &mut dyn FnMut(Stage) -> bool,
+    row_weights: &dyn Fn(&PlateMesh, &Operators) -> Vec<f64>,
+) -> Result<ExactSolution, ExactError> {
     let now = || options.clock.map_or(0.0, |c| c());
     let mut stage = |s: Stage| {
         if progress(s) {
@@ -279,7 +301,8 @@ pub fn unit_load_solution_with(
         return Err(ExactError::NoFreeVertex);
     }
     check_attached(&ops.laplacian, &mesh.fixed, &unknowns)?;
-    let q = solver::bilaplacian_lower(&ops, &unknowns);
+    let weights = row_weights(mesh, &ops);
+    let q = solver::weighted_bilaplacian_lower(&ops.laplacian, &weights, &unknowns);
     let mut rhs: Vec<f64> = unknowns
         .vertex
         .iter()

@@ -1,12 +1,13 @@
-//! The clamped bilaplacian system `Q_ff φ_f = (M 1)_f` with `Q = L M⁻¹ L`,
-//! and its sparse Cholesky solve (faer).
+//! The bilaplacian system `Q_ff φ_f = (M 1)_f` with `Q = L W L` (W = M⁻¹
+//! for the clamped plate; other edges reweight the boundary rows), and its
+//! sparse Cholesky solve (faer).
 //!
 //! Q's lower triangle is formed column by column as a sparse product
 //! (Gustavson's algorithm with a dense accumulator): `Q[:, j] = Σ_k (L_kj /
 //! M_k) L[:, k]`, k over column j of L, every k (boundary rows too: that is
 //! what imposes ∂φ/∂n = 0). Columns come out in order, so no triplet sort.
 
-use super::operators::{Operators, SymmetricCsc};
+use super::operators::SymmetricCsc;
 use super::ordering::nested_dissection;
 use super::{ExactError, Ordering};
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
@@ -21,7 +22,7 @@ use glam::DVec3;
 
 /// The unknowns: which vertices are solved for and their column in Q.
 #[derive(Debug, Clone)]
-pub(super) struct Unknowns {
+pub(crate) struct Unknowns {
     /// For each vertex, its column, or `u32::MAX` when it is held at 0.
     pub column: Vec<u32>,
     /// For each column, its vertex.
@@ -32,7 +33,7 @@ impl Unknowns {
     /// Free vertices with some mass. A free vertex with no area (it touches
     /// only degenerate triangles, or none) has an empty row in Q and is held
     /// at 0 with the boundary.
-    pub(super) fn new(fixed: &[bool], mass: &[f64]) -> Self {
+    pub(crate) fn new(fixed: &[bool], mass: &[f64]) -> Self {
         let mut column = vec![u32::MAX; fixed.len()];
         let mut vertex = Vec::new();
         for (v, (&is_fixed, &m)) in fixed.iter().zip(mass).enumerate() {
@@ -45,9 +46,14 @@ impl Unknowns {
     }
 }
 
-/// Q_ff's lower triangle in compressed columns (faer's layout).
-pub(super) fn bilaplacian_lower(ops: &Operators, unknowns: &Unknowns) -> SparseColMat<usize, f64> {
-    let l = &ops.laplacian;
+/// The lower triangle of `(L diag(weights) L)_ff`: the clamped Q has
+/// `weights = 1 / M` on every row; other edge conditions change the
+/// boundary rows' weights (see `supported.rs`). A zero weight drops a row.
+pub(crate) fn weighted_bilaplacian_lower(
+    l: &SymmetricCsc,
+    weights: &[f64],
+    unknowns: &Unknowns,
+) -> SparseColMat<usize, f64> {
     let nf = unknowns.vertex.len();
     let mut col_ptr = Vec::with_capacity(nf + 1);
     // About 19 lower entries per column on a regular mesh: guess, then grow.
@@ -60,11 +66,11 @@ pub(super) fn bilaplacian_lower(ops: &Operators, unknowns: &Unknowns) -> SparseC
     for (j, &vj) in unknowns.vertex.iter().enumerate() {
         pattern.clear();
         for (k, l_kj) in l.column(vj as usize) {
-            let m = ops.mass[k];
-            if m <= 0.0 {
-                continue; // an empty row of L: nothing to add.
+            let weight = weights[k];
+            if weight == 0.0 {
+                continue; // an empty or dropped row of L: nothing to add.
             }
-            let scale = l_kj / m;
+            let scale = l_kj * weight;
             accumulate(
                 l,
                 k,
@@ -131,7 +137,7 @@ impl Factor {
 
 /// The fill-reducing ordering and the symbolic factorisation of Q's
 /// pattern. Nested dissection cuts at the unknowns' positions `points`.
-pub(super) fn analyse(
+pub(crate) fn analyse(
     q: &SparseColMat<usize, f64>,
     ordering: Ordering,
     points: &[DVec3],
@@ -167,6 +173,16 @@ pub(super) fn factor(
     symbolic: SymbolicCholesky<usize>,
     q: &SparseColMat<usize, f64>,
 ) -> Result<Factor, ExactError> {
+    let values = factor_values(&symbolic, q)?;
+    Ok(Factor { symbolic, values })
+}
+
+/// The numeric LLᵀ factor's values for a matrix with the analysed pattern
+/// (so that a Newton iteration reuses one symbolic analysis).
+pub(crate) fn factor_values(
+    symbolic: &SymbolicCholesky<usize>,
+    q: &SparseColMat<usize, f64>,
+) -> Result<Vec<f64>, ExactError> {
     let mut values = Vec::new();
     values
         .try_reserve_exact(symbolic.len_val())
@@ -185,15 +201,24 @@ pub(super) fn factor(
     );
     // The only failure left once memory is had: a non-positive pivot.
     match result {
-        Ok(_) => Ok(Factor { symbolic, values }),
+        Ok(_) => Ok(values),
         Err(_) => Err(ExactError::NotPositiveDefinite),
     }
 }
 
 /// Solves in place: `rhs` becomes Q⁻¹ rhs.
 pub(super) fn solve(factor: &Factor, rhs: &mut [f64]) -> Result<(), ExactError> {
-    let llt = faer::sparse::linalg::cholesky::LltRef::new(&factor.symbolic, &factor.values);
-    let scratch = StackReq::any_of(&[factor.symbolic.solve_in_place_scratch::<f64>(1, Par::Seq)]);
+    solve_with(&factor.symbolic, &factor.values, rhs)
+}
+
+/// Solves in place with a factor from [`factor_values`].
+pub(crate) fn solve_with(
+    symbolic: &SymbolicCholesky<usize>,
+    values: &[f64],
+    rhs: &mut [f64],
+) -> Result<(), ExactError> {
+    let llt = faer::sparse::linalg::cholesky::LltRef::new(symbolic, values);
+    let scratch = StackReq::any_of(&[symbolic.solve_in_place_scratch::<f64>(1, Par::Seq)]);
     let mut buffer = MemBuffer::try_new(scratch).map_err(|_| ExactError::OutOfMemory)?;
     let n = rhs.len();
     let rhs = MatMut::from_column_major_slice_mut(rhs, n, 1);
