@@ -15,6 +15,7 @@
 //! region's chart polygon or takes an imported mesh's own triangles.
 
 mod boundary;
+pub mod moments;
 mod operators;
 mod ordering;
 mod peak;
