@@ -18,6 +18,8 @@ pub mod edge;
 pub mod estimate;
 #[cfg(feature = "solver")]
 pub mod exact;
+#[cfg(feature = "solver")]
+pub mod large;
 pub mod load;
 pub mod material;
 
