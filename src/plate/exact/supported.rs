@@ -132,7 +132,7 @@ mod tests {
     /// Timoshenko & Woinowsky-Krieger, Table 8 (b/a = 1): 0.00406 q a⁴ / D.
     #[test]
     fn simply_supported_square_matches_navier() {
-        let mesh = square(64, 1.0);
+        let mesh = square(48, 1.0);
         let support = Support::simply_supported(BoundaryShape::Polygon, MU);
         let phi = supported_solution(&mesh, &support).unwrap().phi;
         let w = max(&phi);
@@ -142,7 +142,7 @@ mod tests {
     /// Table 35 (b/a = 1): 0.00126 q a⁴ / D.
     #[test]
     fn clamped_square_matches_the_tables() {
-        let mesh = square(64, 1.0);
+        let mesh = square(48, 1.0);
         let w = max(&unit_load_solution(&mesh).unwrap().phi);
         let again = max(&supported_solution(&mesh, &Support::clamped()).unwrap().phi);
         assert_eq!(w, again);
@@ -151,7 +151,7 @@ mod tests {
 
     #[test]
     fn simply_supported_disk_as_a_smooth_curve_matches_the_closed_form() {
-        let mesh = disk(32);
+        let mesh = disk(24);
         let support = Support::simply_supported(BoundaryShape::Smooth, MU);
         let centre = centre_of_disk(&supported_solution(&mesh, &support).unwrap().phi);
         let exact = simply_supported_centre(MU);
@@ -165,7 +165,7 @@ mod tests {
     /// converge to Δw = 0 on the rim, centre 3 m for any μ.
     #[test]
     fn simply_supported_disk_as_a_polygon_gives_babuskas_limit() {
-        let mesh = disk(32);
+        let mesh = disk(24);
         let support = Support::simply_supported(BoundaryShape::Polygon, MU);
         let centre = centre_of_disk(&supported_solution(&mesh, &support).unwrap().phi);
         assert!((centre / 3.0 - 1.0).abs() < 0.01, "centre {centre} m");
