@@ -21,13 +21,19 @@ fn problem(mesh: &PlateMesh, load: f64) -> LargeDeflection<'_> {
 }
 
 /// Way (1934), clamped and held unit disk at q = 10: centre 0.105195, where
-/// the linear plate gives q / (64 D) = 0.170625.
+/// the linear plate gives q / (64 D) = 0.170625; and our own shooting
+/// solution of the axisymmetric equations.
 #[test]
 fn ways_clamped_held_disk() {
     let mesh = disk(16);
     let solution = solve_large_deflection(&problem(&mesh, 10.0)).unwrap();
     let centre = solution.w[0];
     assert!((centre / 0.105_195 - 1.0).abs() < 0.01, "centre {centre}");
+    let shooting = axisymmetric_centre(10_000.0, 0.3, 0.1, 10.0);
+    assert!(
+        (centre / shooting - 1.0).abs() < 0.01,
+        "centre {centre}, ODE {shooting}"
+    );
     assert_eq!(solution.steps.len(), 4);
     assert!(solution.newton_iterations() < 40);
     // The edge is held in the plane: stretching, not drawing in.
@@ -103,4 +109,81 @@ fn progress_reports_and_cancels() {
     assert_eq!(result, Err(LargeError::Cancelled(0.125)));
     assert_eq!(seen.len(), 3);
     assert!(seen[1].residual < seen[0].residual);
+}
+
+/// The axisymmetric von Kármán equations of a clamped, held disk of radius
+/// 1 (Timoshenko & Woinowsky-Krieger §97), with θ = w', ψ = Δw,
+/// T = (r² N_r)' / r:
+/// `D ψ' = N_r θ + q r / 2`, `θ' = ψ − θ / r`, `N_r' = (T − 2 N_r) / r`,
+/// `T' = −E h θ² / (2 r)`; at the rim θ = 0 and the hoop strain vanishes,
+/// `N_θ − μ N_r = T − (1 + μ) N_r = 0`. Shooting on (θ'(0), N_r(0)) with
+/// RK4; returns the centre deflection `−∫₀¹ θ dr`.
+fn axisymmetric_centre(e: f64, mu: f64, h: f64, q: f64) -> f64 {
+    let d = e * h * h * h / (12.0 * (1.0 - mu * mu));
+    let steps = 4000;
+    let shoot = |a: f64, n0: f64| -> ([f64; 2], f64) {
+        // y = [θ, ψ, N, T, ∫θ]; start just off the axis from the series.
+        let r0 = 1e-6;
+        let mut y = [a * r0, 2.0 * a, n0, 2.0 * n0, 0.5 * a * r0 * r0];
+        let f = |r: f64, y: &[f64; 5]| {
+            [
+                y[1] - y[0] / r,
+                (y[2] * y[0] + q * r / 2.0) / d,
+                (y[3] - 2.0 * y[2]) / r,
+                -e * h * y[0] * y[0] / (2.0 * r),
+                y[0],
+            ]
+        };
+        let dr = (1.0 - r0) / steps as f64;
+        let mut r = r0;
+        for _ in 0..steps {
+            let add = |y: &[f64; 5], k: &[f64; 5], s: f64| {
+                let mut out = *y;
+                for i in 0..5 {
+                    out[i] += s * k[i];
+                }
+                out
+            };
+            let k1 = f(r, &y);
+            let k2 = f(r + dr / 2.0, &add(&y, &k1, dr / 2.0));
+            let k3 = f(r + dr / 2.0, &add(&y, &k2, dr / 2.0));
+            let k4 = f(r + dr, &add(&y, &k3, dr));
+            for i in 0..5 {
+                y[i] += dr / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+            r += dr;
+        }
+        ([y[0], y[3] - (1.0 + mu) * y[2]], -y[4])
+    };
+    // Newton on the two rim conditions, from the linear plate's curvature.
+    let (mut a, mut n0) = (-4.0 * q / (64.0 * d), 0.0);
+    for _ in 0..50 {
+        let (r, _) = shoot(a, n0);
+        let (da, dn) = (1e-7 * a.abs().max(1e-3), 1e-7 * n0.abs().max(1e-3));
+        let (ra, _) = shoot(a + da, n0);
+        let (rn, _) = shoot(a, n0 + dn);
+        let j = [
+            [(ra[0] - r[0]) / da, (rn[0] - r[0]) / dn],
+            [(ra[1] - r[1]) / da, (rn[1] - r[1]) / dn],
+        ];
+        let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+        let step_a = (r[0] * j[1][1] - r[1] * j[0][1]) / det;
+        let step_n = (j[0][0] * r[1] - j[1][0] * r[0]) / det;
+        a -= step_a;
+        n0 -= step_n;
+        if step_a.abs() < 1e-12 * a.abs() && step_n.abs() < 1e-12 * n0.abs().max(1.0) {
+            break;
+        }
+    }
+    shoot(a, n0).1
+}
+
+/// The shooting solution reproduces Way's number, so the mesh is checked
+/// against two independent references.
+#[test]
+fn the_axisymmetric_equations_give_ways_centre() {
+    let centre = axisymmetric_centre(10_000.0, 0.3, 0.1, 10.0);
+    assert!((centre / 0.105_195 - 1.0).abs() < 2e-3, "centre {centre}");
+    let linear = axisymmetric_centre(10_000.0, 0.3, 0.1, 1e-4) / 1e-4;
+    assert!((linear / (1.0 / (64.0 * way().rigidity())) - 1.0).abs() < 1e-6);
 }
