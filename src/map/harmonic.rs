@@ -446,12 +446,12 @@ impl HarmonicMap {
 
     /// The surface gradient ∇w per vertex (3D, tangent to the mesh): the
     /// area-weighted average of the gradients of the piecewise-linear w on
-    /// the triangles around it, as [`crate::deform::Weights`] computes them.
+    /// the triangles around it, as [`crate::map::weights::Weights`] computes them.
     pub fn gradients(&self) -> &[DVec3] {
         &self.gradients
     }
 
-    /// Per-vertex samples for the GPU, as [`crate::deform::Weights::samples`]
+    /// Per-vertex samples for the GPU, as [`crate::map::weights::Weights::samples`]
     /// holds them for the radial map (for a display mesh that is the solve
     /// mesh; otherwise see [`HarmonicMap::sample_at`]).
     pub fn weight_samples(&self) -> Vec<WeightSample> {

@@ -4,7 +4,7 @@
 //! Unknowns: the in-plane displacement u = (u₁, u₂) and the deflection w,
 //! linear on each triangle. The total energy
 //! `Π = Σ_T A_T ½ N:ε + ½ D wᵀ Q w − q Σ_i M_i w_i` joins the membrane
-//! ([`membrane`], constant strain per triangle, stretched by the slope:
+//! (`membrane.rs`, constant strain per triangle, stretched by the slope:
 //! `ε = sym ∇u + ½ ∇w ∇wᵀ`) and the linear solver's mixed bilaplacian Q
 //! (with the same edge conditions, [`crate::plate::exact::row_weights`]).
 //! Π is minimised by Newton's method with its exact, symmetric Hessian,
