@@ -542,3 +542,41 @@ fn meshes_from_files_and_to_any_format() {
     );
     std::fs::remove_dir_all(dir).ok();
 }
+
+#[test]
+fn the_stats_and_flags_are_the_tables() {
+    use plate_sculpt::scene::controls::{READOUTS, SETTINGS};
+    let out = run(&[
+        "deform",
+        "--boundary",
+        "0.5,-1,0;2.5,-1,0;1.5,1,0",
+        "--mirror",
+        "x",
+        "--stats",
+        "-",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stats: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in READOUTS.iter().filter_map(|r| r.stats) {
+        assert!(stats.get(key).is_some(), "the stats lack {key:?}: {stats}");
+    }
+    assert_eq!(stats["regions"].as_array().unwrap().len(), 2);
+    let help = String::from_utf8(run(&["deform", "--help"]).stdout).unwrap();
+    for setting in SETTINGS {
+        if let Some(flag) = setting.flag {
+            assert!(help.contains(&format!("--{flag} <")), "--{flag} in {help}");
+            assert!(help.contains(setting.doc.split(' ').next().unwrap()));
+        }
+    }
+    // A table value the rule refuses names the flag.
+    let out = run(&["deform", "--boundary", TRIANGLE, "--refine", "0"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("--refine: unknown refinement \"0\""),
+        "{stderr}"
+    );
+}

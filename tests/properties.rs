@@ -402,9 +402,14 @@ fn spec(reach: i64) -> impl Strategy<Value = SceneSpec> {
                     },
                     camera: camera.map(|(y, p, z)| [y, p, z]),
                     views,
-                    model,
-                    map,
-                    mirror,
+                    settings: [
+                        model.map(|m| ("model", m.name().to_string())),
+                        map.map(|m| ("map", m.name().to_string())),
+                        mirror.map(|a| ("mirror", a.name().to_string())),
+                    ]
+                    .into_iter()
+                    .flatten()
+                    .collect(),
                     ..SceneSpec::default()
                 }
             },

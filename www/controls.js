@@ -1,42 +1,54 @@
-// The demo page's controls: the plate sliders with their number boxes, the
+// The demo page's controls: the settings (each control marked
+// `data-setting`, wired from the table in controls.generated.js), the
 // surface and figure menus, the boundary and sculpting buttons, mesh files
 // (picker and drop), export, and the keys that reach the view from anywhere.
+import { SETTINGS, setting } from './controls.generated.js';
+
 /** The page's element with this id (the page's own ids; any, so that each is used as what it is). */
 const $ = (/** @type {string} */ id) => /** @type {any} */ (document.getElementById(id));
 
 /** Wires the controls to `view`; `attempt(what, action)` runs an edit and reports a refusal. */
 export function bindControls(view, { attempt, showAlert }) {
-  // Sliders, each paired with a number box; both drive the same setter.
-  const materialIds = ['E', 'nu', 'h'];
-  const applyMaterial = () => {
-    const [e, nu, h] = materialIds.map((id) => Number($(`${id}-value`).value));
-    attempt('Cannot use these plate parameters', () => view.setMaterial(e, nu, h));
-  };
-  const applyForce = () => attempt('Cannot use this force', () => view.setForce(Number($('q-value').value), $('axis').value));
-  for (const id of [...materialIds, 'q']) {
-    const range = $(id);
-    const number = $(`${id}-value`);
-    const apply = id === 'q' ? applyForce : applyMaterial;
-    range.addEventListener('input', () => { number.value = range.value; apply(); });
-    number.addEventListener('change', () => {
-      if (number.value !== '' && Number.isFinite(Number(number.value))) range.value = number.value;
-      apply();
-    });
-  }
-  $('axis').addEventListener('change', applyForce);
-
-  // The region: model, disk map, mirror, refinement.
-  $('model').addEventListener('change', () => attempt('Cannot use this model', () => view.setModel($('model').value)));
-  $('map').addEventListener('change', () => attempt('Cannot use this disk map', () => view.setMap($('map').value)));
-  const applyMirror = () => {
-    const on = $('mirror').checked;
-    if (attempt('Cannot mirror the region', () => { view.setMirror(on ? $('mirror-plane').value : null); return true; }) === undefined) {
-      $('mirror').checked = Boolean(view.mirror);
+  // The settings: every element with `data-setting="key"` (the table in
+  // controls.generated.js says each one's range, default and values). A
+  // slider and its number box drive the same setting; a setting's group
+  // (the material, the force) is applied together, from what its controls
+  // show, as the sliders always were; a checkbox turns its setting on (the
+  // value of the control its `data-value-from` names, or its `data-on`) or
+  // off (its `data-off`, else the setting's default).
+  for (const element of settingControls()) {
+    const s = setting(element.dataset.setting);
+    if (s.kind === 'number' && element instanceof HTMLInputElement) {
+      Object.assign(element, { step: String(s.step), value: s.default });
+      if (element.type === 'range') Object.assign(element, { min: String(s.min), max: String(s.max), value: s.default });
     }
+  }
+  const apply = (/** @type {string} */ key) => {
+    const s = setting(key);
+    const keys = s.group ? SETTINGS.filter((t) => t.group === s.group).map((t) => t.key) : [key];
+    const done = attempt(`Cannot set the ${s.group ?? s.label}`, () => {
+      for (const k of keys) view.set(k, valueShown(k));
+      return true;
+    });
+    // A refused checkbox shows what the session kept (a mirror that does not fit).
+    if (done === undefined) for (const box of settingControls(key)) if (box.type === 'checkbox') box.checked = isOn(box, view.setting(key));
   };
-  $('mirror').addEventListener('change', applyMirror);
-  $('mirror-plane').addEventListener('change', () => { if ($('mirror').checked) applyMirror(); });
-  $('refine').addEventListener('change', () => attempt('Cannot change the refinement', () => view.setRefine($('refine').checked ? 'auto' : 'off')));
+  for (const element of settingControls()) {
+    const key = element.dataset.setting;
+    if (element.type === 'range') {
+      element.addEventListener('input', () => { for (const twin of settingControls(key)) twin.value = element.value; apply(key); });
+    } else if (element.type === 'number') {
+      element.addEventListener('change', () => {
+        for (const twin of settingControls(key)) if (twin.type === 'range' && element.value !== '' && Number.isFinite(Number(element.value))) twin.value = element.value;
+        apply(key);
+      });
+    } else {
+      element.addEventListener('change', () => apply(key));
+    }
+    // The control a checkbox takes its value from applies it while the box is on.
+    const source = element.dataset.valueFrom && $(element.dataset.valueFrom);
+    source?.addEventListener('change', () => { if (element.checked) apply(key); });
+  }
 
   // Surfaces and the paper's figures.
   const surfaceSelect = $('surface');
@@ -126,19 +138,37 @@ export function enableButtons(r) {
   $('reset').disabled = r.undo === 0;
 }
 
-/** Shows the session's parameters in the controls (after a figure or a link). */
+/** The page's controls of the setting `key` (of every setting without one). */
+function settingControls(key = undefined) {
+  const selector = key === undefined ? '[data-setting]' : `[data-setting="${key}"]`;
+  return /** @type {any[]} */ ([...document.querySelectorAll(selector)]);
+}
+
+/** Whether a checkbox shows its setting's `value` as on. */
+function isOn(box, value) {
+  return value !== (box.dataset.off ?? setting(box.dataset.setting).default);
+}
+
+/** The value the page's controls show for the setting `key`. */
+function valueShown(key) {
+  const [control] = settingControls(key).filter((c) => c.type !== 'range');
+  const element = control ?? settingControls(key)[0];
+  if (element.type !== 'checkbox') return element.value;
+  if (!element.checked) return element.dataset.off ?? setting(key).default;
+  return element.dataset.valueFrom ? $(element.dataset.valueFrom).value : element.dataset.on;
+}
+
+/** Shows the session's settings in the controls (after a figure or a link). */
 export function showParameters(view) {
-  const p = view.plate();
-  for (const [id, value] of [['E', p.E], ['nu', p.nu], ['h', p.h], ['q', p.q]]) {
-    $(id).value = String(value);
-    $(`${id}-value`).value = String(value);
+  for (const element of settingControls()) {
+    const value = view.setting(element.dataset.setting);
+    if (element.type !== 'checkbox') element.value = value;
+    else {
+      element.checked = isOn(element, value);
+      const source = element.dataset.valueFrom && $(element.dataset.valueFrom);
+      if (source && element.checked) source.value = value;
+    }
   }
-  $('axis').value = p.axis;
-  const { model, map } = view.choices();
-  $('model').value = model;
-  $('map').value = map;
-  $('mirror').checked = Boolean(view.mirror);
-  if (view.mirror) $('mirror-plane').value = view.mirror;
   showSurface(view);
 }
 

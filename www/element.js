@@ -7,6 +7,7 @@
 // detail.type, toBlob) and Observable (value, a bubbling input event).
 import { PlateSculptView } from './view.js';
 import { alertBox, fillReadouts, messageOf, showNoGpu, statusSentence } from './format.js';
+import { SETTING_ATTRIBUTES, setting } from './controls.generated.js';
 
 /** A lazy element starts when it is within half a viewport of being seen. */
 const NEAR = '50%';
@@ -26,8 +27,8 @@ function observer(key, margin) {
   return observers[key];
 }
 
-/** The attributes that set how a region deforms: the model, the disk map, the mirror. */
-const REGION_ATTRIBUTES = ['model', 'map', 'mirror'];
+/** The attributes that set a setting (controls.generated.js): the model, the disk map, the mirror, …. */
+const SETTING_NAMES = Object.keys(SETTING_ATTRIBUTES);
 
 /** The `type` of the element's `error` event. */
 const ERROR = { noGpu: 'no-gpu', deviceLost: 'device-lost', badState: 'bad-state', badFile: 'bad-file' };
@@ -42,13 +43,13 @@ const ERROR = { noGpu: 'no-gpu', deviceLost: 'device-lost', badState: 'bad-state
  * alternative). Events: `ready`, `load`, `error` (`detail.type`,
  * `detail.message`), `input` and `change` (bubbling). The `view` property
  * is the `PlateSculptView` once `ready` has fired; `value` is the scene's
- * readouts, plate and link state. `model` ("paper", "size-aware", "exact"),
- * `map` ("auto", "radial", "harmonic") and `mirror` ("x", "y", "z", or
- * present and empty for the surface's own plane) set how a region deforms.
+ * readouts, plate and link state. The settings' attributes (`model`, `map`,
+ * `mirror`: `SETTING_ATTRIBUTES` in controls.generated.js) set those
+ * settings; removing one sets its default.
  */
 
 export class PlateSculptElement extends HTMLElement {
-  static observedAttributes = ['preset', 'state', 'height', 'alt', 'poster', 'loading', 'model', 'map', 'mirror'];
+  static observedAttributes = ['preset', 'state', 'height', 'alt', 'poster', 'loading', ...SETTING_NAMES];
   #view = null;
   #root;
   #starting = null;
@@ -113,10 +114,8 @@ export class PlateSculptElement extends HTMLElement {
     if (name === 'poster') this.#showPoster(Boolean(after) && !this.#loaded);
     // (Before connectedCallback, as when the element is upgraded, it starts there.)
     if (name === 'loading' && this.#el('canvas') && this.#eager()) this.#activate();
-    if (REGION_ATTRIBUTES.includes(name) && this.#view && before !== after) {
-      // Removing `mirror` turns the mirror off; an empty one is the surface's own plane.
-      if (name === 'mirror' && after === null) this.#tryState(() => this.#view.setMirror(null));
-      else this.#tryState(() => this.#applyRegion());
+    if (SETTING_NAMES.includes(name)) {
+      if (this.#view && before !== after) this.#tryState(() => this.#applySetting(name));
       return;
     }
     if (!this.#view || !after || before === after) return;
@@ -124,13 +123,16 @@ export class PlateSculptElement extends HTMLElement {
     if (name === 'state') this.#tryState(() => this.#view.loadState(after));
   }
 
-  /** The `model`, `map` and `mirror` attributes on the view (a present, empty `mirror`: the surface's own plane). */
-  #applyRegion() {
-    const model = this.getAttribute('model');
-    const map = this.getAttribute('map');
-    if (model) this.#view.setModel(model);
-    if (map) this.#view.setMap(map);
-    if (this.hasAttribute('mirror')) this.#view.setMirror(this.getAttribute('mirror'));
+  /**
+   * The setting attribute `name` on the view: removed, its setting's
+   * default; empty, what the setting says an empty value means (the
+   * mirror: the surface's own plane), else nothing.
+   */
+  #applySetting(name) {
+    const s = setting(SETTING_ATTRIBUTES[name]);
+    const value = this.getAttribute(name);
+    if (value === null) this.#view.set(s.key, s.default);
+    else if (value !== '' || s.empty !== null) this.#view.set(s.key, value);
   }
 
   /**
@@ -199,14 +201,15 @@ export class PlateSculptElement extends HTMLElement {
     const id = `q-${Math.random().toString(36).slice(2)}`;
     const label = Object.assign(document.createElement('label'), { htmlFor: id, textContent: 'Force q' });
     label.setAttribute('part', 'label');
-    const slider = Object.assign(document.createElement('input'), { type: 'range', id, min: '-300', max: '300', step: '1' });
+    const q = setting('q');
+    const slider = Object.assign(document.createElement('input'), { type: 'range', id, min: String(q.min), max: String(q.max), step: String(q.step) });
     slider.setAttribute('part', 'slider');
     // The slider's own input event (composed) goes on out as the element's:
     // it reaches the host's listeners after this one has changed the scene.
     slider.addEventListener('input', () => {
       this.#sliding = true;
       try {
-        this.#try(() => this.#view.setForce(Number(slider.value), this.#view.plate().axis));
+        this.#try(() => this.#view.set('q', slider.value));
       } finally {
         this.#sliding = false;
       }
@@ -374,9 +377,9 @@ export class PlateSculptElement extends HTMLElement {
       this.dispatchEvent(new Event('load'));
     });
     view.addEventListener('missed', () => { this.#el('.status').textContent = 'That click missed the surface.'; });
-    if (REGION_ATTRIBUTES.some((a) => this.hasAttribute(a))) {
+    for (const name of SETTING_NAMES.filter((a) => this.hasAttribute(a))) {
       try {
-        this.#applyRegion();
+        this.#applySetting(name);
       } catch (error) {
         view.startError ??= error;
       }
@@ -395,6 +398,6 @@ export class PlateSculptElement extends HTMLElement {
     fillReadouts(this.#root, r);
     const slider = this.#el('input[type=range]');
     if (slider && this.#view) slider.value = String(this.#view.plate().q);
-    this.#el('.status').textContent = statusSentence(r, { long: false });
+    if (this.#view) this.#el('.status').textContent = statusSentence(this.#view, { long: false });
   }
 }

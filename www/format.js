@@ -20,19 +20,11 @@ export function fillReadouts(root, r) {
 }
 
 /**
- * The status sentence for readouts `r`: `long` for the demo page, short for
- * an embedded element. `meshName` prefixes it on a mesh file.
+ * The status sentence under a view: `long` for the demo page, short for an
+ * embedded element. The core writes it (one copy, shared with its tests).
  */
-export function statusSentence(r, { meshName = '', long = true } = {}) {
-  const mesh = meshName ? `${meshName}: ` : '';
-  if (r.closed) {
-    return long
-      ? `${mesh}Region closed: ${r.region} vertices move by up to ${plain(r.max)}. Drag the sliders, or click to start a new boundary.`
-      : `${mesh}m = ${plain(r.m)}; ${r.region} vertices move by up to ${plain(r.max)}.`;
-  }
-  if (r.points === 0) return `${mesh}${long ? 'Click on the surface to place boundary points.' : 'Click the surface to draw a boundary.'}`;
-  const placed = `${r.points} point${r.points === 1 ? '' : 's'}`;
-  return `${mesh}${long ? `${placed} placed. Press Enter or click the first point to close.` : `${placed}; Enter or a long press closes.`}`;
+export function statusSentence(view, { long = true } = {}) {
+  return view.status(long);
 }
 
 /** The message of anything thrown. */

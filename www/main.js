@@ -121,7 +121,7 @@ function updateReadouts(r = view.readouts()) {
   $('exact-at').textContent = r.exactAt ? `at (${r.exactAt.map((c) => plain(c)).join(', ')})` : '';
   if (!r.solving) $('solving').hidden = true;
   if (r.failure) showAlert(`The solve failed: ${r.failure}`);
-  status.textContent = statusSentence(r, { meshName: view.meshName });
+  status.textContent = statusSentence(view);
   updateTeaching(r);
 }
 

@@ -6,6 +6,34 @@ import type { PlateSculpt, Readouts, Plate, MappingView, Profile } from './pkg/p
 
 export type { Readouts, Plate, MappingView, Profile };
 
+// generated from src/scene/controls.rs: settings (regenerate: PLATE_SCULPT_REGENERATE=1 cargo test --test generated)
+/** A setting's key (`SETTINGS` in controls.generated.js). */
+export type SettingKey = 'E' | 'nu' | 'h' | 'q' | 'dir' | 'model' | 'map' | 'mirror' | 'refine';
+/** The element's attributes that set a setting. */
+export type SettingAttribute = 'model' | 'map' | 'mirror';
+/** The values each setting takes, as `set(key, value)` takes them. */
+export interface SettingValues {
+  /** Young's modulus E (> 0). Default 10000. */
+  E: number | string;
+  /** Poisson's ratio μ (-1 < μ < 1; 0.5 and above is accepted as non-physical). Default 0.3. */
+  nu: number | string;
+  /** Thickness h (> 0). Default 0.1. */
+  h: number | string;
+  /** The force per unit area along its direction (negative pushes). Default 100. */
+  q: number | string;
+  /** The force's direction: an axis, or each point's own normal. Default z. */
+  dir: 'z' | 'x' | 'y' | 'normal';
+  /** The deformation shown and applied: the paper's closed form through the disk map, the same scaled by the region's size (an estimate), or the clamped plate solved on the region. Default paper. */
+  model: 'paper' | 'size-aware' | 'exact';
+  /** The disk map: radial where the region allows it, the paper's rays (star-shaped regions only), or harmonic (any simple region). Default auto. */
+  map: 'auto' | 'radial' | 'harmonic';
+  /** Deforms the boundary's mirror image too, across the plane x = 0, y = 0 or z = 0 through the surface's (or the mesh's) centre. Default off. */
+  mirror: 'off' | 'x' | 'y' | 'z' | '';
+  /** How a small region on a mesh file is refined before it deforms: to 1500 vertices where it has fewer, not at all, or to this many vertices. Default auto. */
+  refine: 'auto' | 'off' | number | `${number}`;
+}
+// end of generated settings
+
 /** A force direction as the sliders and links name it. */
 export type ForceAxis = 'x' | 'y' | 'z' | 'normal';
 /** A mesh file format. */
@@ -120,6 +148,12 @@ export class PlateSculptView extends EventTarget {
   readouts(): Readouts;
   plate(): Plate;
   describe(): string;
+  /** The status line: what to do next, and how far a closed region moves (`long`, the default, for a full page). */
+  status(long?: boolean): string;
+  /** Sets any setting by its key: a number, or one of its names. */
+  set<K extends SettingKey>(key: K, value: SettingValues[K]): void;
+  /** A setting's value now, as `set` takes it. */
+  setting(key: SettingKey): string;
   mappingView(): MappingView;
   profile(): Profile;
   shareState(views?: string): string;
@@ -174,9 +208,8 @@ export class PlateSculptView extends EventTarget {
 /**
  * `<plate-sculpt preset="fig5c" controls="compact" height="360">`; attributes
  * `preset`, `surface`, `state`, `controls`, `height`, `webgl2`, `loading`
- * ('lazy' or 'eager'), `poster`, `alt`, `model` ('paper', 'size-aware',
- * 'exact'), `map` ('auto', 'radial', 'harmonic'), `mirror` ('x', 'y', 'z',
- * or empty for the surface's own plane).
+ * ('lazy' or 'eager'), `poster`, `alt`, and the settings' (`SettingAttribute`:
+ * the values of `SettingValues`; removing one sets its default).
  */
 export class PlateSculptElement extends HTMLElement {
   static readonly observedAttributes: string[];

@@ -278,10 +278,16 @@ export class PlateSculptView extends EventTarget {
   readouts() { return this.#session.readouts(); }
   plate() { return this.#session.plate(); }
   describe() { return this.#session.describe(); }
+  /** The status line: what to do next, and how far a closed region moves (`long` for a full page). */
+  status(long = true) { return this.#session.status(long); }
+  /** A setting's value now (see `SETTINGS` in controls.generated.js), as `set` takes it. */
+  setting(key) { return this.#session.setting(key); }
   mappingView() { return this.#session.mappingView(); }
   profile() { return this.#session.profile(); }
   shareState(views = '') { return this.#session.shareState(views); }
 
+  /** Sets any setting by its key (see `SETTINGS` in controls.generated.js): a number, or one of its names. */
+  set(key, value) { return this.#edit((s) => s.set(key, String(value))); }
   setMaterial(e, nu, h) { return this.#edit((s) => s.setMaterial(e, nu, h)); }
   setForce(q, direction) { return this.#edit((s) => s.setForce(q, direction)); }
   setSurface(name, resolution) { return this.#edit((s) => s.setSurface(name, resolution)); }

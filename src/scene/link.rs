@@ -9,13 +9,11 @@
 //! | `res` | quads per side, 1 to 1024 |
 //! | `pts` | boundary points in the surface's chart: `s,t;s,t;…` (at most 256) |
 //! | `closed` | `1` when the boundary is closed |
-//! | `E`, `nu`, `h` | the material |
-//! | `q`, `dir` | the force and its direction (`x`, `y`, `z`, `normal`) |
+//! | `E`, `nu`, `h` | the material (settings, parsed as numbers) |
+//! | `q`, `dir` | the force and its direction (settings: `x`, `y`, `z`, `normal`) |
 //! | `cam` | `yaw,pitch,zoom` (zoom: times the framing distance) |
 //! | `views` | teaching views shown: `mapping,profile,formulas,colours,difference` |
-//! | `model` | `paper`, `size-aware` or `exact` |
-//! | `map` | the disk map: `radial`, `harmonic` or `auto` |
-//! | `mirror` | a mirror plane through the centre: `x`, `y` or `z` |
+//! | the settings' link keys | see [`controls::SETTINGS`]: `model`, `map`, `mirror`, … |
 //!
 //! Unknown keys and unknown view names are ignored with a warning; any
 //! other problem (a bad number, a repeated key, a stray character, a link
@@ -26,9 +24,9 @@
 //! significant digits, so that an accepted link is exactly the scene its
 //! own link (the page's Copy link) gives again.
 
+use super::controls::{self, PlatePart, Rule, SETTINGS};
 use super::spec::{ForceSpec, SceneSpec, SpecBoundary};
 use crate::geometry::surfaces::{BuiltinSurface, MAX_RESOLUTION};
-use crate::names::UnknownName;
 use crate::plate::ForceDirection;
 use glam::DVec2;
 use std::fmt::Write;
@@ -97,6 +95,36 @@ impl SceneSpec {
                 return Err(LinkError::Repeated(clip(key)));
             }
             seen.push(key);
+            if let Some(setting) = SETTINGS.iter().find(|s| s.link == Some(key)) {
+                let key = setting.key;
+                if value.is_empty() {
+                    return Err(bad(key, "it has no value".into()));
+                }
+                match setting.rule {
+                    Rule::Plate(PlatePart::YoungsModulus) => {
+                        scene.material[0] = Some(number(key, value)?)
+                    }
+                    Rule::Plate(PlatePart::PoissonRatio) => {
+                        scene.material[1] = Some(number(key, value)?)
+                    }
+                    Rule::Plate(PlatePart::Thickness) => {
+                        scene.material[2] = Some(number(key, value)?)
+                    }
+                    Rule::Plate(PlatePart::Force) => q = Some(number(key, value)?),
+                    Rule::Plate(PlatePart::Direction) => {
+                        direction = Some(
+                            value
+                                .parse::<ForceDirection>()
+                                .map_err(|_| bad(key, "it must be x, y, z or normal".into()))?,
+                        )
+                    }
+                    Rule::Scene { .. } => {
+                        let value = setting.check(value).map_err(|e| bad(key, e.to_string()))?;
+                        scene.settings.push((key, value.into_owned()));
+                    }
+                }
+                continue;
+            }
             match key {
                 "preset" => scene.preset = Some(word("preset", value)?),
                 "surface" => scene.surface = Some(word("surface", value)?),
@@ -116,17 +144,6 @@ impl SceneSpec {
                         _ => return Err(bad("closed", "it must be 0 or 1".into())),
                     }
                 }
-                "E" => scene.material[0] = Some(number("E", value)?),
-                "nu" => scene.material[1] = Some(number("nu", value)?),
-                "h" => scene.material[2] = Some(number("h", value)?),
-                "q" => q = Some(number("q", value)?),
-                "dir" => {
-                    direction = Some(
-                        value
-                            .parse::<ForceDirection>()
-                            .map_err(|_| bad("dir", "it must be x, y, z or normal".into()))?,
-                    )
-                }
                 "cam" => {
                     let parts: Vec<f64> = value
                         .split(',')
@@ -137,27 +154,6 @@ impl SceneSpec {
                         [_, _, _] => return Err(bad("cam", "its zoom must be positive".into())),
                         _ => return Err(bad("cam", "it needs yaw,pitch,zoom".into())),
                     }
-                }
-                "model" => {
-                    scene.model = Some(
-                        value
-                            .parse()
-                            .map_err(|e: UnknownName| bad("model", e.to_string()))?,
-                    )
-                }
-                "map" => {
-                    scene.map = Some(
-                        value
-                            .parse()
-                            .map_err(|e: UnknownName| bad("map", e.to_string()))?,
-                    )
-                }
-                "mirror" => {
-                    scene.mirror = Some(
-                        value
-                            .parse()
-                            .map_err(|e: UnknownName| bad("mirror", e.to_string()))?,
-                    )
                 }
                 "views" => {
                     let mut views = Vec::new();
@@ -244,14 +240,10 @@ impl SceneSpec {
         if let Some(views) = &self.views {
             put("views", &views.join(","));
         }
-        if let Some(model) = self.model {
-            put("model", model.name());
-        }
-        if let Some(map) = self.map {
-            put("map", map.name());
-        }
-        if let Some(axis) = self.mirror {
-            put("mirror", axis.name());
+        for (key, value) in &self.settings {
+            if let Some(link) = controls::setting(key).ok().and_then(|s| s.link) {
+                put(link, value);
+            }
         }
         out
     }
@@ -369,12 +361,13 @@ mod tests {
             },
             camera: Some([-0.5, 0.62, 1.25]),
             views: Some(vec!["mapping", "colours"]),
-            model: Some(crate::scene::Model::Exact),
-            map: Some(crate::scene::MapChoice::Harmonic),
-            mirror: Some(crate::geometry::mirror::Axis::X),
+            settings: vec![
+                ("model", "exact".into()),
+                ("map", "harmonic".into()),
+                ("mirror", "x".into()),
+            ],
             compare: false,
             solve_vertices: None,
-            refine: None,
         };
         let hash = scene.to_link();
         assert_eq!(
@@ -463,9 +456,11 @@ mod tests {
             },
             camera: Some([-(f32::MAX as f64), -(f32::MAX as f64), f32::MAX as f64]),
             views: Some(VIEWS.to_vec()),
-            model: Some(crate::scene::Model::SizeAware),
-            map: Some(crate::scene::MapChoice::Harmonic),
-            mirror: Some(crate::geometry::mirror::Axis::X),
+            settings: vec![
+                ("model", "size-aware".into()),
+                ("map", "harmonic".into()),
+                ("mirror", "x".into()),
+            ],
             ..SceneSpec::default()
         };
         let link = scene.to_link();

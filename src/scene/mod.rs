@@ -7,6 +7,9 @@
 //! same [`Scene`], and every product rule about it lives here, with native
 //! tests:
 //!
+//! - [`controls`]: every setting a visitor can change and every readout,
+//!   declared once (the link, the element, the command line and the docs
+//!   read or are generated from it);
 //! - [`edit`]: the [`Scene`] and every edit on it (points, plate, apply,
 //!   undo, redo, reset, export);
 //! - [`close`]: closing the boundary into a region: its maps, the mirror
@@ -27,6 +30,7 @@
 //!   for a scene's region.
 
 pub mod close;
+pub mod controls;
 pub mod edit;
 pub mod history;
 pub mod link;

@@ -2,9 +2,10 @@
 //! entries, and the sentence that describes the scene for the canvas's
 //! text alternative.
 //!
-//! A new readout is one field and one entry here, plus the element that
-//! shows it: the browser's conversion and the page's display go over
-//! [`Readouts::entries`] by name.
+//! A new readout is one field and one entry here, its line in
+//! [`super::controls::READOUTS`] (its key, unit and doc; a test holds the
+//! two lists equal), plus the element that shows it: the browser's
+//! conversion and the page's display go over [`Readouts::entries`] by name.
 
 use super::edit::{Scene, Source};
 use super::placement::Placement;
@@ -205,12 +206,6 @@ impl Readouts {
         self.normal_amplitude
             .map_or(self.amplitude.length(), f64::abs)
     }
-
-    /// The exact plate's largest displacement (a length), once solved.
-    pub fn exact_max(&self) -> Option<f64> {
-        self.exact
-            .map(|e| e.weight_max * self.amplitude_magnitude())
-    }
 }
 
 impl Scene {
@@ -319,6 +314,69 @@ impl Scene {
     }
 }
 
+impl Scene {
+    /// The status line under the view: what to do next, and on a closed
+    /// region how far it moves; `long` for the demo page, short for an
+    /// embedded element. The one copy of it: both shells show this.
+    pub fn status(&self, direction: ForceDirection, long: bool) -> String {
+        let r = self.readouts();
+        let mesh = match self.source() {
+            Source::Imported { name, .. } => format!("{name}: "),
+            Source::Builtin(_) => String::new(),
+        };
+        let text = if r.centre.is_some() {
+            let (n, max) = (r.region_vertices, plain(r.max_displacement));
+            if long {
+                format!(
+                    "Region closed: {n} vertices move by up to {max}. Drag the sliders, or click to start a new boundary."
+                )
+            } else {
+                let m = plain(r.signed_amplitude(direction));
+                format!("m = {m}; {n} vertices move by up to {max}.")
+            }
+        } else if r.points == 0 {
+            if long {
+                "Click on the surface to place boundary points.".to_string()
+            } else {
+                "Click the surface to draw a boundary.".to_string()
+            }
+        } else {
+            let placed = match r.points {
+                1 => "1 point".to_string(),
+                n => format!("{n} points"),
+            };
+            if long {
+                format!("{placed} placed. Press Enter or click the first point to close.")
+            } else {
+                format!("{placed}; Enter or a long press closes.")
+            }
+        };
+        format!("{mesh}{text}")
+    }
+}
+
+/// A number as the readouts show it: 6 significant digits, then the
+/// shortest form that reads back (JavaScript's `String(Number(x.toPrecision(6)))`).
+pub fn plain(x: f64) -> String {
+    if !x.is_finite() {
+        return format!("{x}");
+    }
+    let rounded: f64 = format!("{x:.5e}").parse().unwrap_or(x);
+    let size = rounded.abs();
+    if rounded == 0.0 {
+        "0".into()
+    } else if (1e-6..1e21).contains(&size) {
+        format!("{rounded}")
+    } else {
+        // JavaScript's exponent form: 1.5e-7, 1e+21.
+        let text = format!("{rounded:e}");
+        match text.split_once('e') {
+            Some((mantissa, exp)) if !exp.starts_with('-') => format!("{mantissa}e+{exp}"),
+            _ => text,
+        }
+    }
+}
+
 /// `x` to `digits` significant digits, without an exponent for everyday sizes.
 fn significant(x: f64, digits: i32) -> String {
     if x == 0.0 || !x.is_finite() {
@@ -369,13 +427,55 @@ mod tests {
     }
 
     #[test]
-    fn entries_name_every_readout_once() {
+    fn the_status_line_follows_the_edits() {
+        let mut scene = Scene::new(BuiltinSurface::Plane, 32);
+        let both = |scene: &Scene| [true, false].map(|long| scene.status(ForceDirection::Z, long));
+        assert_eq!(
+            both(&scene),
+            [
+                "Click on the surface to place boundary points.",
+                "Click the surface to draw a boundary."
+            ]
+        );
+        scene.add_chart_point(DVec2::new(-2.0, -1.5)).unwrap();
+        assert_eq!(both(&scene)[1], "1 point; Enter or a long press closes.");
+        scene.add_chart_point(DVec2::new(2.0, -1.5)).unwrap();
+        scene.add_chart_point(DVec2::new(0.0, 2.0)).unwrap();
+        assert_eq!(
+            both(&scene)[0],
+            "3 points placed. Press Enter or click the first point to close."
+        );
+        scene.close().unwrap();
+        let [long, short] = both(&scene);
+        assert!(
+            long.starts_with("Region closed: ") && long.contains(" vertices move by up to 1.70"),
+            "{long}"
+        );
+        assert!(short.starts_with("m = 1.70625; "), "{short}");
+    }
+
+    #[test]
+    fn plain_numbers_are_as_javascript_writes_them() {
+        assert_eq!(plain(1.706250001), "1.70625");
+        assert_eq!(plain(0.9157509157), "0.915751");
+        assert_eq!(plain(4513.0), "4513");
+        assert_eq!(plain(123456789.0), "123457000");
+        assert_eq!(plain(-0.000123456789), "-0.000123457");
+        assert_eq!(plain(1.5e-7), "1.5e-7");
+        assert_eq!(plain(2.5e22), "2.5e+22");
+        assert_eq!(plain(0.0), "0");
+    }
+
+    #[test]
+    fn entries_name_every_readout_once_in_the_tables_order() {
         let scene = Scene::new(BuiltinSurface::Plane, 8);
         let entries = scene.readouts().entries(ForceDirection::Z);
-        let mut names: Vec<_> = entries.iter().map(|(n, _)| *n).collect();
-        names.sort_unstable();
-        names.dedup();
-        assert_eq!(names.len(), entries.len());
+        let names: Vec<_> = entries.iter().map(|(n, _)| *n).collect();
+        let table: Vec<_> = crate::scene::controls::READOUTS
+            .iter()
+            .map(|r| r.key)
+            .collect();
+        assert_eq!(names, table);
         assert!(entries.contains(&("D", Value::Number(Material::PAPER_BASE.rigidity()))));
     }
 

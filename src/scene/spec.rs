@@ -8,11 +8,9 @@
 //! out keeps the start's value: a figure's own parameters, or the paper's
 //! base case.
 
-use super::close::Refine;
+use super::controls::{self, Rule, SettingError};
 use super::edit::{Scene, SceneError};
 use super::presets::{self, CameraPose};
-use super::region::{MapChoice, Model};
-use crate::geometry::mirror::Axis;
 use crate::geometry::surfaces::{BuiltinSurface, DEFAULT_RESOLUTION, ResolutionError};
 use crate::names::UnknownName;
 use crate::plate::{ForceDirection, Load, Material, PlateError};
@@ -95,19 +93,14 @@ pub struct SceneSpec {
     pub camera: Option<[f64; 3]>,
     /// The teaching views shown (names from [`super::link::VIEWS`]).
     pub views: Option<Vec<&'static str>>,
-    /// The model shown and applied.
-    pub model: Option<Model>,
-    /// The disk map.
-    pub map: Option<MapChoice>,
-    /// The mirror plane, if the mirror is on.
-    pub mirror: Option<Axis>,
+    /// The scene's own settings ([`controls::SETTINGS`] with a
+    /// [`Rule::Scene`]) by key, as given, applied in this order.
+    pub settings: Vec<(&'static str, String)>,
     /// Also solve the exact plate when another model is shown (the command
     /// line's `--compare`; not part of a link).
     pub compare: bool,
     /// Vertices of a chart region's solve mesh (not part of a link).
     pub solve_vertices: Option<u32>,
-    /// How small regions on a mesh are refined (not part of a link).
-    pub refine: Option<Refine>,
 }
 
 /// Why a spec cannot be built. Each shell words the context itself (a
@@ -151,6 +144,14 @@ pub enum SpecError {
     /// The model, map or mirror cannot be used on this scene.
     #[error("{0}")]
     Setting(SceneError),
+    /// A setting's value is not one its rule takes.
+    #[error("{error}")]
+    Value {
+        /// The setting.
+        key: &'static str,
+        /// Why.
+        error: SettingError,
+    },
     /// A spec for an existing scene (an imported mesh) names a start.
     #[error("a figure or a built-in surface cannot be combined with a mesh file")]
     StartGiven,
@@ -227,23 +228,21 @@ impl SceneSpec {
         .map_err(SpecError::Material)?;
         let (load, direction) = self.load(scene.load());
         scene.set_plate(material, load).map_err(SpecError::Force)?;
-        if let Some(refine) = self.refine {
-            scene.set_refine(refine);
-        }
         if let Some(n) = self.solve_vertices {
             scene.set_solve_vertices(n);
         }
         if self.compare {
             scene.set_compare(true).map_err(SpecError::Setting)?;
         }
-        if let Some(model) = self.model {
-            scene.set_model(model).map_err(SpecError::Setting)?;
-        }
-        if let Some(map) = self.map {
-            scene.set_map_choice(map).map_err(SpecError::Setting)?;
-        }
-        if self.mirror.is_some() {
-            scene.set_mirror(self.mirror).map_err(SpecError::Setting)?;
+        for (key, value) in &self.settings {
+            let setting =
+                controls::setting(key).map_err(|error| SpecError::Value { key, error })?;
+            if let Rule::Scene { apply, .. } = setting.rule {
+                apply(&mut scene, value).map_err(|error| match error {
+                    SettingError::Scene(e) => SpecError::Setting(e),
+                    error => SpecError::Value { key, error },
+                })?;
+            }
         }
         if !self.boundary.is_empty() {
             scene.clear();

@@ -14,22 +14,21 @@
 pub mod draw;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figure;
+mod settings;
 
 use crate::geometry::camera::{CameraPose, OrbitCamera};
 use crate::geometry::mesh::MeshError;
-use crate::geometry::mirror::Axis;
 use crate::geometry::pick;
 use crate::geometry::surfaces::{BuiltinSurface, DEFAULT_RESOLUTION, ResolutionError};
 use crate::io::{ImportError, MeshFormat};
 use crate::names::UnknownName;
 use crate::plate::{ForceDirection, Material, PlateError};
 use crate::render::View;
+use crate::scene::controls::{self, Rule};
 use crate::scene::link::{self, LinkError};
 use crate::scene::spec::{Built, ForceSpec, SpecBoundary, SpecError};
 use crate::scene::teaching::{self, MappingView, Profile};
-use crate::scene::{
-    MapChoice, Model, Readouts, Scene, SceneError, SceneSpec, Shading, Source, Value, presets,
-};
+use crate::scene::{Readouts, Scene, SceneError, SceneSpec, Shading, Source, Value, presets};
 use draw::{Changes, OverlayOptions};
 use glam::{Vec2, Vec3};
 
@@ -63,6 +62,9 @@ pub enum SessionError {
     /// A mesh that cannot be exported.
     #[error("{0}")]
     Export(#[from] MeshError),
+    /// A setting's value that its rule refuses.
+    #[error("{0}")]
+    Setting(#[from] crate::scene::controls::SettingError),
     /// A canvas position that is not a number.
     #[error("the click position is not a number")]
     BadPixel,
@@ -372,6 +374,11 @@ impl Session {
         self.scene.describe(self.direction)
     }
 
+    /// The status line under the view (`long` for the demo page).
+    pub fn status(&self, long: bool) -> String {
+        self.scene.status(self.direction, long)
+    }
+
     /// Switches to the built-in surface `name` at `resolution` quads per
     /// side (default 160); the boundary is cleared, the parameters kept.
     pub fn set_surface(&mut self, name: &str, resolution: Option<u32>) -> Result<(), SessionError> {
@@ -483,12 +490,18 @@ impl Session {
                     .collect(),
             ),
             // Only what differs from the defaults, so that links stay short.
-            model: Some(self.scene.model()).filter(|m| *m != Model::Paper),
-            map: Some(self.scene.map_choice()).filter(|m| *m != MapChoice::Auto),
-            mirror: self.scene.mirror(),
+            settings: controls::SETTINGS
+                .iter()
+                .filter(|s| s.link.is_some())
+                .filter_map(|s| match s.rule {
+                    Rule::Scene { current, .. } => Some((s, current(&self.scene))),
+                    Rule::Plate(_) => None,
+                })
+                .filter(|(s, value)| s.default != value)
+                .map(|(s, value)| (s.key, value))
+                .collect(),
             compare: false,
             solve_vertices: None,
-            refine: None,
         }
         .to_link()
     }
@@ -533,32 +546,19 @@ impl Session {
     /// Shows (and will apply) the model named `name`: "paper",
     /// "size-aware" or "exact".
     pub fn set_model(&mut self, name: &str) -> Result<(), SessionError> {
-        let model: Model = name.parse()?;
-        self.scene.set_model(model)?;
-        self.region_changed();
-        Ok(())
+        self.set_setting("model", name)
     }
 
     /// Asks for the disk map named `name`: "radial", "harmonic" or "auto".
     /// A closed region closes again with it; on failure nothing changes.
     pub fn set_map(&mut self, name: &str) -> Result<(), SessionError> {
-        let choice: MapChoice = name.parse()?;
-        self.scene.set_map_choice(choice)?;
-        self.region_changed();
-        Ok(())
+        self.set_setting("map", name)
     }
 
     /// Turns the mirror on across the plane named `axis` ("x", "y", "z",
     /// or "" for the surface's own default) or off (None).
     pub fn set_mirror(&mut self, axis: Option<&str>) -> Result<(), SessionError> {
-        let axis = match axis {
-            None => None,
-            Some("") => Some(self.scene.default_mirror_axis()),
-            Some(name) => Some(name.parse::<Axis>()?),
-        };
-        self.scene.set_mirror(axis)?;
-        self.region_changed();
-        Ok(())
+        self.set_setting("mirror", axis.unwrap_or("off"))
     }
 
     /// Colours by the difference from the exact plate (the colour map's

@@ -2,6 +2,7 @@
 //! out, what is refused and what is kept.
 
 use super::*;
+use crate::geometry::mirror::Axis;
 use crate::plate::Load;
 use glam::DVec3;
 

@@ -10,18 +10,67 @@ use wasm_bindgen::prelude::wasm_bindgen;
 
 #[wasm_bindgen(typescript_custom_section)]
 const SHAPES: &'static str = r#"
+// generated from src/scene/controls.rs: readouts (regenerate: PLATE_SCULPT_REGENERATE=1 cargo test --test generated)
 /** The readouts; `m` is signed along the force's direction. */
 export interface Readouts {
-  D: number; m: number; amplitude: [number, number, number]; max: number;
-  region: number; closed: boolean; centre: [number, number, number] | null;
-  warnings: string[]; points: number; undo: number; redo: number; units: string;
-  model: 'paper' | 'size-aware' | 'exact'; shown: 'paper' | 'size-aware' | 'exact';
-  map: 'radial' | 'harmonic' | null; regions: number[]; solving: boolean;
-  paper: number; estimate: number | null; estimateNote: string | null;
-  exact: number | null; exactCentre: number | null; ratio: number | null; shape: number | null;
-  exactAt: [number, number, number] | null; exactVertices: number | null; exactSeconds: number | null;
+  /** Flexural rigidity D = E h³ / (12 (1 − μ²)). */
+  D: number;
+  /** The amplitude m = q / (64 D), signed along the force's direction. */
+  m: number;
+  /** Where the region's centre O moves: m as a vector. */
+  amplitude: [number, number, number];
+  /** The largest displacement of any vertex. */
+  max: number;
+  /** Vertices strictly inside the region (0 while the boundary is open). */
+  region: number;
+  /** Whether the boundary is closed. */
+  closed: boolean;
+  /** The region's centre O, once closed. */
+  centre: [number, number, number] | null;
+  /** What is allowed but worth saying (a non-physical μ). */
+  warnings: string[];
+  /** Boundary points placed. */
+  points: number;
+  /** Applied deformations that can be undone. */
+  undo: number;
+  /** Undone deformations that can be redone. */
+  redo: number;
+  /** The units lengths are in, in words. */
+  units: string;
+  /** The model asked for. */
+  model: 'paper' | 'size-aware' | 'exact';
+  /** The model the displacement shows (the paper's while the asked one is solved). */
+  shown: 'paper' | 'size-aware' | 'exact';
+  /** The drawn region's disk map, once closed. */
+  map: 'radial' | 'harmonic' | null;
+  /** Vertices in each region: the drawn one, then its mirror image. */
+  regions: number[];
+  /** Whether a solve the model or the views need is running. */
+  solving: boolean;
+  /** The paper's largest displacement. */
+  paper: number;
+  /** The size-aware estimate m R⁴, signed along the force. */
+  estimate: number | null;
+  /** Why the estimate is poor here (a region that is not convex). */
+  estimateNote: string | null;
+  /** The exact plate's largest displacement, signed along the force. */
+  exact: number | null;
+  /** The exact plate's displacement at O. */
+  exactCentre: number | null;
+  /** The paper's largest displacement over the exact one's. */
+  ratio: number | null;
+  /** The L∞ distance of the two shapes, each over its own maximum. */
+  shape: number | null;
+  /** Where the exact plate moves most. */
+  exactAt: [number, number, number] | null;
+  /** Vertices of the exact plate's solve mesh. */
+  exactVertices: number | null;
+  /** How long the exact solve took. */
+  exactSeconds: number | null;
+  /** Why a solve failed, if one did. */
   failure: string | null;
 }
+// end of generated readouts
 /** The plate parameters as the sliders show them. */
 export interface Plate { E: number; nu: number; h: number; q: number; axis: 'x' | 'y' | 'z' | 'normal'; }
 /** The mapping inset's data; points are [s, t] in the chart or [u, v] in the disk. */

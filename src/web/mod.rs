@@ -146,6 +146,24 @@ impl PlateSculpt {
         self.session.describe()
     }
 
+    /// The status line under the view: what to do next, and how far a
+    /// closed region moves; `long` for a full page, short for an element.
+    pub fn status(&self, long: bool) -> String {
+        self.session.status(long)
+    }
+
+    /// Sets any setting by its key (see `controls.generated.js`): `value`
+    /// in the words of its link key and attribute. Throws with the reason,
+    /// and changes nothing, on a value its rule refuses.
+    pub fn set(&mut self, key: &str, value: &str) -> Result<(), JsError> {
+        self.edit(|s| s.set_setting(key, value))
+    }
+
+    /// A setting's value now, as `set` takes it.
+    pub fn setting(&self, key: &str) -> Result<String, JsError> {
+        self.session.setting(key).map_err(error)
+    }
+
     /// This session's id, as carried by the `plate-sculpt-device-lost`
     /// event that is dispatched on `window` when its GPU device is lost.
     #[wasm_bindgen(getter)]

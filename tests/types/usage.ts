@@ -12,6 +12,10 @@ export async function embed(canvas: HTMLCanvasElement): Promise<number> {
   view.addEventListener('error', (event) => console.log(event.detail.doing, event.detail.message, event.detail.type));
   view.setMaterial(20000, 0.3, 0.1);
   view.setForce(-120, 'normal');
+  view.set('model', 'exact');
+  view.set('mirror', '');
+  view.set('E', 20000);
+  const status: string = view.status(false) + view.setting('map');
   const glb: Uint8Array = view.exportMesh('glb');
   const plate = view.plate();
   const axis: 'x' | 'y' | 'z' | 'normal' = plate.axis;
@@ -33,7 +37,7 @@ export async function embed(canvas: HTMLCanvasElement): Promise<number> {
   });
   const snapshot: Blob | undefined = await element?.toBlob('image/webp', 0.9);
   view.destroy();
-  return glb.length + plate.E + axis.length + (inner ? 1 : 0) + view.readouts().undo + names.length + png.size + held + module.length + (snapshot?.size ?? 0);
+  return status.length + glb.length + plate.E + axis.length + (inner ? 1 : 0) + view.readouts().undo + names.length + png.size + held + module.length + (snapshot?.size ?? 0);
 }
 
 // The declarations describe the implementation: every declared member of

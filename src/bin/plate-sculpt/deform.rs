@@ -2,9 +2,11 @@
 //! preset), its statistics as JSON, queries, and the deformed mesh.
 
 use crate::parse;
+use crate::settings::SettingArgs;
 use clap::Args;
 use plate_sculpt::io::{self, MeshFormat};
 use plate_sculpt::plate::{ForceDirection, Load};
+use plate_sculpt::scene::controls::{self, PlatePart, Rule};
 use plate_sculpt::scene::spec::{ForceSpec, SpecBoundary, SpecError};
 use plate_sculpt::scene::{Scene, SceneSpec};
 use serde::Serialize;
@@ -34,15 +36,6 @@ pub struct DeformArgs {
     /// Boundary points "x,y,z;x,y,z;...", snapped to the surface, closed from the last to the first.
     #[arg(long, allow_hyphen_values = true, required_unless_present = "preset")]
     boundary: Option<String>,
-    /// Young's modulus E (> 0; default 10000).
-    #[arg(long = "E", allow_hyphen_values = true)]
-    youngs_modulus: Option<f64>,
-    /// Poisson's ratio μ (-1 < μ < 1; 0.5 and above is accepted as non-physical; default 0.3).
-    #[arg(long = "nu", allow_hyphen_values = true)]
-    poisson_ratio: Option<f64>,
-    /// Thickness h (> 0; default 0.1).
-    #[arg(long = "h", allow_hyphen_values = true)]
-    thickness: Option<f64>,
     /// Force per unit area "qx,qy,qz" (default 0,0,100).
     #[arg(long, allow_hyphen_values = true)]
     force: Option<String>,
@@ -60,32 +53,18 @@ pub struct DeformArgs {
     /// Evaluate the displacement at surface points "x,y,z;..." from the map itself.
     #[arg(long, allow_hyphen_values = true)]
     query: Option<String>,
-    /// The deformation --out, the stats and the figures use: paper (the
-    /// closed form through the disk map), size-aware (scaled by the
-    /// region's size, an estimate) or exact (the clamped plate solved on the
-    /// region).
-    #[arg(long, default_value = "paper")]
-    model: String,
     /// Also solve the exact plate and report it beside the model: the
     /// stats gain "exact" and "size_aware", each query an "exact".
     #[arg(long)]
     compare: bool,
-    /// The disk map: radial (the paper's rays; star-shaped regions only),
-    /// harmonic (any simple region) or auto (radial where it can).
-    #[arg(long, default_value = "auto")]
-    map: String,
-    /// Deform the boundary's mirror image too, across the plane x = 0,
-    /// y = 0 or z = 0 through the surface's (or the mesh's) centre.
-    #[arg(long)]
-    mirror: Option<String>,
     /// Vertices of the exact plate's and the harmonic map's solve mesh on a
     /// built-in surface (default 20000).
     #[arg(long)]
     solve_vertices: Option<u32>,
-    /// Refine a small region on a mesh file before it deforms: auto (to
-    /// 1500 vertices where it has fewer), off, or the vertex count to reach.
-    #[arg(long, default_value = "auto")]
-    refine: String,
+    /// The settings' flags (--E, --nu, --h, --model, --map, --mirror,
+    /// --refine), from the library's table.
+    #[command(flatten)]
+    settings: SettingArgs,
 }
 
 #[derive(Serialize)]
@@ -276,6 +255,25 @@ fn build(args: &DeformArgs) -> Result<Scene, String> {
         Some(text) => parse::points(text).map_err(|e| format!("--boundary: {e}"))?,
         None => Vec::new(),
     };
+    let mut material = [None; 3];
+    let mut settings = Vec::new();
+    for (setting, value) in &args.settings.given {
+        let flag = setting.flag.unwrap_or(setting.key);
+        let value = setting.check(value).map_err(|e| format!("--{flag}: {e}"))?;
+        match setting.rule {
+            Rule::Plate(part) => {
+                let slot = match part {
+                    PlatePart::YoungsModulus => 0,
+                    PlatePart::PoissonRatio => 1,
+                    PlatePart::Thickness => 2,
+                    // The force is --force or --normal-force: a vector, not a slider.
+                    PlatePart::Force | PlatePart::Direction => continue,
+                };
+                material[slot] = value.parse().ok();
+            }
+            Rule::Scene { .. } => settings.push((setting.key, value.into_owned())),
+        }
+    }
     let spec = SceneSpec {
         preset: args.preset.clone(),
         surface: args.surface.clone(),
@@ -285,21 +283,13 @@ fn build(args: &DeformArgs) -> Result<Scene, String> {
         },
         closed: !boundary.is_empty(),
         boundary: SpecBoundary::Near(boundary),
-        material: [args.youngs_modulus, args.poisson_ratio, args.thickness],
+        material,
         force,
         camera: None,
         views: None,
-        model: Some(args.model.parse().map_err(|e| format!("--model: {e}"))?),
-        map: Some(args.map.parse().map_err(|e| format!("--map: {e}"))?),
-        mirror: args
-            .mirror
-            .as_deref()
-            .map(str::parse)
-            .transpose()
-            .map_err(|e| format!("--mirror: {e}"))?,
+        settings,
         compare: args.compare,
         solve_vertices: args.solve_vertices,
-        refine: Some(args.refine.parse().map_err(|e| format!("--refine: {e}"))?),
     };
     let built = match &args.input {
         Some(path) => {
@@ -319,6 +309,13 @@ fn build(args: &DeformArgs) -> Result<Scene, String> {
         SpecError::Point { index, error } => format!("--boundary point {index}: {error}"),
         SpecError::Close(e) => format!("cannot deform: {e}"),
         SpecError::Setting(e) => format!("cannot deform: {e}"),
+        SpecError::Value { key, error } => {
+            let flag = controls::setting(key)
+                .ok()
+                .and_then(|s| s.flag)
+                .unwrap_or(key);
+            format!("--{flag}: {error}")
+        }
         e => e.to_string(),
     })
 }
