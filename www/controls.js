@@ -26,8 +26,17 @@ export function bindControls(view, { attempt, showAlert }) {
   const apply = (/** @type {string} */ key) => {
     const s = setting(key);
     const keys = s.group ? SETTINGS.filter((t) => t.group === s.group).map((t) => t.key) : [key];
+    // (The others only where their controls show another value than the
+    // session has: one edit for one control moved.)
+    const same = (/** @type {string} */ k, /** @type {string} */ shown) => {
+      const now = view.setting(k);
+      return setting(k).kind === 'number' ? Number(now) === Number(shown) && shown !== '' : now === shown;
+    };
     const done = attempt(`Cannot set the ${s.group ?? s.label}`, () => {
-      for (const k of keys) view.set(k, valueShown(k));
+      for (const k of keys) {
+        const shown = valueShown(k);
+        if (k === key || !same(k, shown)) view.set(k, shown);
+      }
       return true;
     });
     // A refused checkbox shows what the session kept (a mirror that does not fit).
