@@ -8,8 +8,10 @@
 //! lives here, with native tests.
 //!
 //! This file holds the [`Scene`] (its state and its accessors); beside it
-//! [`error`] says why an edit is refused and [`settings`] holds the
-//! settings a visitor chooses. The rest is in three folders by concern:
+//! [`error`] says why an edit is refused, [`settings`] holds the settings
+//! a visitor chooses and [`controls`] declares every setting and readout
+//! once (the link, the element, the command line and the docs read or are
+//! generated from it). The rest is in three folders by concern:
 //!
 //! - [`edit`]: what a visitor does to a scene — the boundary, closing it,
 //!   the plate, apply and undo, the solves; it holds the region's and the
@@ -20,11 +22,12 @@
 //!   teaching views, queries, the deformed surface; it reads the scene
 //!   through its public accessors only, and changes nothing.
 //!
-//! Which may use which: `edit` uses this file, [`error`] and [`settings`];
-//! `describe` and `derived` use those and the types `edit` defines, never
-//! each other's files (but in tests); no file imports one that imports it
-//! back.
+//! Which may use which: `edit` and [`controls`] use this file, [`error`]
+//! and [`settings`]; `describe` and `derived` use those and the types `edit`
+//! defines, never each other's files (but in tests); no file imports one
+//! that imports it back.
 
+pub mod controls;
 pub mod derived;
 pub mod describe;
 pub mod edit;

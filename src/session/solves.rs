@@ -1,9 +1,9 @@
-//! A session's settings by name, as a shell passes them, and its solves as
-//! bytes: the jobs a worker runs, and its answers and failures taken back.
+//! A session's model, map and mirror by name, as a shell passes them (each
+//! through [`Session::set_setting`]), and its solves as bytes: the jobs a
+//! worker runs, and its answers and failures taken back.
 
 use super::{Session, SessionError};
-use crate::geometry::mirror::Axis;
-use crate::scene::{MapChoice, Model, Shading};
+use crate::scene::Shading;
 
 /// A solve for a worker: which region and part it is for, and its bytes.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,32 +26,19 @@ impl Session {
     /// Shows (and will apply) the model named `name`: "paper",
     /// "size-aware" or "exact".
     pub fn set_model(&mut self, name: &str) -> Result<(), SessionError> {
-        let model: Model = name.parse()?;
-        self.scene.set_model(model)?;
-        self.region_changed();
-        Ok(())
+        self.set_setting("model", name)
     }
 
     /// Asks for the disk map named `name`: "radial", "harmonic" or "auto".
     /// A closed region closes again with it; on failure nothing changes.
     pub fn set_map(&mut self, name: &str) -> Result<(), SessionError> {
-        let choice: MapChoice = name.parse()?;
-        self.scene.set_map_choice(choice)?;
-        self.region_changed();
-        Ok(())
+        self.set_setting("map", name)
     }
 
     /// Turns the mirror on across the plane named `axis` ("x", "y", "z",
     /// or "" for the surface's own default) or off (None).
     pub fn set_mirror(&mut self, axis: Option<&str>) -> Result<(), SessionError> {
-        let axis = match axis {
-            None => None,
-            Some("") => Some(self.scene.default_mirror_axis()),
-            Some(name) => Some(name.parse::<Axis>()?),
-        };
-        self.scene.set_mirror(axis)?;
-        self.region_changed();
-        Ok(())
+        self.set_setting("mirror", axis.unwrap_or("off"))
     }
 
     /// Colours by the difference from the exact plate (the colour map's
