@@ -16,7 +16,10 @@
 //!   session as a link;
 //! - [`surfaces`]: a built-in surface or a mesh file in place of the
 //!   scene's, and the mesh written out;
-//! - [`solves`]: the settings by name, and the solves as bytes for a worker;
+//! - `settings`: any setting of the table ([`crate::scene::controls`]) by
+//!   its key, set and read;
+//! - [`solves`]: the model, the map and the mirror by name, and the solves
+//!   as bytes for a worker;
 //! - [`view`]: the viewport, the camera and the look of the surface;
 //! - [`draw`]: what the renderer is given for a session, and when;
 //! - `figure` (native): a figure drawn offscreen, for the command line.
@@ -28,6 +31,7 @@ pub mod draw;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figure;
 pub mod links;
+mod settings;
 pub mod solves;
 pub mod surfaces;
 pub mod view;
@@ -80,6 +84,9 @@ pub enum SessionError {
     /// A mesh that cannot be exported.
     #[error("{0}")]
     Export(#[from] MeshError),
+    /// A setting's value that its rule refuses.
+    #[error("{0}")]
+    Setting(#[from] crate::scene::controls::SettingError),
     /// A canvas position that is not a number.
     #[error("the click position is not a number")]
     BadPixel,
@@ -327,6 +334,11 @@ impl Session {
     /// The sentence for the canvas's text alternative.
     pub fn describe(&self) -> String {
         self.scene.describe(self.direction)
+    }
+
+    /// The status line under the view (`long` for the demo page).
+    pub fn status(&self, long: bool) -> String {
+        self.scene.status(self.direction, long)
     }
 
     /// Bakes the current deformation in, so that a new region can be drawn

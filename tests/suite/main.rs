@@ -12,6 +12,7 @@ mod compare;
 mod curved;
 mod exact;
 mod fuzz_replay;
+mod generated;
 mod harmonic;
 mod io;
 mod io_independent;

@@ -9,13 +9,11 @@
 //! | `res` | quads per side, 1 to 1024 |
 //! | `pts` | boundary points in the surface's chart: `s,t;s,t;…` (at most 256) |
 //! | `closed` | `1` when the boundary is closed |
-//! | `E`, `nu`, `h` | the material |
-//! | `q`, `dir` | the force and its direction (`x`, `y`, `z`, `normal`) |
+//! | `E`, `nu`, `h` | the material (settings, parsed as numbers) |
+//! | `q`, `dir` | the force and its direction (settings: `x`, `y`, `z`, `normal`) |
 //! | `cam` | `yaw,pitch,zoom` (zoom: times the framing distance) |
 //! | `views` | teaching views shown: `mapping,profile,formulas,colours,difference` |
-//! | `model` | `paper`, `size-aware` or `exact` |
-//! | `map` | the disk map: `radial`, `harmonic` or `auto` |
-//! | `mirror` | a mirror plane through the centre: `x`, `y` or `z` |
+//! | the settings' link keys | see [`SETTINGS`]: `model`, `map`, `mirror`, … |
 //!
 //! Unknown keys and unknown view names are ignored with a warning; any
 //! other problem (a bad number, a repeated key, a stray character, a link
@@ -28,9 +26,8 @@
 
 use super::spec::{ForceSpec, SceneSpec, SpecBoundary};
 use crate::geometry::surfaces::{BuiltinSurface, MAX_RESOLUTION};
-use crate::names::UnknownName;
 use crate::plate::ForceDirection;
-use crate::scene::Settings;
+use crate::scene::controls::{PlatePart, Rule, SETTINGS};
 use glam::DVec2;
 use std::fmt::Write;
 
@@ -98,6 +95,36 @@ impl SceneSpec {
                 return Err(LinkError::Repeated(clip(key)));
             }
             seen.push(key);
+            if let Some(setting) = SETTINGS.iter().find(|s| s.link == Some(key)) {
+                let key = setting.key;
+                if value.is_empty() {
+                    return Err(bad(key, "it has no value".into()));
+                }
+                match setting.rule {
+                    Rule::Plate(PlatePart::YoungsModulus) => {
+                        scene.material[0] = Some(number(key, value)?)
+                    }
+                    Rule::Plate(PlatePart::PoissonRatio) => {
+                        scene.material[1] = Some(number(key, value)?)
+                    }
+                    Rule::Plate(PlatePart::Thickness) => {
+                        scene.material[2] = Some(number(key, value)?)
+                    }
+                    Rule::Plate(PlatePart::Force) => q = Some(number(key, value)?),
+                    Rule::Plate(PlatePart::Direction) => {
+                        direction = Some(
+                            value
+                                .parse::<ForceDirection>()
+                                .map_err(|_| bad(key, "it must be x, y, z or normal".into()))?,
+                        )
+                    }
+                    Rule::Scene { apply, .. } => {
+                        let value = setting.check(value).map_err(|e| bad(key, e.to_string()))?;
+                        apply(&mut scene.settings, &value).map_err(|e| bad(key, e.to_string()))?;
+                    }
+                }
+                continue;
+            }
             match key {
                 "preset" => scene.preset = Some(word("preset", value)?),
                 "surface" => scene.surface = Some(word("surface", value)?),
@@ -117,17 +144,6 @@ impl SceneSpec {
                         _ => return Err(bad("closed", "it must be 0 or 1".into())),
                     }
                 }
-                "E" => scene.material[0] = Some(number("E", value)?),
-                "nu" => scene.material[1] = Some(number("nu", value)?),
-                "h" => scene.material[2] = Some(number("h", value)?),
-                "q" => q = Some(number("q", value)?),
-                "dir" => {
-                    direction = Some(
-                        value
-                            .parse::<ForceDirection>()
-                            .map_err(|_| bad("dir", "it must be x, y, z or normal".into()))?,
-                    )
-                }
                 "cam" => {
                     let parts: Vec<f64> = value
                         .split(',')
@@ -138,23 +154,6 @@ impl SceneSpec {
                         [_, _, _] => return Err(bad("cam", "its zoom must be positive".into())),
                         _ => return Err(bad("cam", "it needs yaw,pitch,zoom".into())),
                     }
-                }
-                "model" => {
-                    scene.settings.model = value
-                        .parse()
-                        .map_err(|e: UnknownName| bad("model", e.to_string()))?
-                }
-                "map" => {
-                    scene.settings.map = value
-                        .parse()
-                        .map_err(|e: UnknownName| bad("map", e.to_string()))?
-                }
-                "mirror" => {
-                    scene.settings.mirror = Some(
-                        value
-                            .parse()
-                            .map_err(|e: UnknownName| bad("mirror", e.to_string()))?,
-                    )
                 }
                 "views" => {
                     let mut views = Vec::new();
@@ -241,16 +240,15 @@ impl SceneSpec {
         if let Some(views) = &self.views {
             put("views", &views.join(","));
         }
-        // The settings that a link carries, where they are not the start's.
-        let start = Settings::default();
-        if self.settings.model != start.model {
-            put("model", self.settings.model.name());
-        }
-        if self.settings.map != start.map {
-            put("map", self.settings.map.name());
-        }
-        if let Some(axis) = self.settings.mirror {
-            put("mirror", axis.name());
+        // The scene's settings that a link carries, where they are not the
+        // start's (every start has the defaults), so that links stay short.
+        for setting in SETTINGS {
+            if let (Some(link), Rule::Scene { current, .. }) = (setting.link, setting.rule) {
+                let value = current(&self.settings);
+                if value != setting.default {
+                    put(link, &value);
+                }
+            }
         }
         out
     }
@@ -348,6 +346,7 @@ fn points(value: &str) -> Result<Vec<DVec2>, LinkError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::Settings;
 
     #[test]
     fn a_scene_round_trips() {
