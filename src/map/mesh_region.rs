@@ -219,7 +219,7 @@ pub struct MeshRegion {
     /// The clicked corners in the chart: the region's polygon.
     pub polygon: Vec<DVec2>,
     /// The area centroid of the region in the chart, area measured on the mesh.
-    pub centre: DVec2,
+    pub centre_chart: DVec2,
     /// The surface point over the centre, and the surface normal there.
     pub centre_point: DVec3,
     /// The interpolated vertex normal at the centre.
@@ -410,7 +410,7 @@ pub fn region(
         plane,
         chart,
         polygon,
-        centre,
+        centre_chart: centre,
         centre_point,
         centre_normal,
         faces,
@@ -491,7 +491,7 @@ mod tests {
         // two corners the grid's diagonals do not reach.
         assert_eq!(charted, 19 * 19 - 2);
         assert_eq!(region.polygon.len(), 4);
-        assert!(region.centre.length() < 1e-9);
+        assert!(region.centre_chart.length() < 1e-9);
         assert!((region.centre_point.length()) < 1e-6 && region.centre_normal.z.abs() > 0.999);
     }
 

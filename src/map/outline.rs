@@ -43,7 +43,7 @@ pub struct RegionChart {
     /// The boundary polygon in the chart (arc length measured on the surface).
     pub boundary: Boundary,
     /// The area centroid in the chart (area measured on the surface).
-    pub centroid: DVec2,
+    pub centroid_chart: DVec2,
     /// The paper's radial map, or why the region has none (it is not
     /// star-shaped from its centroid: a U, a C).
     pub radial: Result<RadialMap, RegionError>,
@@ -53,7 +53,7 @@ pub struct RegionChart {
     /// mesh's own chart (a projection chart on an imported mesh).
     pub vertex_chart: Option<Vec<Vec2>>,
     /// The centroid on the surface.
-    pub centre: DVec3,
+    pub centre_point: DVec3,
     /// The surface normal there.
     pub centre_normal: DVec3,
     /// The projection plane, on a mesh without parameters.
@@ -302,10 +302,10 @@ fn chart_region(surface: &SculptedSurface, chart: &[DVec2]) -> Result<RegionChar
         }
     });
     Ok(RegionChart {
-        centre: surface.point(centre),
+        centre_point: surface.point(centre),
         centre_normal: metric::normal(surface, centre),
         boundary,
-        centroid: centre,
+        centroid_chart: centre,
         radial,
         periods,
         vertex_chart: None,
@@ -325,14 +325,15 @@ pub fn region_on_mesh(
 ) -> Result<RegionChart, OutlineError> {
     let found = mesh_region::region(mesh, &loop_, corners)?;
     let boundary = Boundary::new(found.polygon.iter().copied())?;
-    let radial = Region::with_centre(boundary.clone(), found.centre).map(|r| RadialMap::new(&r));
+    let radial =
+        Region::with_centre(boundary.clone(), found.centre_chart).map(|r| RadialMap::new(&r));
     Ok(RegionChart {
         boundary,
-        centroid: found.centre,
+        centroid_chart: found.centre_chart,
         radial,
         periods: [None, None],
         vertex_chart: Some(found.chart),
-        centre: found.centre_point,
+        centre_point: found.centre_point,
         centre_normal: found.centre_normal,
         plane: Some(found.plane),
         trace: Trace::Vertices(loop_),

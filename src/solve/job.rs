@@ -96,7 +96,7 @@ pub struct HarmonicAnswer {
     /// the chart and on the surface.
     pub centre_chart: DVec2,
     /// The same on the surface.
-    pub centre: DVec3,
+    pub centre_point: DVec3,
     /// Chart polylines of the rings ρ = 1/4, 1/2, 3/4 (a ring may come in pieces).
     pub rings: Vec<Vec<Vec<DVec2>>>,
     /// Chart polylines of the rays at disk angles 2πk/8, from the centre out.
@@ -264,7 +264,7 @@ impl RegionSolution {
                 w.dvec2s(&h.targets);
                 w.dvec2s(&h.field);
                 w.dvec2(h.centre_chart);
-                w.dvec3(h.centre);
+                w.dvec3(h.centre_point);
                 w.len(h.rings.len());
                 for ring in &h.rings {
                     w.len(ring.len());
@@ -324,7 +324,7 @@ impl RegionSolution {
                     targets,
                     field,
                     centre_chart,
-                    centre,
+                    centre_point: centre,
                     rings,
                     rays,
                 })
@@ -396,7 +396,7 @@ mod tests {
                 targets: vec![DVec2::splat(0.1)],
                 field: vec![DVec2::X, DVec2::Y, -DVec2::X],
                 centre_chart: DVec2::splat(0.3),
-                centre: DVec3::ONE,
+                centre_point: DVec3::ONE,
                 rings: vec![vec![vec![DVec2::X, DVec2::Y]], vec![]],
                 rays: vec![vec![DVec2::ZERO, DVec2::X]],
             }),

@@ -138,7 +138,7 @@ pub fn run(
             targets,
             field: uv,
             centre_chart,
-            centre: centre.position,
+            centre_point: centre.position,
             rings,
             rays,
         });

@@ -267,7 +267,7 @@ impl Scene {
                 (targets, points, None)
             }
         };
-        let centre_chart = chart.centroid;
+        let centre_chart = chart.centroid_chart;
         let estimate = match self.sculpted() {
             Some(surface) if !surface.is_flat() => {
                 let measure = |a: DVec2, b: DVec2| metric::segment_length(surface, a, b);

@@ -93,8 +93,8 @@ impl RegionPart {
     /// that maps to the disk's centre for the harmonic one (once solved).
     pub fn centre(&self) -> DVec3 {
         match (&self.kind, &self.harmonic) {
-            (MapKind::Harmonic, Some(h)) => h.centre,
-            _ => self.chart.centre,
+            (MapKind::Harmonic, Some(h)) => h.centre_point,
+            _ => self.chart.centre_point,
         }
     }
 
@@ -102,7 +102,7 @@ impl RegionPart {
     pub fn centre_chart(&self) -> DVec2 {
         match (&self.kind, &self.harmonic) {
             (MapKind::Harmonic, Some(h)) => h.centre_chart,
-            _ => self.chart.centroid,
+            _ => self.chart.centroid_chart,
         }
     }
 
@@ -113,7 +113,7 @@ impl RegionPart {
             MapKind::Radial => self.chart.radial.as_ref().ok()?.rho(chart),
             MapKind::Harmonic => {
                 let (h, f) = (self.harmonic.as_ref()?, self.field.as_ref()?);
-                let near_chart = nearest_copy(chart, self.chart.centroid, self.chart.periods);
+                let near_chart = nearest_copy(chart, self.chart.centroid_chart, self.chart.periods);
                 f.locator().interpolate_with(&h.field, near_chart)?.length()
             }
         };
@@ -123,7 +123,7 @@ impl RegionPart {
     /// 64 φ (the exact plate's w) at a chart point, once solved; None outside.
     pub fn exact_at(&self, chart: DVec2) -> Option<f64> {
         let (e, f) = (self.exact.as_ref()?, self.field.as_ref()?);
-        let near_chart = nearest_copy(chart, self.chart.centroid, self.chart.periods);
+        let near_chart = nearest_copy(chart, self.chart.centroid_chart, self.chart.periods);
         Some(64.0 * f.locator().interpolate(&e.field, near_chart)?)
     }
 
@@ -132,7 +132,11 @@ impl RegionPart {
     /// [`RegionPart::exact_centre`].
     pub fn read_exact_centre(&self) -> Option<f64> {
         let (e, f) = (self.exact.as_ref()?, self.field.as_ref()?);
-        let near_chart = nearest_copy(self.centre_chart(), self.chart.centroid, self.chart.periods);
+        let near_chart = nearest_copy(
+            self.centre_chart(),
+            self.chart.centroid_chart,
+            self.chart.periods,
+        );
         let phi =
             locate::interpolate_once(&f.field.chart, &f.field.triangles, &e.field, near_chart)?;
         Some(64.0 * phi)
@@ -384,7 +388,7 @@ pub fn chart_targets(chart: &RegionChart, vertex_chart: &[Vec2]) -> (Vec<u32>, V
     let mut targets = Vec::new();
     let mut target_charts = Vec::new();
     for (i, c) in vertex_chart.iter().enumerate() {
-        let copy_chart = nearest_copy(c.as_dvec2(), chart.centroid, chart.periods);
+        let copy_chart = nearest_copy(c.as_dvec2(), chart.centroid_chart, chart.periods);
         if copy_chart.cmplt(lo).any() || copy_chart.cmpgt(hi).any() || !copy_chart.is_finite() {
             continue;
         }

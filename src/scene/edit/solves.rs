@@ -362,7 +362,7 @@ fn answers_part(solution: &RegionSolution, targets: usize) -> bool {
             && h.field.len() == n
             && finite2(&h.targets)
             && finite2(&h.field)
-            && h.centre.is_finite()
+            && h.centre_point.is_finite()
             && h.centre_chart.is_finite()
     });
     let exact_ok = solution.exact.as_ref().is_none_or(|e| {
