@@ -11,6 +11,7 @@ use crate::map::gradient;
 use crate::map::radial::RadialMap;
 use crate::plate::{self, Amplitude};
 use glam::{DVec2, Vec2, Vec3};
+use std::ops::Range;
 
 /// ρ stored for vertices outside the region (anything ≥ 1 means outside).
 pub const RHO_OUTSIDE: f32 = 2.0;
@@ -65,8 +66,16 @@ impl WeightSample {
     /// The sample of a vertex at chart point `x` (gradient still zero).
     #[inline]
     pub fn at(map: &RadialMap, x: Vec2) -> Self {
-        match map.rho_in_box(DVec2::new(x.x as f64, x.y as f64)) {
-            Some(rho) if rho < 1.0 => {
+        Self::in_box(map, x).unwrap_or(WeightSample::OUTSIDE)
+    }
+
+    /// [`WeightSample::at`] for a chart point inside the boundary's
+    /// bounding box, None (an outside sample) beyond it.
+    #[inline]
+    fn in_box(map: &RadialMap, x: Vec2) -> Option<Self> {
+        let rho = map.rho_in_box(DVec2::new(x.x as f64, x.y as f64))?;
+        Some(match rho {
+            rho if rho < 1.0 => {
                 let weight = plate::weight(rho) as f32;
                 WeightSample {
                     rho: rho as f32,
@@ -76,12 +85,11 @@ impl WeightSample {
                     gradient: Vec3::ZERO,
                 }
             }
-            Some(rho) => WeightSample {
+            rho => WeightSample {
                 rho: rho.min(RHO_OUTSIDE as f64) as f32,
                 ..WeightSample::OUTSIDE
             },
-            None => WeightSample::OUTSIDE,
-        }
+        })
     }
 
     /// w: the vertex moves by w m.
@@ -98,13 +106,30 @@ impl WeightSample {
 }
 
 /// Per-vertex weights of one region on one mesh.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct Weights {
     samples: Vec<WeightSample>,
     region_vertices: usize,
     max_weight: f32,
     /// The vertices strictly inside, in increasing order.
     inside: Vec<u32>,
+    /// Every sample outside this index range is [`WeightSample::OUTSIDE`]:
+    /// the next region on the same mesh rewrites only what lies in it or
+    /// in its own bounding box, not the whole mesh.
+    dirty: Range<usize>,
+    /// Scratch for the gradient pass: the vertices outside the region
+    /// whose gradient it set.
+    rim: Vec<u32>,
+}
+
+/// Equal samples make equal weights, whatever the scratch state.
+impl PartialEq for Weights {
+    fn eq(&self, other: &Self) -> bool {
+        self.samples == other.samples
+            && self.region_vertices == other.region_vertices
+            && self.max_weight == other.max_weight
+            && self.inside == other.inside
+    }
 }
 
 impl Weights {
@@ -115,6 +140,22 @@ impl Weights {
             region_vertices: 0,
             max_weight: 0.0,
             inside: Vec::new(),
+            dirty: 0..0,
+            rim: Vec::new(),
+        }
+    }
+
+    /// Every sample [`WeightSample::OUTSIDE`] except, on storage of this
+    /// length already, those in the returned range, which the caller
+    /// must overwrite or clear.
+    fn reset(&mut self, vertex_count: usize) -> Range<usize> {
+        if self.samples.len() == vertex_count {
+            std::mem::replace(&mut self.dirty, 0..0)
+        } else {
+            self.samples.clear();
+            self.samples.resize(vertex_count, WeightSample::OUTSIDE);
+            self.dirty = 0..0;
+            0..0
         }
     }
 
@@ -136,9 +177,8 @@ impl Weights {
     /// ρ ≥ 1 are outside. Colours left `None` become w over the largest w
     /// (when every entry leaves it `None`).
     pub fn recompute_from(&mut self, mesh: &Mesh, entries: impl IntoIterator<Item = Entry>) {
-        self.samples.clear();
-        self.samples
-            .resize(mesh.vertex_count(), WeightSample::OUTSIDE);
+        let dirty = self.reset(mesh.vertex_count());
+        self.samples[dirty].fill(WeightSample::OUTSIDE);
         let mut inside = std::mem::take(&mut self.inside);
         inside.clear();
         let mut max_weight = 0.0f32;
@@ -162,7 +202,11 @@ impl Weights {
             max_weight = max_weight.max(e.weight.abs());
         }
         inside.sort_unstable();
-        self.finish(mesh, inside, max_weight, !custom_colour);
+        let written = match (inside.first(), inside.last()) {
+            (Some(&first), Some(&last)) => first as usize..last as usize + 1,
+            _ => 0..0,
+        };
+        self.finish(mesh, inside, max_weight, !custom_colour, written);
     }
 
     /// The vertices strictly inside, in increasing order.
@@ -178,29 +222,47 @@ impl Weights {
         let mut inside = std::mem::take(&mut self.inside);
         inside.clear();
         let mut max_weight = 0.0f32;
-        self.samples.clear();
-        self.samples.extend(chart.iter().enumerate().map(|(i, &x)| {
-            let sample = WeightSample::at(map, x);
-            if sample.is_inside() {
-                inside.push(i as u32);
-                max_weight = max_weight.max(sample.weight());
+        // Only a vertex in the boundary's box or in the last region's range
+        // is written: the rest of the mesh is read (its chart point), not
+        // rewritten.
+        let dirty = self.reset(chart.len());
+        let (mut lo, mut hi) = (usize::MAX, 0);
+        for (i, (&x, sample)) in chart.iter().zip(&mut self.samples).enumerate() {
+            match WeightSample::in_box(map, x) {
+                Some(found) => {
+                    if found.is_inside() {
+                        inside.push(i as u32);
+                        max_weight = max_weight.max(found.weight());
+                    }
+                    *sample = found;
+                    lo = lo.min(i);
+                    hi = i;
+                }
+                None => {
+                    if dirty.contains(&i) && *sample != WeightSample::OUTSIDE {
+                        *sample = WeightSample::OUTSIDE;
+                    }
+                }
             }
-            sample
-        }));
-        self.finish(mesh, inside, max_weight, false);
+        }
+        let written = if lo > hi { 0..0 } else { lo..hi + 1 };
+        self.finish(mesh, inside, max_weight, false, written);
     }
 
     /// The common end of every computation: seam vertices share their
     /// representative's sample (then the inside list and the largest w are
     /// gathered again), colours become w over the largest w where
-    /// `normalise_colour`, and the gradients are accumulated.
+    /// `normalise_colour`, and the gradients are accumulated. `written`
+    /// holds every sample set so far that may differ from an outside one.
     fn finish(
         &mut self,
         mesh: &Mesh,
         mut inside: Vec<u32>,
         mut max_weight: f32,
         normalise_colour: bool,
+        written: Range<usize>,
     ) {
+        let (mut lo, mut hi) = (written.start, written.end);
         // A seam point is one point: all its vertices take the
         // representative's sample (their chart coordinates differ by a
         // period, which rounds differently).
@@ -218,6 +280,8 @@ impl Weights {
                     || (sample.is_inside() && sample.weight.abs() >= max_weight)
                     || (shared.is_inside() && shared.weight.abs() > max_weight);
                 *sample = shared;
+                lo = lo.min(other as usize);
+                hi = hi.max(other as usize + 1);
             }
         }
         if rescan {
@@ -238,7 +302,11 @@ impl Weights {
         }
         self.region_vertices = inside.len();
         self.max_weight = max_weight;
-        self.accumulate_gradients(mesh, &inside);
+        if let Some((first, last)) = self.accumulate_gradients(mesh, &inside) {
+            lo = lo.min(first);
+            hi = hi.max(last + 1);
+        }
+        self.dirty = if lo < hi { lo..hi } else { 0..0 };
         self.inside = inside;
     }
 
@@ -249,10 +317,18 @@ impl Weights {
     /// A ∇w = ½ Σ w_i (n̂ × e_i). Each such triangle is visited once, from its
     /// first corner that is inside, and adds A ∇w to its three corners;
     /// dividing by the area around each vertex then gives the average.
-    fn accumulate_gradients(&mut self, mesh: &Mesh, inside: &[u32]) {
+    ///
+    /// Every gradient is zero on entry. Returns the first and last vertex
+    /// whose gradient it set, None for none.
+    fn accumulate_gradients(&mut self, mesh: &Mesh, inside: &[u32]) -> Option<(usize, usize)> {
         let positions = mesh.positions();
         let triangles = mesh.triangles();
         let samples = &mut self.samples;
+        // The vertices outside the region that get a gradient: with the
+        // inside list, all that the division below must visit (a vertex
+        // may come twice if its sum passes through zero, hence the dedup).
+        let rim = &mut self.rim;
+        rim.clear();
         // The touched vertices lie in this index range; on a grid it spans
         // only the rows the region covers.
         let (mut lo, mut hi) = (usize::MAX, 0);
@@ -269,30 +345,44 @@ impl Weights {
                     continue;
                 };
                 for i in corners {
-                    samples[i].gradient += area_gradient;
+                    let sample = &mut samples[i];
+                    if sample.gradient == Vec3::ZERO && !sample.is_inside() {
+                        rim.push(i as u32);
+                    }
+                    sample.gradient += area_gradient;
                     lo = lo.min(i);
                     hi = hi.max(i);
                 }
             }
         }
         if lo > hi {
-            return;
+            return None;
         }
         // A seam vertex gets the gradient of the triangles on both sides.
         share_across_seams(samples, mesh.seams(), |s| &mut s.gradient);
         for &[other, rep] in mesh.seams() {
+            // Sharing leaves both with the same sum.
             if samples[other as usize].gradient != Vec3::ZERO {
                 lo = lo.min(other.min(rep) as usize);
                 hi = hi.max(other.max(rep) as usize);
+                rim.extend(
+                    [other, rep]
+                        .into_iter()
+                        .filter(|&v| !samples[v as usize].is_inside()),
+                );
             }
         }
-        let areas = &mesh.vertex_areas()[lo..=hi];
-        for (sample, &area) in samples[lo..=hi].iter_mut().zip(areas) {
+        rim.sort_unstable();
+        rim.dedup();
+        let areas = mesh.vertex_areas();
+        for &v in inside.iter().chain(rim.iter()) {
+            let (sample, area) = (&mut samples[v as usize], areas[v as usize]);
             // vertex_areas holds a third of the surrounding area.
             if sample.gradient != Vec3::ZERO && area > 0.0 {
                 sample.gradient /= 3.0 * area;
             }
         }
+        Some((lo, hi))
     }
 
     /// One sample per vertex.
@@ -429,6 +519,35 @@ mod tests {
             })
             .count();
         assert!(crossing > 0);
+    }
+
+    #[test]
+    fn a_second_region_on_reused_storage_equals_a_fresh_one() {
+        let mesh = BuiltinSurface::Plane.tessellate(60);
+        let chart = mesh.chart().unwrap();
+        let (large, small) = (square_map(2.0), square_map(0.5));
+        let mut reused = Weights::compute(&mesh, chart, &large);
+        reused.recompute(&mesh, chart, &small);
+        let fresh = Weights::compute(&mesh, chart, &small);
+        assert_eq!(reused, fresh);
+        assert_eq!(reused.samples()[0], WeightSample::OUTSIDE);
+        assert!(fresh.region_vertices() > 0);
+        // And back to the large one, and to entries given one by one.
+        reused.recompute(&mesh, chart, &large);
+        assert_eq!(reused, Weights::compute(&mesh, chart, &large));
+        let entry = Entry {
+            vertex: 5,
+            rho: 0.5,
+            weight: 0.5625,
+            colour: None,
+            mirror: false,
+        };
+        reused.recompute_from(&mesh, [entry]);
+        let mut single = Weights::none(mesh.vertex_count());
+        single.recompute_from(&mesh, [entry]);
+        assert_eq!(reused, single);
+        assert_eq!(reused.inside(), &[5]);
+        assert_eq!(reused.samples()[2000], WeightSample::OUTSIDE);
     }
 
     #[test]
