@@ -6,9 +6,10 @@
 use std::path::Path;
 
 /// What the package holds, as paths in dist/ (and in the package).
-const FILES: [&str; 17] = [
+const FILES: [&str; 18] = [
     "plate-sculpt.js",
     "element.js",
+    "controls.generated.js",
     "view.js",
     "loader.js",
     "gestures.js",
@@ -113,7 +114,9 @@ fn package_field(manifest: &str, name: &str) -> Option<String> {
 
 #[cfg(test)]
 mod tests {
+    use super::FILES;
     use super::package_field;
+    use crate::wasm::SHIPPED;
 
     #[test]
     fn reads_fields_of_the_package_table_only() {
@@ -121,5 +124,38 @@ mod tests {
         assert_eq!(package_field(manifest, "version").as_deref(), Some("1.2.3"));
         assert_eq!(package_field(manifest, "name").as_deref(), Some("a"));
         assert_eq!(package_field(manifest, "license"), None);
+    }
+
+    /// The relative ES module imports of a script: `from './x.js'`.
+    fn imports(script: &str) -> Vec<String> {
+        script
+            .split("from './")
+            .skip(1)
+            .filter_map(|rest| rest.split_once('\'').map(|(name, _)| name.to_string()))
+            .collect()
+    }
+
+    /// A script the package or dist/ holds imports only what they hold too
+    /// (a module left out loads in www/ and fails in dist/).
+    #[test]
+    fn every_shipped_script_has_what_it_imports() {
+        let www = crate::root().join("www");
+        for (list, files) in [("dist/", &SHIPPED[..]), ("the npm package", &FILES[..])] {
+            for file in files
+                .iter()
+                .filter(|f| f.ends_with(".js") && !f.starts_with("pkg/"))
+            {
+                let script = std::fs::read_to_string(www.join(file)).unwrap();
+                for imported in imports(&script) {
+                    if imported.starts_with("pkg/") {
+                        continue;
+                    }
+                    assert!(
+                        files.contains(&imported.as_str()),
+                        "{file} imports ./{imported}, which {list} does not hold"
+                    );
+                }
+            }
+        }
     }
 }

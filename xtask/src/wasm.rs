@@ -228,12 +228,13 @@ pub fn bindgen(
 
 /// The files of www/ that make the product (the benchmark page, the gallery
 /// and the README's screenshot stay behind).
-pub const SHIPPED: [&str; 21] = [
+pub const SHIPPED: [&str; 22] = [
     "index.html",
     "embed.html",
     "embed.js",
     "main.js",
     "controls.js",
+    "controls.generated.js",
     "link.js",
     "teaching.js",
     "plate-sculpt.js",
