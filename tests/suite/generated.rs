@@ -4,6 +4,7 @@
 //! declaration), `docs/embedding.md` and `docs/cli.md`. Each test fails when
 //! its file is stale; `PLATE_SCULPT_REGENERATE=1 cargo test --test suite generated`
 //! writes them again.
+#![cfg(not(target_arch = "wasm32"))]
 
 use plate_sculpt::scene::controls::{Kind, READOUTS, SETTINGS, Setting};
 use std::path::Path;

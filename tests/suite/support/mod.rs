@@ -2,6 +2,10 @@
 //! what was compared, the shapes they draw regions with, and the binary's
 //! counting allocator.
 
+// On wasm32 the native-only modules (the CLI, the renderer, proptest, the
+// generated files) are not compiled, and some helpers only they use are idle.
+#![cfg_attr(target_arch = "wasm32", allow(dead_code))]
+
 pub mod alloc;
 
 use glam::{DVec2, DVec3};
