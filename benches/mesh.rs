@@ -3,7 +3,9 @@
 //! and all), and undo of a deformation of about 100k vertices next to
 //! copying the mesh. `cargo xtask bench` prints these; the bunny comes from
 //! PLATE_SCULPT_BUNNY (xtask converts the npm package) and is skipped
-//! without it.
+//! without it. In a debug build (`cargo test --all-targets` runs each
+//! benchmark once, to keep it working) the meshes have 40k vertices, not a
+//! million: building a million-vertex mesh unoptimised took a minute.
 
 use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
 use glam::Vec3;
@@ -12,9 +14,15 @@ use plate_sculpt::io::{self, MeshFormat};
 use plate_sculpt::scene::Scene;
 use std::hint::black_box;
 
-/// A million-vertex mesh file: the wave at 999 quads per side.
+/// Quads per side of the large meshes: a million vertices when optimised.
+const QUADS: u32 = if cfg!(debug_assertions) { 199 } else { 999 };
+
+/// The large meshes' size, as the benchmarks' names give it.
+const SIZE: &str = if cfg!(debug_assertions) { "40k" } else { "1M" };
+
+/// A million-vertex mesh file (see [`QUADS`]): the wave.
 fn million(format: MeshFormat) -> Vec<u8> {
-    let scene = Scene::new(BuiltinSurface::Wave, 999);
+    let scene = Scene::new(BuiltinSurface::Wave, QUADS);
     io::export(&scene.export_mesh().unwrap(), format)
 }
 
@@ -38,7 +46,7 @@ fn import(c: &mut Criterion) {
     ] {
         let bytes = million(format);
         let name = format!("wave.{}", format.extension());
-        group.bench_function(BenchmarkId::new("1M", format.extension()), |b| {
+        group.bench_function(BenchmarkId::new(SIZE, format.extension()), |b| {
             b.iter(|| io::import(black_box(&bytes), &name).unwrap())
         });
     }
@@ -70,14 +78,14 @@ fn weights(c: &mut Criterion) {
     }
     let stl = million(MeshFormat::Stl);
     let mut scene = with_ring(&stl, "wave.stl", Vec3::ZERO, 1.2, 2);
-    group.bench_function("1M", |b| b.iter(|| black_box(&mut scene).close().unwrap()));
+    group.bench_function(SIZE, |b| b.iter(|| black_box(&mut scene).close().unwrap()));
     group.finish();
 }
 
-/// The plane at a million vertices with a square region of `half` width
-/// applied: about 2 · 10⁵ · half² vertices moved.
+/// The plane at a million vertices (see [`QUADS`]) with a square region of
+/// `half` width applied: about 2 · 10⁵ · half² vertices moved.
 fn applied_square(half: f32) -> Scene {
-    let mut scene = Scene::new(BuiltinSurface::Plane, 999);
+    let mut scene = Scene::new(BuiltinSurface::Plane, QUADS);
     for (x, y) in [(-half, -half), (half, -half), (half, half), (-half, half)] {
         scene.add_point_near(Vec3::new(x, y, 0.0)).unwrap();
     }
@@ -104,7 +112,7 @@ fn undo(c: &mut Criterion) {
             )
         });
     }
-    let positions = Scene::new(BuiltinSurface::Plane, 999)
+    let positions = Scene::new(BuiltinSurface::Plane, QUADS)
         .mesh()
         .positions()
         .to_vec();

@@ -150,11 +150,12 @@ fn native(root: &Path, bunny: &Path, stages: &Stages) -> Result<(), String> {
     stages.logged("Rust doc tests", || {
         tools::run(&mut cargo(&["test", "--workspace", "--doc"])?)
     })?;
-    for (name, features) in lint::WASM {
-        stages.logged(&format!("lint: clippy wasm32 {name} (all targets)"), || {
-            lint::wasm(root, name, features)
-        })?;
-    }
+    // The library is linted for wasm32 by the module builds (the browser
+    // lane), once per feature set; the other targets once here.
+    let (name, features) = lint::WASM_ALL_TARGETS;
+    stages.logged(&format!("lint: clippy wasm32 {name} (all targets)"), || {
+        lint::wasm(root, name, features)
+    })?;
     Ok(())
 }
 
@@ -205,7 +206,7 @@ fn browser(root: &Path, stages: &Stages, options: &Options) -> Result<(), String
                 tools::ensure_npm_packages(&root.join("xtask"))
             })
         });
-        let modules = wasm::compile_all(root, stages);
+        let modules = wasm::compile_all(root, stages, wasm::Lint::Clippy);
         let chromium = chromium.join().expect("the Chromium thread does not panic");
         let npm = npm.join().expect("the npm thread does not panic");
         let (modules, chromium) = (modules?, chromium?);

@@ -68,13 +68,25 @@ pub fn all_builds() -> impl Iterator<Item = Build> {
 /// www/pkg.
 pub fn build(stages: &Stages) -> Result<(), String> {
     let root = crate::root();
-    let modules = compile_all(&root, stages)?;
+    let modules = compile_all(&root, stages, Lint::No)?;
     stages.run("wasm-bindgen into www/pkg", || {
         for (build, module) in &modules {
             bindgen(&root, module, &root.join("www/pkg"), *build, false)?;
         }
         Ok(())
     })
+}
+
+/// Whether a module's build lints this crate too.
+#[derive(Clone, Copy, PartialEq)]
+pub enum Lint {
+    /// Clippy's driver compiles this crate, warnings are errors: the
+    /// library's lint for wasm32 with that build's features, at the cost
+    /// of its lints alone (the dependencies are compiled once, by rustc,
+    /// as without it).
+    Clippy,
+    /// rustc alone (serving, dist/ on its own).
+    No,
 }
 
 /// Compiles every module, side by side, and installs the wasm-bindgen CLI
@@ -87,7 +99,11 @@ pub fn build(stages: &Stages) -> Result<(), String> {
 /// cdylib`): with both crate types, as Cargo.toml lists them for the tests,
 /// link-time optimisation does not apply, and it is worth a fifth of the
 /// module's size.
-pub fn compile_all(root: &Path, stages: &Stages) -> Result<Vec<(Build, PathBuf)>, String> {
+pub fn compile_all(
+    root: &Path,
+    stages: &Stages,
+    lint: Lint,
+) -> Result<Vec<(Build, PathBuf)>, String> {
     tools::ensure_wasm_target()?;
     std::thread::scope(|scope| {
         let bindgen_cli = scope.spawn(|| {
@@ -98,8 +114,12 @@ pub fn compile_all(root: &Path, stages: &Stages) -> Result<Vec<(Build, PathBuf)>
         let builds: Vec<_> = all_builds()
             .map(|build| {
                 scope.spawn(move || {
-                    stages.logged(&format!("wasm build: {}", build.label), || {
-                        compile(root, build).map(|module| (build, module))
+                    let what = match lint {
+                        Lint::Clippy => "wasm build + clippy on it",
+                        Lint::No => "wasm build",
+                    };
+                    stages.logged(&format!("{what}: {}", build.label), || {
+                        compile(root, build, lint).map(|module| (build, module))
                     })
                 })
             })
@@ -133,7 +153,7 @@ pub fn first_error<T>(results: Vec<Result<T, String>>) -> Result<Vec<T>, String>
     }
 }
 
-fn compile(root: &Path, build: Build) -> Result<PathBuf, String> {
+fn compile(root: &Path, build: Build, lint: Lint) -> Result<PathBuf, String> {
     tools::step(&format!(
         "Building the WebAssembly module: {} ({})",
         build.label, build.name
@@ -173,8 +193,12 @@ fn compile(root: &Path, build: Build) -> Result<PathBuf, String> {
         .unwrap_or_default();
     all.extend(flags);
     all.extend(build.rustflags.iter().map(|f| f.to_string()));
+    let mut command = tools::cargo();
+    if lint == Lint::Clippy {
+        crate::lint::with_clippy(&mut command)?;
+    }
     tools::run(
-        tools::cargo()
+        command
             .args([
                 "rustc",
                 "--lib",
@@ -260,7 +284,7 @@ pub const SHIPPED: [&str; 22] = [
 /// (dist/package/). Returns dist/'s path.
 pub fn dist(stages: &Stages) -> Result<PathBuf, String> {
     let root = crate::root();
-    let modules = compile_all(&root, stages)?;
+    let modules = compile_all(&root, stages, Lint::No)?;
     stages.run("dist/: wasm-opt, terser, npm package", || {
         package(&root, &modules)
     })
