@@ -15,7 +15,9 @@ export const SETTINGS = Object.freeze([
   { key: "h", label: "thickness h", kind: "number", min: 0.02, max: 0.3, step: 0.005, default: "0.1", choices: [], group: "material", link: "h", attribute: null, flag: "h", empty: null },
   { key: "q", label: "force q", kind: "number", min: -300, max: 300, step: 1, default: "100", choices: [], group: "force", link: "q", attribute: null, flag: null, empty: null },
   { key: "dir", label: "force direction", kind: "choice", min: null, max: null, step: null, default: "z", choices: ["z", "x", "y", "normal"], group: "force", link: "dir", attribute: null, flag: null, empty: null },
-  { key: "model", label: "model", kind: "choice", min: null, max: null, step: null, default: "paper", choices: ["paper", "size-aware", "exact"], group: null, link: "model", attribute: "model", flag: "model", empty: null },
+  { key: "model", label: "model", kind: "choice", min: null, max: null, step: null, default: "paper", choices: ["paper", "size-aware", "exact", "large"], group: null, link: "model", attribute: "model", flag: "model", empty: null },
+  { key: "edge", label: "Edge", kind: "choice", min: null, max: null, step: null, default: "clamped", choices: ["clamped", "simply-supported"], group: null, link: "edge", attribute: "edge", flag: "edge", empty: null },
+  { key: "inplane", label: "In-plane edge", kind: "choice", min: null, max: null, step: null, default: "held", choices: ["held", "sliding"], group: null, link: "inplane", attribute: "inplane", flag: "inplane", empty: null },
   { key: "map", label: "disk map", kind: "choice", min: null, max: null, step: null, default: "auto", choices: ["auto", "radial", "harmonic"], group: null, link: "map", attribute: "map", flag: "map", empty: null },
   { key: "mirror", label: "mirror plane", kind: "choice", min: null, max: null, step: null, default: "off", choices: ["off", "x", "y", "z"], group: null, link: "mirror", attribute: "mirror", flag: "mirror", empty: "the surface's own plane" },
   { key: "refine", label: "refinement", kind: "choice-or-count", min: null, max: null, step: null, default: "auto", choices: ["auto", "off"], group: null, link: null, attribute: null, flag: "refine", empty: null },
@@ -24,6 +26,8 @@ export const SETTINGS = Object.freeze([
 /** The setting each of the element's setting attributes sets, by attribute. */
 export const SETTING_ATTRIBUTES = Object.freeze({
   "model": "model",
+  "edge": "edge",
+  "inplane": "inplane",
   "map": "map",
   "mirror": "mirror",
 });
@@ -61,4 +65,8 @@ export const READOUTS = Object.freeze([
   "exactVertices",
   "exactSeconds",
   "failure",
+  "large",
+  "w-over-h",
+  "stress",
+  "validity",
 ]);

@@ -8,9 +8,9 @@ export type { Readouts, Plate, MappingView, Profile };
 
 // generated from src/scene/controls.rs: settings (regenerate: PLATE_SCULPT_REGENERATE=1 cargo test --test suite generated)
 /** A setting's key (`SETTINGS` in controls.generated.js). */
-export type SettingKey = 'E' | 'nu' | 'h' | 'q' | 'dir' | 'model' | 'map' | 'mirror' | 'refine';
+export type SettingKey = 'E' | 'nu' | 'h' | 'q' | 'dir' | 'model' | 'edge' | 'inplane' | 'map' | 'mirror' | 'refine';
 /** The element's attributes that set a setting. */
-export type SettingAttribute = 'model' | 'map' | 'mirror';
+export type SettingAttribute = 'model' | 'edge' | 'inplane' | 'map' | 'mirror';
 /** The values each setting takes, as `set(key, value)` takes them. */
 export interface SettingValues {
   /** Young's modulus E (> 0). Default 10000. */
@@ -23,8 +23,12 @@ export interface SettingValues {
   q: number | string;
   /** The force's direction: an axis, or each point's own normal. Default z. */
   dir: 'z' | 'x' | 'y' | 'normal';
-  /** The deformation shown and applied: the paper's closed form through the disk map, the same scaled by the region's size (an estimate), or the clamped plate solved on the region. Default paper. */
-  model: 'paper' | 'size-aware' | 'exact';
+  /** The deformation shown and applied: the paper's closed form through the disk map, the same scaled by the region's size (an estimate), the linear (small-deflection) plate solved on the region, or the plate solved with its membrane stretching (large deflection). Default paper. */
+  model: 'paper' | 'size-aware' | 'exact' | 'large';
+  /** How the region's edge holds the plate, in every model: clamped (built in: no deflection, no slope) or simply supported (no deflection, free to turn). Default clamped. */
+  edge: 'clamped' | 'simply-supported';
+  /** How the edge holds the plate in its own plane, for the large-deflection model: held (it cannot draw in) or sliding (free in the plane). Default held. */
+  inplane: 'held' | 'sliding';
   /** The disk map: radial where the region allows it, the paper's rays (star-shaped regions only), or harmonic (any simple region). Default auto. */
   map: 'auto' | 'radial' | 'harmonic';
   /** Deforms the boundary's mirror image too, across the plane x = 0, y = 0 or z = 0 through the surface's (or the mesh's) centre. Default off. */

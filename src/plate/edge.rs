@@ -53,6 +53,31 @@ impl fmt::Display for Edge {
     }
 }
 
+/// What holds the plate's edge in its own plane.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InPlane {
+    /// u = 0 on the fixed vertices: the edge cannot draw in.
+    #[default]
+    Held,
+    /// The edge slides freely in the plane; only the rigid motions are
+    /// removed (one vertex pinned, a second one held across the line
+    /// between them).
+    Sliding,
+}
+
+impl InPlane {
+    /// Every in-plane edge condition, in menu order.
+    pub const ALL: [InPlane; 2] = [InPlane::Held, InPlane::Sliding];
+
+    /// "held" or "sliding": the name in links and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            InPlane::Held => "held",
+            InPlane::Sliding => "sliding",
+        }
+    }
+}
+
 /// The error of parsing an [`Edge`] from a name it does not have.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("unknown edge condition {0:?} (expected \"clamped\" or \"simply-supported\")")]

@@ -24,6 +24,6 @@ pub mod load;
 pub mod material;
 
 pub use disk::{weight, weight_slope};
-pub use edge::Edge;
+pub use edge::{Edge, InPlane};
 pub use load::{Amplitude, ForceDirection, Load, MAX_AMPLITUDE};
 pub use material::{Material, PlateError, PlateWarning};

@@ -21,7 +21,7 @@
 use super::{Scene, SceneError, Settings};
 use crate::geometry::mirror::Axis;
 use crate::names::UnknownName;
-use crate::plate::PlateError;
+use crate::plate::{Edge, InPlane, PlateError};
 
 /// What values a setting takes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -135,7 +135,9 @@ pub enum SettingError {
     Plate(#[from] PlateError),
 }
 
-const MODELS: &[&str] = &["paper", "size-aware", "exact"];
+const MODELS: &[&str] = &["paper", "size-aware", "exact", "large"];
+const EDGES: &[&str] = &["clamped", "simply-supported"];
+const IN_PLANES: &[&str] = &["held", "sliding"];
 const MAPS: &[&str] = &["auto", "radial", "harmonic"];
 const MIRRORS: &[&str] = &["off", "x", "y", "z"];
 const DIRECTIONS: &[&str] = &["z", "x", "y", "normal"];
@@ -230,14 +232,56 @@ pub const SETTINGS: &[Setting] = &[
         flag: Some("model"),
         empty: None,
         doc: "The deformation shown and applied: the paper's closed form through the disk map, \
-              the same scaled by the region's size (an estimate), or the clamped plate solved \
-              on the region.",
+              the same scaled by the region's size (an estimate), the linear (small-deflection) \
+              plate solved on the region, or the plate solved with its membrane stretching \
+              (large deflection).",
         rule: Rule::Scene {
             apply: |settings, value| {
                 settings.model = value.parse()?;
                 Ok(())
             },
             current: |settings| settings.model.name().into(),
+            on_empty: None,
+        },
+    },
+    Setting {
+        key: "edge",
+        label: "Edge",
+        kind: Kind::Choice(EDGES),
+        default: "clamped",
+        link: Some("edge"),
+        attribute: Some("edge"),
+        flag: Some("edge"),
+        empty: None,
+        doc: "How the region's edge holds the plate, in every model: clamped (built in: no \
+              deflection, no slope) or simply supported (no deflection, free to turn).",
+        rule: Rule::Scene {
+            apply: |settings, value| {
+                settings.edge = crate::names::lookup("edge", value, &Edge::ALL, Edge::name)?;
+                Ok(())
+            },
+            current: |settings| settings.edge.name().into(),
+            on_empty: None,
+        },
+    },
+    Setting {
+        key: "inplane",
+        label: "In-plane edge",
+        kind: Kind::Choice(IN_PLANES),
+        default: "held",
+        link: Some("inplane"),
+        attribute: Some("inplane"),
+        flag: Some("inplane"),
+        empty: None,
+        doc: "How the edge holds the plate in its own plane, for the large-deflection model: \
+              held (it cannot draw in) or sliding (free in the plane).",
+        rule: Rule::Scene {
+            apply: |settings, value| {
+                settings.in_plane =
+                    crate::names::lookup("in-plane edge", value, &InPlane::ALL, InPlane::name)?;
+                Ok(())
+            },
+            current: |settings| settings.in_plane.name().into(),
             on_empty: None,
         },
     },
@@ -433,7 +477,7 @@ const fn readout(
     }
 }
 
-const MODEL_TS: &str = "'paper' | 'size-aware' | 'exact'";
+const MODEL_TS: &str = "'paper' | 'size-aware' | 'exact' | 'large'";
 const POINT_TS: &str = "[number, number, number] | null";
 
 /// Every readout, in the order [`super::Readouts::entries`] gives them.
@@ -634,6 +678,37 @@ pub const READOUTS: &[Readout] = &[
         Unit::None,
         "Why a solve failed, if one did.",
     ),
+    readout(
+        "large",
+        Some("large"),
+        "number | null",
+        Unit::Length,
+        "The large-deflection plate's largest displacement, signed along the force \
+         (the model large, or compared).",
+    ),
+    readout(
+        "w-over-h",
+        Some("w_over_h"),
+        "number",
+        Unit::None,
+        "The shown model's largest displacement over the thickness h.",
+    ),
+    readout(
+        "stress",
+        None,
+        "number | null",
+        Unit::None,
+        "The linear plate's largest bending stress 6 |M| / h² (force per area), once solved.",
+    ),
+    readout(
+        "validity",
+        Some("validity"),
+        "string | null",
+        Unit::None,
+        "Why the shown model is outside its theory here (w/h beyond about 0.3 for the \
+         paper's formula and the linear plate), with what the large-deflection plate gives; \
+         null within it.",
+    ),
 ];
 
 #[cfg(test)]
@@ -680,6 +755,8 @@ mod tests {
         ours.sort_unstable();
         assert_eq!(ours, directions);
         assert_eq!(&MIRRORS[1..], Axis::ALL.map(Axis::name));
+        assert_eq!(names(EDGES), Edge::ALL.map(Edge::name).to_vec());
+        assert_eq!(names(IN_PLANES), InPlane::ALL.map(InPlane::name).to_vec());
     }
 
     #[test]
@@ -726,7 +803,7 @@ mod tests {
         let model = setting("model").unwrap();
         assert_eq!(
             model.check("real").unwrap_err().to_string(),
-            "unknown model \"real\"; choose one of paper, size-aware, exact"
+            "unknown model \"real\"; choose one of paper, size-aware, exact, large"
         );
         assert_eq!(
             setting("E").unwrap().check("abc").unwrap_err().to_string(),
@@ -737,7 +814,7 @@ mod tests {
         assert!(setting("map").unwrap().check("").is_err());
         assert_eq!(
             setting("colour").unwrap_err().to_string(),
-            "unknown setting \"colour\"; choose one of E, nu, h, q, dir, model, map, mirror, refine"
+            "unknown setting \"colour\"; choose one of E, nu, h, q, dir, model, edge, inplane, map, mirror, refine"
         );
     }
 }

@@ -7,6 +7,7 @@
 
 use crate::geometry::mirror::Axis;
 use crate::names::UnknownName;
+use crate::plate::{Edge, InPlane};
 use crate::solve::job::DEFAULT_SOLVE_VERTICES;
 
 /// The settings of a scene, all together. Every scene starts with
@@ -28,6 +29,12 @@ pub struct Settings {
     pub solve_vertices: u32,
     /// How small regions on a mesh are refined.
     pub refine: Refine,
+    /// How the region's edge holds the plate: clamped or simply supported
+    /// (every model: the closed forms and the solves).
+    pub edge: Edge,
+    /// How the edge holds the plate in its own plane (the large-deflection
+    /// model's membrane; the others have none).
+    pub in_plane: InPlane,
 }
 
 impl Default for Settings {
@@ -40,6 +47,8 @@ impl Default for Settings {
             compare: false,
             solve_vertices: DEFAULT_SOLVE_VERTICES,
             refine: Refine::default(),
+            edge: Edge::default(),
+            in_plane: InPlane::default(),
         }
     }
 }
@@ -52,21 +61,32 @@ pub enum Model {
     Paper,
     /// The paper's shape scaled to the region's size: m R⁴ (ρ² − 1)².
     SizeAware,
-    /// The clamped plate solved on the region itself.
+    /// The linear (small-deflection) plate solved on the region itself.
     Exact,
+    /// The plate solved on the region with its membrane stretching (von
+    /// Kármán; Marguerre on a curved surface): what a plate does once its
+    /// deflection is more than a fraction of its thickness.
+    Large,
 }
 
 impl Model {
     /// Every model, in menu order.
-    pub const ALL: [Model; 3] = [Model::Paper, Model::SizeAware, Model::Exact];
+    pub const ALL: [Model; 4] = [Model::Paper, Model::SizeAware, Model::Exact, Model::Large];
 
-    /// "paper", "size-aware" or "exact".
+    /// "paper", "size-aware", "exact" or "large".
     pub fn name(self) -> &'static str {
         match self {
             Model::Paper => "paper",
             Model::SizeAware => "size-aware",
             Model::Exact => "exact",
+            Model::Large => "large",
         }
+    }
+
+    /// True for the models whose shape is solved on the region (not a
+    /// closed form through the disk map).
+    pub fn is_solved(self) -> bool {
+        matches!(self, Model::Exact | Model::Large)
     }
 }
 

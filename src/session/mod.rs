@@ -300,6 +300,7 @@ impl Session {
         let material = Material::new(e, nu, h)?;
         self.scene.set_plate(material, self.scene.load())?;
         self.changes.amplitude = true;
+        self.changes.weights |= self.scene.weights_follow_plate();
         Ok(())
     }
 
@@ -309,6 +310,7 @@ impl Session {
             .set_plate(self.scene.material(), direction.load(q))?;
         self.direction = direction;
         self.changes.amplitude = true;
+        self.changes.weights |= self.scene.weights_follow_plate();
         Ok(())
     }
 

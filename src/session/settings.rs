@@ -117,10 +117,10 @@ mod tests {
         assert_eq!(s.setting("nu").unwrap(), "0.3");
         assert_eq!(
             s.set_setting("model", "real").unwrap_err().to_string(),
-            "unknown model \"real\"; choose one of paper, size-aware, exact"
+            "unknown model \"real\"; choose one of paper, size-aware, exact, large"
         );
         assert!(
-            s.set_setting("edge", "clamped")
+            s.set_setting("support", "clamped")
                 .unwrap_err()
                 .to_string()
                 .starts_with("unknown setting")

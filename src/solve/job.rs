@@ -13,6 +13,7 @@ use super::wire::{Reader, WireError, Writer};
 use crate::geometry::locate::Locator;
 use crate::geometry::sculpted::SculptedSurface;
 use crate::geometry::surfaces::BuiltinSurface;
+use crate::plate::{Edge, InPlane};
 use glam::{DVec2, DVec3};
 
 /// Solve vertices of a chart domain when nobody says: the exact plate's
@@ -66,6 +67,64 @@ pub struct RegionJob {
     pub targets: Vec<DVec2>,
     /// Vertices of the solve mesh of a chart domain.
     pub solve_vertices: u32,
+    /// How the plate is held (the exact and the large plate).
+    pub support: SupportSpec,
+    /// Solve the large-deflection plate too, with these parameters.
+    pub large: Option<LargeSpec>,
+}
+
+/// How a solve holds the plate: what the linear plate's φ depends on
+/// besides the mesh.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SupportSpec {
+    /// Clamped or simply supported.
+    pub edge: Edge,
+    /// Read the boundary as a sampled smooth curve (its curvature enters
+    /// a simply supported edge's moment condition), not as a polygon
+    /// whose corners are real (docs/method.md).
+    pub smooth: bool,
+    /// μ: a simply supported smooth edge's condition, and the moments.
+    pub poisson_ratio: f64,
+}
+
+impl Default for SupportSpec {
+    fn default() -> Self {
+        Self {
+            edge: Edge::Clamped,
+            smooth: false,
+            poisson_ratio: 0.3,
+        }
+    }
+}
+
+impl SupportSpec {
+    /// Whether a linear answer solved for `self` still holds for `now`:
+    /// the clamped φ does not depend on μ (only its moments do, which
+    /// are then read at the μ solved for), the simply supported one
+    /// does on a smooth edge.
+    pub fn linear_holds_for(&self, now: &SupportSpec) -> bool {
+        self.edge == now.edge
+            && self.smooth == now.smooth
+            && (self.edge == Edge::Clamped || self.poisson_ratio == now.poisson_ratio)
+    }
+}
+
+/// What the large-deflection plate needs beyond the support: it is not
+/// linear in the load, so every parameter is the solve's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LargeSpec {
+    /// Young's modulus E.
+    pub youngs_modulus: f64,
+    /// Thickness h.
+    pub thickness: f64,
+    /// The pressure along `axis` (negative pushes).
+    pub load: f64,
+    /// The direction the load acts along at the region (a unit vector):
+    /// the plate's plane is the one across the solve mesh's mean normal,
+    /// turned towards it.
+    pub axis: DVec3,
+    /// How the edge holds the plate in its plane.
+    pub in_plane: InPlane,
 }
 
 /// The solve mesh in its chart, with which the scene reads the answer at
@@ -121,6 +180,41 @@ pub struct ExactAnswer {
     pub vertices: u32,
     /// Seconds the solve took (triangulation to solution), where a clock was given.
     pub seconds: f64,
+    /// The support it was solved for.
+    pub support: SupportSpec,
+    /// The principal bending moment of largest magnitude for a unit load
+    /// (q = 1: the moment is q times it), signed (negative: hogging).
+    pub moment_max: f64,
+    /// Where it is, on the surface.
+    pub moment_at: DVec3,
+}
+
+/// The large-deflection plate's answer: the deflection itself (it is not
+/// a unit-load field: every parameter is the solve's), along the load's
+/// axis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LargeAnswer {
+    /// w at every target.
+    pub targets: Vec<f64>,
+    /// w at every field vertex.
+    pub field: Vec<f64>,
+    /// The largest |w|, signed along the load.
+    pub max: f64,
+    /// Where it is, in the chart.
+    pub max_chart: DVec2,
+    /// The same on the surface.
+    pub max_at: DVec3,
+    /// Newton iterations over all load steps.
+    pub newton_steps: u32,
+    /// Seconds the solve took, where a clock was given.
+    pub seconds: f64,
+    /// The largest principal membrane force (force per length) of any
+    /// triangle.
+    pub membrane_max: f64,
+    /// The support it was solved for.
+    pub support: SupportSpec,
+    /// The parameters it was solved for.
+    pub spec: LargeSpec,
 }
 
 /// Everything a job computed.
@@ -136,6 +230,8 @@ pub struct RegionSolution {
     pub harmonic: Option<HarmonicAnswer>,
     /// The exact plate, if asked.
     pub exact: Option<ExactAnswer>,
+    /// The large-deflection plate, if asked.
+    pub large: Option<LargeAnswer>,
 }
 
 /// A job's failure, said for the visitor, with its generation and part.
@@ -149,8 +245,55 @@ pub struct SolveFailure {
     pub message: String,
 }
 
-const JOB_MAGIC: &[u8; 4] = b"PSJ1";
-const SOLUTION_MAGIC: &[u8; 4] = b"PSS1";
+// Version 2: the support and the large-deflection plate (a page and its
+// worker come from one build, so no older version is read).
+const JOB_MAGIC: &[u8; 4] = b"PSJ2";
+const SOLUTION_MAGIC: &[u8; 4] = b"PSS2";
+
+fn write_support(w: &mut Writer, s: &SupportSpec) {
+    w.u8(Edge::ALL.iter().position(|e| *e == s.edge).unwrap_or(0) as u8);
+    w.u8(u8::from(s.smooth));
+    w.f64(s.poisson_ratio);
+}
+
+fn read_support(r: &mut Reader<'_>) -> Result<SupportSpec, WireError> {
+    let edge = *Edge::ALL
+        .get(r.u8()? as usize)
+        .ok_or(WireError::Unknown("edge"))?;
+    let smooth = match r.u8()? {
+        0 => false,
+        1 => true,
+        _ => return Err(WireError::Unknown("boundary shape")),
+    };
+    Ok(SupportSpec {
+        edge,
+        smooth,
+        poisson_ratio: r.f64()?,
+    })
+}
+
+fn write_large_spec(w: &mut Writer, s: &LargeSpec) {
+    w.f64(s.youngs_modulus);
+    w.f64(s.thickness);
+    w.f64(s.load);
+    w.dvec3(s.axis);
+    w.u8(InPlane::ALL
+        .iter()
+        .position(|e| *e == s.in_plane)
+        .unwrap_or(0) as u8);
+}
+
+fn read_large_spec(r: &mut Reader<'_>) -> Result<LargeSpec, WireError> {
+    Ok(LargeSpec {
+        youngs_modulus: r.f64()?,
+        thickness: r.f64()?,
+        load: r.f64()?,
+        axis: r.dvec3()?,
+        in_plane: *InPlane::ALL
+            .get(r.u8()? as usize)
+            .ok_or(WireError::Unknown("in-plane edge"))?,
+    })
+}
 
 impl RegionJob {
     /// The job as bytes.
@@ -195,6 +338,14 @@ impl RegionJob {
             }
         }
         w.dvec2s(&self.targets);
+        write_support(&mut w, &self.support);
+        match &self.large {
+            Some(spec) => {
+                w.u8(1);
+                write_large_spec(&mut w, spec);
+            }
+            None => w.u8(0),
+        }
         w.finish()
     }
 
@@ -234,6 +385,12 @@ impl RegionJob {
             _ => return Err(WireError::Unknown("domain")),
         };
         let targets = r.dvec2s()?;
+        let support = read_support(&mut r)?;
+        let large = match r.u8()? {
+            0 => None,
+            1 => Some(read_large_spec(&mut r)?),
+            _ => return Err(WireError::Unknown("large")),
+        };
         r.end()?;
         Ok(RegionJob {
             generation,
@@ -243,6 +400,8 @@ impl RegionJob {
             domain,
             targets,
             solve_vertices,
+            support,
+            large,
         })
     }
 }
@@ -289,6 +448,25 @@ impl RegionSolution {
                 w.dvec3(e.max_at);
                 w.u32(e.vertices);
                 w.f64(e.seconds);
+                write_support(&mut w, &e.support);
+                w.f64(e.moment_max);
+                w.dvec3(e.moment_at);
+            }
+            None => w.u8(0),
+        }
+        match &self.large {
+            Some(l) => {
+                w.u8(1);
+                w.f64s(&l.targets);
+                w.f64s(&l.field);
+                w.f64(l.max);
+                w.dvec2(l.max_chart);
+                w.dvec3(l.max_at);
+                w.u32(l.newton_steps);
+                w.f64(l.seconds);
+                w.f64(l.membrane_max);
+                write_support(&mut w, &l.support);
+                write_large_spec(&mut w, &l.spec);
             }
             None => w.u8(0),
         }
@@ -341,8 +519,27 @@ impl RegionSolution {
                 max_at: r.dvec3()?,
                 vertices: r.u32()?,
                 seconds: r.f64()?,
+                support: read_support(&mut r)?,
+                moment_max: r.f64()?,
+                moment_at: r.dvec3()?,
             }),
             _ => return Err(WireError::Unknown("exact")),
+        };
+        let large = match r.u8()? {
+            0 => None,
+            1 => Some(LargeAnswer {
+                targets: r.f64s()?,
+                field: r.f64s()?,
+                max: r.f64()?,
+                max_chart: r.dvec2()?,
+                max_at: r.dvec3()?,
+                newton_steps: r.u32()?,
+                seconds: r.f64()?,
+                membrane_max: r.f64()?,
+                support: read_support(&mut r)?,
+                spec: read_large_spec(&mut r)?,
+            }),
+            _ => return Err(WireError::Unknown("large")),
         };
         r.end()?;
         Ok(RegionSolution {
@@ -351,6 +548,7 @@ impl RegionSolution {
             field,
             harmonic,
             exact,
+            large,
         })
     }
 }
@@ -376,10 +574,24 @@ mod tests {
             },
             targets: vec![DVec2::splat(0.25)],
             solve_vertices: 500,
+            support: SupportSpec {
+                edge: Edge::SimplySupported,
+                smooth: true,
+                poisson_ratio: 0.25,
+            },
+            large: Some(LargeSpec {
+                youngs_modulus: 1e4,
+                thickness: 0.1,
+                load: -10.0,
+                axis: DVec3::Z,
+                in_plane: InPlane::Sliding,
+            }),
         };
         let back = RegionJob::decode(&job.encode()).unwrap();
         assert_eq!(back.encode(), job.encode());
         assert!(back.harmonic && !back.exact);
+        assert_eq!(back.support, job.support);
+        assert_eq!(back.large, job.large);
         let Domain::Chart { surface, .. } = &back.domain else {
             panic!("a chart domain")
         };
@@ -408,6 +620,27 @@ mod tests {
                 max_at: DVec3::Z,
                 vertices: 3,
                 seconds: 0.5,
+                support: SupportSpec::default(),
+                moment_max: -0.05,
+                moment_at: DVec3::X,
+            }),
+            large: Some(LargeAnswer {
+                targets: vec![0.1],
+                field: vec![0.0, 0.2, 0.0],
+                max: 0.2,
+                max_chart: DVec2::Y,
+                max_at: DVec3::Y,
+                newton_steps: 17,
+                seconds: 0.25,
+                membrane_max: 3.5,
+                support: SupportSpec::default(),
+                spec: LargeSpec {
+                    youngs_modulus: 1e4,
+                    thickness: 0.1,
+                    load: 10.0,
+                    axis: DVec3::Z,
+                    in_plane: InPlane::Held,
+                },
             }),
         };
         let bytes = solution.encode();

@@ -18,7 +18,7 @@ pub mod job;
 pub mod run;
 pub mod wire;
 
-pub use job::{RegionJob, RegionSolution, SolveFailure};
+pub use job::{LargeSpec, RegionJob, RegionSolution, SolveFailure, SupportSpec};
 
 #[cfg(feature = "solver")]
 use crate::geometry::triangulate::ChartMesh;

@@ -4,13 +4,20 @@
 //! the browser's solver worker.
 
 use super::job::{
-    Domain, ExactAnswer, Field, HarmonicAnswer, MAX_SOLVE_VERTICES, RegionJob, RegionSolution,
-    SolveFailure,
+    Domain, ExactAnswer, Field, HarmonicAnswer, LargeAnswer, MAX_SOLVE_VERTICES, RegionJob,
+    RegionSolution, SolveFailure, SupportSpec,
 };
 use crate::geometry::surfaces::Parametrization;
 use crate::geometry::triangulate::ChartMesh;
 use crate::map::harmonic::{HarmonicMap, Weighting, chart_turning};
-use crate::plate::exact::{PlateMesh, SolveOptions, Stage, unit_load_solution_with};
+use crate::plate::exact::moments::{moments, peak_moment};
+use crate::plate::exact::{
+    BoundaryShape, PlateMesh, SolveOptions, Stage, Support, supported_solution_with,
+};
+use crate::plate::large::{
+    LargeDeflection, NewtonOptions, membrane_max, solve_large_deflection_with,
+};
+use crate::plate::material::Material;
 use glam::{DVec2, DVec3};
 use std::f64::consts::TAU;
 
@@ -28,6 +35,8 @@ pub enum Progress {
     Harmonic,
     /// A stage of the exact solve.
     Exact(Stage),
+    /// A Newton iteration of the large-deflection solve (from 1).
+    Large(u32),
     /// Reading the answers at the display vertices.
     Evaluate,
 }
@@ -42,6 +51,8 @@ impl Progress {
             Progress::Exact(Stage::Analyse) => 0.4,
             Progress::Exact(Stage::Factor) => 0.5,
             Progress::Exact(Stage::Solve) => 0.9,
+            // Way's disk takes about 17 iterations: the bar creeps on past them.
+            Progress::Large(k) => 0.5 + 0.4 * (1.0 - 0.9f64.powi(k as i32)),
             Progress::Evaluate => 0.95,
         }
     }
@@ -55,6 +66,7 @@ impl Progress {
             Progress::Exact(Stage::Analyse) => "ordering the unknowns",
             Progress::Exact(Stage::Factor) => "factoring (sparse Cholesky)",
             Progress::Exact(Stage::Solve) => "solving",
+            Progress::Large(_) => "Newton iterations of the large-deflection plate",
             Progress::Evaluate => "reading the solution at the display vertices",
         }
     }
@@ -143,18 +155,35 @@ pub fn run(
             rays,
         });
     }
+    let fixed = fixed_mask(mesh.positions.len(), &mesh.boundary);
+    let plate = PlateMesh {
+        positions: mesh.positions.clone(),
+        triangles: mesh.triangles.clone(),
+        fixed,
+    };
+    let support = support_of(&job.support);
+    // The moments and the large plate read the mesh in a plane: the one
+    // across its mean normal (the chart itself for a flat surface).
+    let axis = job.large.map_or(DVec3::Z, |l| l.axis);
+    let plane = Plane::of(&plate, axis);
+    let flat = plane.flatten(&plate);
+    let read = |values: &[f64]| -> Vec<f64> {
+        if mesh_targets {
+            values.to_vec()
+        } else {
+            job.targets
+                .iter()
+                .map(|&p| locator.interpolate(values, p).unwrap_or(0.0))
+                .collect()
+        }
+    };
     let mut exact = None;
     if job.exact {
-        let plate = PlateMesh {
-            positions: mesh.positions.clone(),
-            triangles: mesh.triangles.clone(),
-            fixed: fixed_mask(mesh.positions.len(), &mesh.boundary),
-        };
         let options = SolveOptions {
             clock,
             ..SolveOptions::default()
         };
-        let solution = unit_load_solution_with(&plate, &options, &mut |stage| {
+        let solution = supported_solution_with(&plate, &support, &options, &mut |stage| {
             progress(Progress::Exact(stage))
         })
         .map_err(|e| fail(format!("the exact plate: {e}")))?;
@@ -169,22 +198,70 @@ pub fn run(
         } else {
             mesh.chart[peak.vertex as usize]
         };
-        let targets = if mesh_targets {
-            solution.phi.clone()
-        } else {
-            job.targets
-                .iter()
-                .map(|&p| locator.interpolate(&solution.phi, p).unwrap_or(0.0))
-                .collect()
-        };
+        // w = (q / D) φ, so φ with D = 1 gives the moments of a unit load.
+        let unit = moments(
+            &flat.mesh,
+            &solution.phi,
+            job.support.edge,
+            1.0,
+            job.support.poisson_ratio,
+        );
+        let moment = peak_moment(&flat.mesh, &unit);
         exact = Some(ExactAnswer {
-            targets,
+            targets: read(&solution.phi),
             field: solution.phi,
             max: peak.value,
             max_chart,
             max_at: peak.position,
             vertices: mesh.positions.len() as u32,
             seconds: now() - started,
+            support: job.support,
+            moment_max: moment.map_or(0.0, |m| m.moment),
+            moment_at: moment.map_or(DVec3::ZERO, |m| mesh.positions[m.vertex as usize]),
+        });
+    }
+    let mut large = None;
+    if let Some(spec) = job.large {
+        let large_started = now();
+        let material = Material::new(
+            spec.youngs_modulus,
+            job.support.poisson_ratio,
+            spec.thickness,
+        )
+        .map_err(|e| fail(format!("the large-deflection plate: {e}")))?;
+        let problem = LargeDeflection {
+            mesh: &flat.mesh,
+            support: support.clone(),
+            in_plane: spec.in_plane,
+            material,
+            load: spec.load * plane.along,
+            initial_height: flat.height.as_deref(),
+        };
+        let solution =
+            solve_large_deflection_with(&problem, &NewtonOptions::default(), &mut |step| {
+                progress(Progress::Large(step.iteration as u32))
+            })
+            .map_err(|e| fail(format!("the large-deflection plate: {e}")))?;
+        if !progress(Progress::Evaluate) {
+            return Err(cancelled());
+        }
+        let (vertex, &max) = solution
+            .w
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+            .ok_or_else(|| fail("the large-deflection plate has no vertex".into()))?;
+        large = Some(LargeAnswer {
+            targets: read(&solution.w),
+            membrane_max: membrane_max(&problem, &solution),
+            newton_steps: solution.newton_iterations() as u32,
+            field: solution.w,
+            max,
+            max_chart: mesh.chart[vertex],
+            max_at: mesh.positions[vertex],
+            seconds: now() - large_started,
+            support: job.support,
+            spec,
         });
     }
     Ok(RegionSolution {
@@ -196,7 +273,94 @@ pub fn run(
         },
         harmonic,
         exact,
+        large,
     })
+}
+
+/// The plate library's support for a job's.
+fn support_of(spec: &SupportSpec) -> Support {
+    Support {
+        edge: spec.edge,
+        shape: if spec.smooth {
+            BoundaryShape::Smooth
+        } else {
+            BoundaryShape::Polygon
+        },
+        poisson_ratio: spec.poisson_ratio,
+    }
+}
+
+/// The plane a solve mesh is read in: through its centroid, across its
+/// mean normal turned towards the load's axis.
+struct Plane {
+    origin: DVec3,
+    normal: DVec3,
+    e1: DVec3,
+    e2: DVec3,
+    /// The cosine between the load's axis and the normal: the share of the
+    /// load that acts across the plate.
+    along: f64,
+}
+
+/// A mesh in a plane, with each vertex's height above it.
+struct Flat {
+    mesh: PlateMesh,
+    /// None where every height is zero (a flat plate).
+    height: Option<Vec<f64>>,
+}
+
+impl Plane {
+    fn of(mesh: &PlateMesh, axis: DVec3) -> Self {
+        let p = &mesh.positions;
+        let mut normal = DVec3::ZERO;
+        for t in &mesh.triangles {
+            let [a, b, c] = t.map(|i| p.get(i as usize).copied().unwrap_or_default());
+            normal += (b - a).cross(c - a);
+        }
+        let mut normal = normal.try_normalize().unwrap_or(DVec3::Z);
+        if normal.dot(axis) < 0.0 {
+            normal = -normal;
+        }
+        let origin = p.iter().sum::<DVec3>() / p.len().max(1) as f64;
+        let (e1, e2) = if normal.abs_diff_eq(DVec3::Z, 1e-12) {
+            (DVec3::X, DVec3::Y) // the chart's own axes on the plane
+        } else {
+            normal.any_orthonormal_pair()
+        };
+        Plane {
+            origin,
+            normal,
+            e1,
+            e2,
+            along: axis.normalize_or_zero().dot(normal),
+        }
+    }
+
+    fn flatten(&self, mesh: &PlateMesh) -> Flat {
+        let mut largest: f64 = 0.0;
+        let mut extent: f64 = 0.0;
+        let mut heights = Vec::with_capacity(mesh.positions.len());
+        let positions = mesh
+            .positions
+            .iter()
+            .map(|&q| {
+                let d = q - self.origin;
+                let h = d.dot(self.normal);
+                largest = largest.max(h.abs());
+                extent = extent.max(d.length());
+                heights.push(h);
+                DVec3::new(d.dot(self.e1), d.dot(self.e2), 0.0)
+            })
+            .collect();
+        Flat {
+            mesh: PlateMesh {
+                positions,
+                triangles: mesh.triangles.clone(),
+                fixed: mesh.fixed.clone(),
+            },
+            height: (largest > 1e-9 * extent).then_some(heights),
+        }
+    }
 }
 
 /// The disk point a target outside the solve mesh gets: off the disk.
@@ -265,6 +429,8 @@ mod tests {
             },
             targets,
             solve_vertices: 4000,
+            support: SupportSpec::default(),
+            large: None,
         }
     }
 

@@ -38,9 +38,9 @@ export interface Readouts {
   /** The units lengths are in, in words. */
   units: string;
   /** The model asked for. */
-  model: 'paper' | 'size-aware' | 'exact';
+  model: 'paper' | 'size-aware' | 'exact' | 'large';
   /** The model the displacement shows (the paper's while the asked one is solved). */
-  shown: 'paper' | 'size-aware' | 'exact';
+  shown: 'paper' | 'size-aware' | 'exact' | 'large';
   /** The drawn region's disk map, once closed. */
   map: 'radial' | 'harmonic' | null;
   /** Vertices in each region: the drawn one, then its mirror image. */
@@ -69,6 +69,14 @@ export interface Readouts {
   exactSeconds: number | null;
   /** Why a solve failed, if one did. */
   failure: string | null;
+  /** The large-deflection plate's largest displacement, signed along the force (the model large, or compared). */
+  large: number | null;
+  /** The shown model's largest displacement over the thickness h. */
+  'w-over-h': number;
+  /** The linear plate's largest bending stress 6 |M| / h² (force per area), once solved. */
+  stress: number | null;
+  /** Why the shown model is outside its theory here (w/h beyond about 0.3 for the paper's formula and the linear plate), with what the large-deflection plate gives; null within it. */
+  validity: string | null;
 }
 // end of generated readouts
 /** The plate parameters as the sliders show them. */

@@ -130,7 +130,13 @@ fn readouts_ts() -> String {
         "/** The readouts; `m` is signed along the force's direction. */\nexport interface Readouts {\n",
     );
     for r in READOUTS {
-        out += &format!("  /** {} */\n  {}: {};\n", r.doc, r.key, r.ts);
+        // A key that is not an identifier (`w-over-h`) is quoted.
+        let key = if r.key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+            r.key.to_string()
+        } else {
+            format!("'{}'", r.key)
+        };
+        out += &format!("  /** {} */\n  {key}: {};\n", r.doc, r.ts);
     }
     out += "}\n";
     out

@@ -105,6 +105,12 @@ struct Stats {
     #[serde(skip_serializing_if = "Option::is_none")]
     size_aware: Option<SizeAwareStats>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    large: Option<LargeStats>,
+    /// The shown model's largest displacement over h.
+    w_over_h: f64,
+    /// Why the shown model is outside its theory, if it is.
+    validity: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     query: Option<Vec<QueryResult>>,
 }
 
@@ -120,6 +126,28 @@ struct ExactStats {
     shape_linf: f64,
     vertices: usize,
     seconds: f64,
+    /// The edge condition's name.
+    edge: &'static str,
+    /// The principal bending moment of largest magnitude (per length).
+    moment_max: f64,
+    moment_at: [f64; 3],
+    /// The largest bending stress, 6 |M| / h².
+    stress_max: f64,
+}
+
+#[derive(Serialize)]
+struct LargeStats {
+    /// The largest deflection, signed along the force.
+    max: f64,
+    at: [f64; 3],
+    /// max over h.
+    w_over_h: f64,
+    /// The linear plate's largest over the large one's (null without it).
+    linear_ratio: Option<f64>,
+    newton_steps: usize,
+    seconds: f64,
+    /// The largest principal membrane force (per length).
+    membrane_max: f64,
 }
 
 #[derive(Serialize)]
@@ -159,6 +187,12 @@ pub fn run(args: DeformArgs) -> Result<(), String> {
         // for a normal force).
         let sign = readouts.sign(ForceDirection::of(scene.load()));
         let magnitude = readouts.amplitude_magnitude();
+        let large_model = scene.model() == plate_sculpt::scene::Model::Large;
+        // The load's magnitude along the force (q of a normal load).
+        let q = match scene.load() {
+            Load::Fixed(q) => q.length(),
+            Load::Normal(q) => q,
+        };
         let stats = Stats {
             preset: args.preset.clone(),
             surface: scene.base_surface().map_or("imported", |s| s.name()),
@@ -191,7 +225,7 @@ pub fn run(args: DeformArgs) -> Result<(), String> {
             model: readouts.model.name(),
             map: readouts.map.map(|m| m.name()),
             regions: readouts.regions.clone(),
-            exact: if args.compare {
+            exact: if args.compare || large_model {
                 readouts.exact.map(|e| ExactStats {
                     max: e.weight_max * magnitude * sign,
                     at: e.at.to_array(),
@@ -200,10 +234,33 @@ pub fn run(args: DeformArgs) -> Result<(), String> {
                     shape_linf: e.shape_linf,
                     vertices: e.vertices,
                     seconds: e.seconds,
+                    edge: e.edge.name(),
+                    // The moment of the load along the force: q times the unit load's.
+                    moment_max: e.moment_max * q,
+                    moment_at: e.moment_at.to_array(),
+                    stress_max: readouts.stress.unwrap_or(0.0),
                 })
             } else {
                 None
             },
+            large: if args.compare || large_model {
+                readouts.large.map(|l| {
+                    let linear = readouts.exact.map(|e| e.weight_max * magnitude);
+                    LargeStats {
+                        max: l.max.abs() * sign,
+                        at: l.at.to_array(),
+                        w_over_h: l.max.abs() / material.thickness(),
+                        linear_ratio: linear.map(|w| w / l.max.abs()),
+                        newton_steps: l.newton_steps,
+                        seconds: l.seconds,
+                        membrane_max: l.membrane_max,
+                    }
+                })
+            } else {
+                None
+            },
+            w_over_h: readouts.w_over_h,
+            validity: readouts.validity.clone(),
             size_aware: args.compare.then(|| SizeAwareStats {
                 max: readouts.estimate.unwrap_or(0.0) * sign,
                 warning: readouts.estimate_warning.clone(),

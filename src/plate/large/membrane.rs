@@ -51,6 +51,33 @@ impl Element {
         })
     }
 
+    /// The stress resultant N (xx, yy, xy) for the local unknowns `x`, as
+    /// [`Element::evaluate`] reads them.
+    pub(super) fn force(&self, x: &[f64; 9], c: f64, mu: f64) -> [f64; 3] {
+        let b = &self.b;
+        let mut grad_u = [[0.0; 2]; 2];
+        let mut g = DVec2::ZERO;
+        for k in 0..3 {
+            for alpha in 0..2 {
+                grad_u[alpha][0] += x[3 * k + alpha] * b[k].x;
+                grad_u[alpha][1] += x[3 * k + alpha] * b[k].y;
+            }
+            g += b[k] * x[3 * k + 2];
+        }
+        let g0 = self.initial_slope;
+        let e = [
+            grad_u[0][0] + 0.5 * g.x * g.x + g0.x * g.x,
+            grad_u[1][1] + 0.5 * g.y * g.y + g0.y * g.y,
+            0.5 * (grad_u[0][1] + grad_u[1][0]) + 0.5 * g.x * g.y + 0.5 * (g0.x * g.y + g0.y * g.x),
+        ];
+        let trace = e[0] + e[1];
+        [
+            c * ((1.0 - mu) * e[0] + mu * trace),
+            c * ((1.0 - mu) * e[1] + mu * trace),
+            c * (1.0 - mu) * e[2],
+        ]
+    }
+
     /// Energy, gradient and (when asked) Hessian for the local unknowns
     /// `x = [u₁, u₂, w] per corner`, in the membrane of stiffness `c = E h /
     /// (1 − μ²)` and Poisson ratio μ.

@@ -26,17 +26,9 @@ use faer::sparse::{Pair, SparseColMat, SymbolicSparseColMat};
 use glam::{DVec2, DVec3};
 use membrane::Element;
 
-/// What holds the plate's edge in its own plane.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum InPlane {
-    /// u = 0 on the fixed vertices: the edge cannot draw in.
-    #[default]
-    Held,
-    /// The edge slides freely in the plane; only the rigid motions are
-    /// removed (one vertex pinned, a second one held across the line
-    /// between them).
-    Sliding,
-}
+// Defined beside the bending edge (no faer): the scene's settings name it
+// in builds without the solver too.
+pub use crate::plate::edge::InPlane;
 
 /// A large-deflection problem.
 #[derive(Debug, Clone)]
@@ -485,6 +477,52 @@ pub fn solve_large_deflection_with(
         w[v] = read(d[2]);
     }
     Ok(LargeSolution { w, u, steps })
+}
+
+/// The largest principal membrane force |N| (force per unit length) of any
+/// triangle of `problem`'s mesh in `solution`: how hard the plate is
+/// stretched (or, negative principal values, compressed) in its plane.
+pub fn membrane_max(problem: &LargeDeflection<'_>, solution: &LargeSolution) -> f64 {
+    let mesh = problem.mesh;
+    let (e, mu, h) = (
+        problem.material.youngs_modulus(),
+        problem.material.poisson_ratio(),
+        problem.material.thickness(),
+    );
+    let c = e * h / (1.0 - mu * mu);
+    let w0 = |i: u32| {
+        problem
+            .initial_height
+            .and_then(|h| h.get(i as usize).copied())
+            .unwrap_or(0.0)
+    };
+    let flat = |i: u32| {
+        let p: DVec3 = mesh.positions[i as usize];
+        DVec2::new(p.x, p.y)
+    };
+    let mut largest: f64 = 0.0;
+    for tri in &mesh.triangles {
+        if tri.iter().any(|&i| i as usize >= solution.w.len()) {
+            continue;
+        }
+        let Some(element) = Element::new(tri.map(flat), tri.map(w0)) else {
+            continue;
+        };
+        let mut x = [0.0; 9];
+        for (k, &i) in tri.iter().enumerate() {
+            let u = solution.u[i as usize];
+            x[3 * k] = u.x;
+            x[3 * k + 1] = u.y;
+            x[3 * k + 2] = solution.w[i as usize];
+        }
+        let n = element.force(&x, c, mu);
+        let mean = (n[0] + n[1]) / 2.0;
+        let radius = ((n[0] - n[1]) / 2.0).hypot(n[2]);
+        largest = largest
+            .max((mean + radius).abs())
+            .max((mean - radius).abs());
+    }
+    largest
 }
 
 /// Builds the Hessian at x with a diagonal shift, reusing a value buffer.

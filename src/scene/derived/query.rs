@@ -4,7 +4,7 @@
 use crate::geometry::mirror::Axis;
 use crate::geometry::pick;
 use crate::geometry::surfaces::Parametrization;
-use crate::plate::{self, Amplitude};
+use crate::plate::Amplitude;
 use crate::scene::Model;
 use crate::scene::Scene;
 use crate::scene::edit::region::RegionPart;
@@ -116,10 +116,13 @@ impl Scene {
             normal,
             part.mirrored.then_some(self.mirror()).flatten(),
         );
+        let plan = self.plan();
+        let shape = |r: f64| plan.shape(r);
         let weight = match self.model() {
-            Model::Paper => rho.map(plate::weight),
-            Model::SizeAware => rho.map(|r| part.estimate.factor * plate::weight(r)),
-            Model::Exact => exact_weight.or(rho.map(plate::weight)),
+            Model::Paper => rho.map(shape),
+            Model::SizeAware => rho.map(|r| part.estimate.factor * shape(r)),
+            Model::Exact => exact_weight.or(rho.map(shape)),
+            Model::Large => part.large_at(chart, &plan).or(rho.map(shape)),
         };
         Query {
             point: DVec3::ZERO,

@@ -8,7 +8,7 @@
 //! conversion and the page's display go over [`Readouts::entries`] by name.
 
 use crate::plate::{Amplitude, ForceDirection};
-use crate::scene::edit::region::ExactSummary;
+use crate::scene::edit::region::{ExactSummary, LargeSummary};
 use crate::scene::{MapKind, Model, Placement, Scene, Source};
 use glam::DVec3;
 
@@ -59,6 +59,34 @@ pub struct Readouts {
     pub exact: Option<ExactSummary>,
     /// Why a solve failed, if one did.
     pub failure: Option<String>,
+    /// The large-deflection plate, once solved.
+    pub large: Option<LargeSummary>,
+    /// The shown model's largest displacement over the thickness h.
+    pub w_over_h: f64,
+    /// The linear plate's largest bending stress 6 |M| / h², once solved.
+    pub stress: Option<f64>,
+    /// Why the shown model is outside its theory here, in words (None
+    /// where it is within it).
+    pub validity: Option<String>,
+}
+
+/// Beyond this w/h the small-deflection plate (and the paper's formula,
+/// its disk) overstates the deflection by more than about 4 % (Way's
+/// clamped disk: 1.04 at w/h = 0.3).
+pub const SMALL_DEFLECTION_LIMIT: f64 = 0.3;
+
+/// The large deflection w of the clamped disk with a held edge whose
+/// linear deflection is `linear`, for thickness h: Timoshenko &
+/// Woinowsky-Krieger's energy estimate w/h + 0.488 (w/h)³ = w_linear/h
+/// (about 3 % above Way's series at w/h = 1), solved by Newton's method.
+pub fn disk_large_estimate(linear: f64, thickness: f64) -> f64 {
+    let target = (linear / thickness).abs();
+    let mut x = target.cbrt().min(target);
+    for _ in 0..60 {
+        let f = x + 0.488 * x * x * x - target;
+        x -= f / (1.0 + 3.0 * 0.488 * x * x);
+    }
+    x * thickness * linear.signum()
 }
 
 /// One readout's value, as a shell shows it.
@@ -98,7 +126,13 @@ impl Readouts {
             estimate: self.estimate.map(|e| e / placement.scale),
             exact: self.exact.map(|e| ExactSummary {
                 at: placement.point_to_file(e.at),
+                moment_at: placement.point_to_file(e.moment_at),
                 ..e
+            }),
+            large: self.large.map(|l| LargeSummary {
+                max: l.max / placement.scale,
+                at: placement.point_to_file(l.at),
+                ..l
             }),
             ..self.clone()
         }
@@ -177,6 +211,18 @@ impl Readouts {
                 "failure",
                 self.failure.clone().map_or(Value::Missing, Value::Text),
             ),
+            (
+                "large",
+                self.large.map_or(Value::Missing, |l| {
+                    Value::Number(l.max.abs() * self.sign(direction))
+                }),
+            ),
+            ("w-over-h", Value::Number(self.w_over_h)),
+            ("stress", self.stress.map_or(Value::Missing, Value::Number)),
+            (
+                "validity",
+                self.validity.clone().map_or(Value::Missing, Value::Text),
+            ),
         ]
     }
 
@@ -204,6 +250,43 @@ impl Readouts {
     pub fn amplitude_magnitude(&self) -> f64 {
         self.normal_amplitude
             .map_or(self.amplitude.length(), f64::abs)
+    }
+}
+
+impl Readouts {
+    /// w/h, the stress and the validity note, from the rest and the plate.
+    fn with_theory(mut self, scene: &Scene) -> Self {
+        let h = scene.material().thickness();
+        let plan = scene.plan();
+        self.w_over_h = self.max_displacement / h;
+        // M = q M₁ for the unit load's moment M₁; σ = 6 |M| / h² at the faces.
+        self.stress = self
+            .exact
+            .map(|e| 6.0 * (plan.large.load * e.moment_max).abs() / (h * h));
+        let shown = self.shown;
+        self.validity = match (shown, self.centre) {
+            (Model::Large, _) | (_, None) => None,
+            _ if self.w_over_h <= SMALL_DEFLECTION_LIMIT => None,
+            _ => {
+                let linear = self.max_displacement;
+                let (large, how) = match self.large.filter(|l| l.current) {
+                    Some(l) => (l.max.abs(), "the large-deflection plate (solved)"),
+                    None => (
+                        disk_large_estimate(linear, h),
+                        "the clamped disk's large deflection (an estimate)",
+                    ),
+                };
+                let ratio = linear / large.max(f64::MIN_POSITIVE);
+                Some(format!(
+                    "w/h = {:.2}: beyond small-deflection theory (w/h ≲ {SMALL_DEFLECTION_LIMIT}); \
+                     {how} moves {}, so this model overstates it {:.2}×",
+                    self.w_over_h,
+                    significant(large, 4),
+                    ratio
+                ))
+            }
+        };
+        self
     }
 }
 
@@ -258,7 +341,12 @@ impl Scene {
                 }),
             exact: region.and_then(|r| r.summary.exact),
             failure: self.solve_failure().map(str::to_string),
+            large: region.and_then(|r| r.summary.large),
+            w_over_h: 0.0,
+            stress: None,
+            validity: None,
         }
+        .with_theory(self)
     }
 
     /// The units lengths are shown in: the surface's own, or, on a mesh

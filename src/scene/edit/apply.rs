@@ -13,6 +13,7 @@ impl Scene {
         self.amplitude = material.amplitude_of(load)?;
         self.material = material;
         self.load = load;
+        self.plate_changed();
         Ok(())
     }
 
@@ -23,7 +24,7 @@ impl Scene {
         if self
             .closed
             .as_ref()
-            .is_some_and(|r| r.solving(self.settings.model))
+            .is_some_and(|r| r.solving(&self.plan()))
         {
             return Err(SceneError::Solve(
                 "the region is still being solved; apply once it is drawn".into(),

@@ -177,8 +177,10 @@ impl Scene {
         self.generation += 1;
         // The paper's weights of one radial region are the ones its map
         // just gave: no second pass over the mesh.
-        let fast =
-            self.settings.model == Model::Paper && self.settings.shading == Shading::Displacement;
+        // (Clamped: the map's weights are the clamped closed form's.)
+        let fast = self.settings.model == Model::Paper
+            && self.settings.shading == Shading::Displacement
+            && self.settings.edge == crate::plate::Edge::Clamped;
         let (weights, fresh) = match dense.filter(|_| fast) {
             Some(weights) => (weights, false),
             None => (self.spare.take().unwrap_or_else(|| Weights::none(0)), true),
@@ -191,13 +193,14 @@ impl Scene {
             refinement: None,
             summary: Default::default(),
         };
+        let plan = self.plan();
         if fresh {
-            region.reweigh(&self.mesh, self.settings.model, self.settings.shading);
+            region.reweigh(&self.mesh, &plan);
         } else {
-            region.summarise();
+            region.summarise(&plan);
         }
         let empty = region.parts.iter().any(|p| p.targets.is_empty())
-            || (!region.solving(self.settings.model) && region.weights.region_vertices() == 0);
+            || (!region.solving(&plan) && region.weights.region_vertices() == 0);
         if empty {
             self.spare = Some(region.weights);
             return Err(SceneError::EmptyRegion);
@@ -284,6 +287,7 @@ impl Scene {
             rho,
             harmonic: None,
             exact: None,
+            large: None,
             field: None,
             exact_centre: None,
             estimate,

@@ -14,11 +14,107 @@ use crate::geometry::mesh::Mesh;
 use crate::geometry::periodic::nearest_copy;
 use crate::map::outline::RegionChart;
 use crate::map::weights::{Entry, Weights};
-use crate::plate::{self, estimate};
+use crate::plate::{self, Edge, estimate};
 use crate::scene::{MapKind, Model, Shading};
-use crate::solve::job::{ExactAnswer, Field, HarmonicAnswer};
+use crate::solve::job::{ExactAnswer, Field, HarmonicAnswer, LargeAnswer, LargeSpec, SupportSpec};
 use glam::{DVec2, DVec3, Vec2};
 use std::sync::OnceLock;
+
+/// What a region is shown and solved for: the model, the colour map, and
+/// the plate as the closed forms and the solves need it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Plan {
+    /// The model asked for.
+    pub model: Model,
+    /// What the colour map shows.
+    pub shading: Shading,
+    /// Clamped or simply supported.
+    pub edge: Edge,
+    /// μ (the simply supported closed form and the solves read it).
+    pub poisson_ratio: f64,
+    /// The large-deflection plate's parameters, with the axis of the
+    /// drawn part (a part reads its own with [`Plan::large_for`]).
+    pub large: LargeSpec,
+    /// The load acts along each point's normal (each part then has its own axis).
+    pub normal_load: bool,
+    /// The mirror plane's normal, if the mirror is on.
+    pub mirror: Option<glam::DVec3>,
+}
+
+impl Plan {
+    /// The paper's shape w(ρ) for this edge: (ρ² − 1)² clamped,
+    /// (1 − ρ²)((5 + μ)/(1 + μ) − ρ²) simply supported.
+    pub fn shape(&self, rho: f64) -> f64 {
+        match self.edge {
+            Edge::Clamped => plate::weight(rho),
+            Edge::SimplySupported => plate::edge::simply_supported_weight(rho, self.poisson_ratio),
+        }
+    }
+
+    /// The support a part is solved for.
+    pub fn support_for(&self, part: &RegionPart) -> SupportSpec {
+        SupportSpec {
+            edge: self.edge,
+            smooth: is_smooth(part.chart.boundary.points()),
+            poisson_ratio: self.poisson_ratio,
+        }
+    }
+
+    /// The large plate's parameters for a part: the load's axis there (its
+    /// own normal for a normal load, mirrored on a mirror image).
+    pub fn large_for(&self, part: &RegionPart) -> LargeSpec {
+        let axis = if self.normal_load {
+            part.chart.centre_normal
+        } else {
+            match (part.mirrored, self.mirror) {
+                (true, Some(n)) => self.large.axis - 2.0 * self.large.axis.dot(n) * n,
+                _ => self.large.axis,
+            }
+        };
+        LargeSpec { axis, ..self.large }
+    }
+
+    /// Whether the large plate is wanted (shown, or compared).
+    fn wants_large(&self) -> bool {
+        self.model == Model::Large
+    }
+}
+
+/// 1 / m for the m a large answer was solved with (w = weight · m), 0
+/// where it had none.
+fn inverse_amplitude(l: &LargeAnswer) -> f64 {
+    let rigidity = plate::Material::new(
+        l.spec.youngs_modulus,
+        l.support.poisson_ratio,
+        l.spec.thickness,
+    )
+    .map_or(f64::NAN, |m| m.rigidity());
+    let m = l.spec.load / (64.0 * rigidity);
+    if m.is_finite() && m != 0.0 {
+        1.0 / m
+    } else {
+        0.0
+    }
+}
+
+/// True when a drawn boundary samples a smooth curve rather than a
+/// polygon with corners: 13 points or more, each turning by less than 30°
+/// (why: a clicked square or hexagon turns by 90° or 60° at its corners,
+/// the presets' ellipses and resampled curves by a few degrees at every
+/// point). docs/method.md: a polygon's sides are straight and its corners
+/// pinned; a smooth curve's curvature enters a simply supported edge.
+pub fn is_smooth(polygon: &[DVec2]) -> bool {
+    let n = polygon.len();
+    n >= 13
+        && (0..n).all(|i| {
+            let a = polygon[(i + n - 1) % n];
+            let b = polygon[i];
+            let c = polygon[(i + 1) % n];
+            let (u, v) = (b - a, c - b);
+            let turn = u.perp_dot(v).atan2(u.dot(v)).abs();
+            turn < std::f64::consts::PI / 6.0
+        })
+}
 
 /// The size-aware estimate of a part: the paper's shape times R⁴.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -77,6 +173,8 @@ pub struct RegionPart {
     pub harmonic: Option<HarmonicAnswer>,
     /// The exact plate, once solved.
     pub exact: Option<ExactAnswer>,
+    /// The large-deflection plate, once solved.
+    pub large: Option<LargeAnswer>,
     /// The solve mesh of either.
     pub field: Option<SolvedField>,
     /// The exact plate's w = 64 φ at the centre O, read when the answer
@@ -127,6 +225,14 @@ impl RegionPart {
         Some(64.0 * f.locator().interpolate(&e.field, near_chart)?)
     }
 
+    /// The large plate's weight (its w over the m it was solved with) at
+    /// a chart point, once solved for `plan`'s support; None outside.
+    pub fn large_at(&self, chart: DVec2, plan: &Plan) -> Option<f64> {
+        let (l, f) = (self.large_for(plan)?, self.field.as_ref()?);
+        let near_chart = nearest_copy(chart, self.chart.centroid_chart, self.chart.periods);
+        Some(inverse_amplitude(l) * f.locator().interpolate(&l.field, near_chart)?)
+    }
+
     /// [`RegionPart::exact_at`] at the centre O, without building the
     /// solve mesh's locator (see [`SolvedField`]): for
     /// [`RegionPart::exact_centre`].
@@ -147,18 +253,50 @@ impl RegionPart {
         self.rho.is_some()
     }
 
-    /// The entries of this part for `model` (None while what it needs is
-    /// being solved), coloured by `shading`.
-    pub fn entries(&self, model: Model, shading: Shading) -> Option<Vec<Entry>> {
+    /// The exact answer, if it holds for `plan`'s support.
+    pub fn exact_for(&self, plan: &Plan) -> Option<&ExactAnswer> {
+        let support = plan.support_for(self);
+        self.exact
+            .as_ref()
+            .filter(|e| e.support.linear_holds_for(&support))
+    }
+
+    /// The large answer, if it was solved for `plan`'s support (its
+    /// parameters may be older: then it is shown scaled, and solved again).
+    pub fn large_for(&self, plan: &Plan) -> Option<&LargeAnswer> {
+        let support = plan.support_for(self);
+        self.large.as_ref().filter(|l| l.support == support)
+    }
+
+    /// Whether the large answer is for exactly `plan`'s parameters.
+    pub fn large_current(&self, plan: &Plan) -> bool {
+        let spec = plan.large_for(self);
+        self.large_for(plan).is_some_and(|l| l.spec == spec)
+    }
+
+    /// The entries of this part for `plan`'s model (None while what it
+    /// needs is being solved), coloured by its shading.
+    pub fn entries(&self, plan: &Plan, model: Model) -> Option<Vec<Entry>> {
         let rho = self.rho.as_ref()?;
-        let exact = match model {
-            Model::Exact => Some(self.exact.as_ref()?),
+        // Per target: the weight w (the vertex moves by w m).
+        let solved: Option<Vec<f64>> = match model {
+            Model::Exact => Some(
+                self.exact_for(plan)?
+                    .targets
+                    .iter()
+                    .map(|p| 64.0 * p)
+                    .collect(),
+            ),
+            Model::Large => {
+                let l = self.large_for(plan)?;
+                let inv = inverse_amplitude(l);
+                Some(l.targets.iter().map(|w| w * inv).collect())
+            }
             _ => None,
         };
-        let difference = match shading {
+        let difference = match plan.shading {
             Shading::Difference => self
-                .exact
-                .as_ref()
+                .exact_for(plan)
                 .map(|e| (e, 1.0 / (64.0 * e.max).max(1e-300))),
             Shading::Displacement => None,
         };
@@ -172,12 +310,9 @@ impl RegionPart {
                 .enumerate()
                 .filter_map(|(k, &vertex)| {
                     let r = rho[k];
-                    let paper = plate::weight(r as f64);
-                    let (inside, weight) = match exact {
-                        Some(e) => {
-                            let w = 64.0 * e.targets[k];
-                            (w > 0.0 || r < 1.0, w)
-                        }
+                    let paper = plan.shape(r as f64);
+                    let (inside, weight) = match &solved {
+                        Some(w) => (w[k] != 0.0 || r < 1.0, w[k]),
                         None => (r < 1.0, scale * paper),
                     };
                     inside.then(|| Entry {
@@ -223,6 +358,8 @@ pub struct Summary {
     pub counts: Vec<usize>,
     /// The exact plate's readouts, once every part is solved.
     pub exact: Option<ExactSummary>,
+    /// The large-deflection plate's readouts, once every part is solved.
+    pub large: Option<LargeSummary>,
 }
 
 impl ClosedRegion {
@@ -251,44 +388,49 @@ impl ClosedRegion {
         &self.parts
     }
 
-    /// True while a map or the exact plate is being solved for a part.
-    pub fn solving(&self, model: Model) -> bool {
+    /// True while a map, the exact plate or the large one is being solved
+    /// for a part (the large one also while its parameters are older
+    /// than `plan`'s).
+    pub fn solving(&self, plan: &Plan) -> bool {
         self.parts.iter().any(|p| {
-            p.failure.is_none() && (!p.map_ready() || (model == Model::Exact && p.exact.is_none()))
+            p.failure.is_none()
+                && (!p.map_ready()
+                    || (plan.model.is_solved() && p.exact_for(plan).is_none())
+                    || (plan.wants_large() && !p.large_current(plan)))
         })
     }
 
-    /// Recomputes the weights for `model` and `shading` where every part
-    /// has what it needs; else shows the paper's where the maps are ready.
-    pub fn reweigh(&mut self, mesh: &Mesh, model: Model, shading: Shading) {
-        let ready = |m: Model| self.parts.iter().all(|p| p.entries(m, shading).is_some());
-        let shown = if ready(model) {
-            model
+    /// Recomputes the weights for `plan` where every part has what it
+    /// needs; else shows the paper's where the maps are ready.
+    pub fn reweigh(&mut self, mesh: &Mesh, plan: &Plan) {
+        let ready = |m: Model| self.parts.iter().all(|p| p.entries(plan, m).is_some());
+        let shown = if ready(plan.model) {
+            plan.model
         } else if ready(Model::Paper) {
             Model::Paper
         } else {
             self.weights.recompute_from(mesh, std::iter::empty());
-            self.summarise();
+            self.summarise(plan);
             return;
         };
         let entries: Vec<Entry> = self
             .parts
             .iter()
-            .flat_map(|p| p.entries(shown, shading).unwrap_or_default())
+            .flat_map(|p| p.entries(plan, shown).unwrap_or_default())
             .collect();
         self.weights.recompute_from(mesh, entries);
         self.shown = shown;
-        self.summarise();
+        self.summarise(plan);
     }
 
     /// Gathers the readouts that need a pass over the region's vertices.
-    pub fn summarise(&mut self) {
+    pub fn summarise(&mut self, plan: &Plan) {
         let paper_weight = self
             .parts
             .iter()
             .filter_map(|p| p.rho.as_ref())
             .flatten()
-            .map(|&rho| plate::weight(rho as f64))
+            .map(|&rho| plan.shape(rho as f64))
             .fold(0.0, f64::max);
         let samples = self.weights.samples();
         let counts = self
@@ -304,16 +446,39 @@ impl ClosedRegion {
         self.summary = Summary {
             paper_weight,
             counts,
-            exact: self.exact_summary(paper_weight),
+            exact: self.exact_summary(paper_weight, plan),
+            large: self.large_summary(plan),
         };
     }
 
+    /// The large plate's readouts, once every part is solved for `plan`'s
+    /// support.
+    pub fn large_summary(&self, plan: &Plan) -> Option<LargeSummary> {
+        let answers: Vec<&LargeAnswer> = self
+            .parts
+            .iter()
+            .map(|p| p.large_for(plan))
+            .collect::<Option<_>>()?;
+        let best = answers
+            .iter()
+            .copied()
+            .max_by(|a, b| a.max.abs().total_cmp(&b.max.abs()))?;
+        Some(LargeSummary {
+            max: best.max,
+            at: best.max_at,
+            newton_steps: answers.iter().map(|l| l.newton_steps as usize).sum(),
+            seconds: answers.iter().map(|l| l.seconds).sum(),
+            membrane_max: answers.iter().map(|l| l.membrane_max).fold(0.0, f64::max),
+            current: self.parts.iter().all(|p| p.large_current(plan)),
+        })
+    }
+
     /// The exact plate's readouts, once every part is solved.
-    pub fn exact_summary(&self, paper_max: f64) -> Option<ExactSummary> {
+    pub fn exact_summary(&self, paper_max: f64, plan: &Plan) -> Option<ExactSummary> {
         let answers: Vec<(&RegionPart, &ExactAnswer)> = self
             .parts
             .iter()
-            .map(|p| Some((p, p.exact.as_ref()?)))
+            .map(|p| Some((p, p.exact_for(plan)?)))
             .collect::<Option<_>>()?;
         let (part, best) = answers
             .iter()
@@ -327,7 +492,7 @@ impl ClosedRegion {
         for (p, e) in &answers {
             if let Some(rho) = &p.rho {
                 for (k, &r) in rho.iter().enumerate() {
-                    paper_largest = paper_largest.max(plate::weight(r as f64));
+                    paper_largest = paper_largest.max(plan.shape(r as f64));
                     exact_largest = exact_largest.max(e.targets[k]);
                 }
             }
@@ -336,7 +501,7 @@ impl ClosedRegion {
         for (p, e) in &answers {
             if let Some(rho) = &p.rho {
                 for (k, &r) in rho.iter().enumerate() {
-                    let a = plate::weight(r as f64) / paper_largest.max(1e-300);
+                    let a = plan.shape(r as f64) / paper_largest.max(1e-300);
                     let b = e.targets[k] / exact_largest.max(1e-300);
                     shape = shape.max((a - b).abs());
                 }
@@ -351,8 +516,37 @@ impl ClosedRegion {
             shape_linf: shape,
             vertices: answers.iter().map(|(_, e)| e.vertices as usize).sum(),
             seconds: answers.iter().map(|(_, e)| e.seconds).sum(),
+            edge: plan.edge,
+            moment_max: answers
+                .iter()
+                .map(|(_, e)| e.moment_max)
+                .max_by(|a, b| a.abs().total_cmp(&b.abs()))
+                .unwrap_or(0.0),
+            moment_at: answers
+                .iter()
+                .max_by(|a, b| a.1.moment_max.abs().total_cmp(&b.1.moment_max.abs()))
+                .map_or(DVec3::ZERO, |(_, e)| e.moment_at),
         })
     }
+}
+
+/// What the large-deflection plate says of a region (lengths, not weights:
+/// it is not linear in the load).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LargeSummary {
+    /// The largest deflection, signed along the load (for the parameters
+    /// it was solved with).
+    pub max: f64,
+    /// Where it is, on the surface.
+    pub at: DVec3,
+    /// Newton iterations of the solves.
+    pub newton_steps: usize,
+    /// Seconds the solves took.
+    pub seconds: f64,
+    /// The largest principal membrane force (force per length).
+    pub membrane_max: f64,
+    /// False while a solve for newer parameters is under way.
+    pub current: bool,
 }
 
 /// What the exact plate says of a region, in weights (times m: lengths).
@@ -375,6 +569,13 @@ pub struct ExactSummary {
     pub vertices: usize,
     /// Seconds the solves took.
     pub seconds: f64,
+    /// The edge it was solved with.
+    pub edge: Edge,
+    /// The principal bending moment of largest magnitude for a unit load
+    /// (times q: a moment per length), signed.
+    pub moment_max: f64,
+    /// Where it is, on the surface.
+    pub moment_at: DVec3,
 }
 
 /// The display vertices a chart region covers: those whose chart point

@@ -4,13 +4,14 @@
 //! handed to a shell that runs them elsewhere (the browser's worker) and
 //! brings the answers back.
 
-use super::region::{self, RegionPart, SolvedField};
+use super::region::{self, Plan, RegionPart, SolvedField};
 use crate::geometry::mirror::{Axis, MirrorPlane};
+use crate::plate::{Edge, InPlane, Load};
 use crate::scene::{
     MapChoice, MapKind, Model, Refine, Scene, SceneError, Settings, Shading, SolveMode,
 };
-use crate::solve::job::{Domain, RegionJob, RegionSolution, SolveFailure};
-use glam::DVec2;
+use crate::solve::job::{Domain, LargeSpec, RegionJob, RegionSolution, SolveFailure};
+use glam::{DVec2, DVec3};
 
 impl Scene {
     /// Shows (and will apply) `model`; the region's weights follow, once
@@ -19,6 +20,72 @@ impl Scene {
         self.settings.model = model;
         self.reweigh();
         self.solve_inline()
+    }
+
+    /// Holds the region's edge clamped or simply supported: the closed
+    /// forms take its shape at once, the solves are made again.
+    pub fn set_edge(&mut self, edge: Edge) -> Result<(), SceneError> {
+        self.settings.edge = edge;
+        self.reweigh();
+        self.solve_inline()
+    }
+
+    /// Holds the edge in its plane or lets it slide (the large plate is
+    /// solved again).
+    pub fn set_in_plane(&mut self, in_plane: InPlane) -> Result<(), SceneError> {
+        self.settings.in_plane = in_plane;
+        self.reweigh();
+        self.solve_inline()
+    }
+
+    /// What the closed region is shown and solved for now.
+    pub fn plan(&self) -> Plan {
+        let (axis, load, normal_load) = match self.load {
+            Load::Fixed(q) => (q.normalize_or(DVec3::Z), q.length(), false),
+            Load::Normal(q) => (DVec3::Z, q, true),
+        };
+        Plan {
+            model: self.settings.model,
+            shading: self.settings.shading,
+            edge: self.settings.edge,
+            poisson_ratio: self.material.poisson_ratio(),
+            large: LargeSpec {
+                youngs_modulus: self.material.youngs_modulus(),
+                thickness: self.material.thickness(),
+                load,
+                axis,
+                in_plane: self.settings.in_plane,
+            },
+            normal_load,
+            mirror: self.settings.mirror.map(Axis::unit),
+        }
+    }
+
+    /// After the plate's parameters change: the shapes that depend on
+    /// them (the simply supported closed form on μ, the large plate on
+    /// all) are shown and solved again.
+    pub(crate) fn plate_changed(&mut self) {
+        let plan = self.plan();
+        let stale = self.closed.as_ref().is_some_and(|r| {
+            plan.edge == Edge::SimplySupported
+                || r.parts
+                    .iter()
+                    .any(|p| p.large.is_some() && !p.large_current(&plan))
+        });
+        if stale {
+            self.reweigh();
+            // A failure is the part's to show (Scene::solve_failure); the
+            // parameters themselves were accepted.
+            let _ = self.solve_inline();
+        }
+    }
+
+    /// Whether the shown weights depend on the plate's parameters beyond
+    /// m (the simply supported shape on μ, the large plate on all), so
+    /// that a shell uploads them again after a slider.
+    pub fn weights_follow_plate(&self) -> bool {
+        self.closed.is_some()
+            && (self.settings.edge == Edge::SimplySupported || self.settings.model == Model::Large)
     }
 
     /// Asks for a disk map; a closed region closes again with it (and on
@@ -107,6 +174,8 @@ impl Scene {
             compare,
             solve_vertices,
             refine,
+            edge,
+            in_plane,
         } = settings;
         let now = self.settings;
         if refine != now.refine {
@@ -120,6 +189,12 @@ impl Scene {
         }
         if model != now.model {
             self.set_model(model)?;
+        }
+        if edge != now.edge {
+            self.set_edge(edge)?;
+        }
+        if in_plane != now.in_plane {
+            self.set_in_plane(in_plane)?;
         }
         if map != now.map {
             self.set_map_choice(map)?;
@@ -135,12 +210,17 @@ impl Scene {
 
     /// True while the region waits for a solve the model needs.
     pub fn solving(&self) -> bool {
+        let plan = self.plan();
         self.closed.as_ref().is_some_and(|r| {
-            r.solving(self.settings.model)
+            r.solving(&plan)
                 || ((self.settings.compare || self.settings.shading == Shading::Difference)
                     && r.parts
                         .iter()
-                        .any(|p| p.exact.is_none() && p.failure.is_none()))
+                        .any(|p| p.exact_for(&plan).is_none() && p.failure.is_none()))
+                || (self.settings.compare
+                    && r.parts
+                        .iter()
+                        .any(|p| !p.large_current(&plan) && p.failure.is_none()))
         })
     }
 
@@ -149,17 +229,21 @@ impl Scene {
         let Some(region) = &self.closed else {
             return Vec::new();
         };
-        let want_exact = self.settings.model == Model::Exact
+        let plan = self.plan();
+        // The large model's readouts compare it with the linear plate.
+        let want_exact = self.settings.model.is_solved()
             || self.settings.compare
             || self.settings.shading == Shading::Difference;
+        let want_large = self.settings.model == Model::Large || self.settings.compare;
         region
             .parts
             .iter()
             .enumerate()
             .filter_map(|(k, p)| {
                 let harmonic = p.kind == MapKind::Harmonic && p.harmonic.is_none();
-                let exact = want_exact && p.exact.is_none();
-                if p.failure.is_some() || !(harmonic || exact) {
+                let exact = want_exact && p.exact_for(&plan).is_none();
+                let large = want_large && !p.large_current(&plan);
+                if p.failure.is_some() || !(harmonic || exact || large) {
                     return None;
                 }
                 // A solve answers both at once; a second one repeats the map.
@@ -183,6 +267,8 @@ impl Scene {
                     },
                     domain,
                     solve_vertices: self.settings.solve_vertices,
+                    support: plan.support_for(p),
+                    large: large.then(|| plan.large_for(p)),
                 })
             })
             .collect()
@@ -252,6 +338,9 @@ impl Scene {
         if let Some(e) = solution.exact {
             part.exact = Some(e);
         }
+        if let Some(l) = solution.large {
+            part.large = Some(l);
+        }
         part.field = Some(field);
         part.exact_centre = part.read_exact_centre();
         self.reweigh();
@@ -287,8 +376,9 @@ impl Scene {
 
     /// Recomputes the shown weights (after a model, a shading or an answer).
     pub(super) fn reweigh(&mut self) {
+        let plan = self.plan();
         if let Some(region) = &mut self.closed {
-            region.reweigh(&self.mesh, self.settings.model, self.settings.shading);
+            region.reweigh(&self.mesh, &plan);
         }
     }
 
@@ -373,8 +463,17 @@ fn answers_part(solution: &RegionSolution, targets: usize) -> bool {
             && e.max.is_finite()
             && e.max_at.is_finite()
             && e.max_chart.is_finite()
+            && e.moment_max.is_finite()
     });
-    mesh_ok && harmonic_ok && exact_ok
+    let large_ok = solution.large.as_ref().is_none_or(|l| {
+        l.targets.len() == targets
+            && l.field.len() == n
+            && finite(&l.targets)
+            && finite(&l.field)
+            && l.max.is_finite()
+            && l.max_at.is_finite()
+    });
+    mesh_ok && harmonic_ok && exact_ok && large_ok
 }
 
 #[cfg(test)]
@@ -452,7 +551,11 @@ mod tests {
                 max_at: DVec3::ZERO,
                 vertices: 3,
                 seconds: 0.0,
+                support: job.support,
+                moment_max: 0.0,
+                moment_at: DVec3::ZERO,
             }),
+            large: None,
         }
     }
 
