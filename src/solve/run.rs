@@ -206,6 +206,7 @@ pub fn run(
             1.0,
             job.support.poisson_ratio,
         );
+        let unit = along_boundary_mean(&unit, &mesh.boundary);
         let moment = peak_moment(&flat.mesh, &unit);
         exact = Some(ExactAnswer {
             targets: read(&solution.phi),
@@ -275,6 +276,37 @@ pub fn run(
         exact,
         large,
     })
+}
+
+/// The moments with each boundary vertex's replaced by the mean of it and
+/// its two neighbours on either side along the loop (why: on the solve mesh's resampled
+/// boundary the recovered edge moment scatters from vertex to vertex by
+/// about ten percent, each vertex's mass and cotangents their own; the
+/// scatter averages out along the edge, the smooth edge moment does not).
+fn along_boundary_mean(
+    moments: &[crate::plate::exact::moments::Moment],
+    boundary: &[u32],
+) -> Vec<crate::plate::exact::moments::Moment> {
+    let mut out = moments.to_vec();
+    let n = boundary.len();
+    if n < 5 {
+        return out;
+    }
+    for k in 0..n {
+        let at = |j: usize| {
+            moments
+                .get(boundary[j] as usize)
+                .copied()
+                .unwrap_or_default()
+        };
+        let window = [n - 2, n - 1, 0, 1, 2].map(|d| at((k + d) % n));
+        if let Some(m) = out.get_mut(boundary[k] as usize) {
+            m.mx = window.iter().map(|w| w.mx).sum::<f64>() / 5.0;
+            m.my = window.iter().map(|w| w.my).sum::<f64>() / 5.0;
+            m.mxy = window.iter().map(|w| w.mxy).sum::<f64>() / 5.0;
+        }
+    }
+    out
 }
 
 /// The plate library's support for a job's.

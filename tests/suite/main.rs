@@ -10,6 +10,7 @@ mod cli;
 mod closed_form;
 mod compare;
 mod curved;
+mod edges;
 mod exact;
 mod fuzz_replay;
 mod generated;

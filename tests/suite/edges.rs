@@ -1,0 +1,263 @@
+//! Edge conditions, moments and large deflections from the command line
+//! as a user runs it, against the plate tables (μ = 0.3, D = E h³ / (12 (1
+//! − μ²))): the simply supported closed form, Roark's and Timoshenko &
+//! Woinowsky-Krieger's maxima and moments, Way's large-deflection disk;
+//! and the links that carry the new settings.
+#![cfg(all(not(target_arch = "wasm32"), feature = "solver"))]
+
+use crate::support::assert_relative;
+use plate_sculpt::scene::spec::SceneSpec;
+use std::f64::consts::TAU;
+use std::process::Command;
+
+const MU: f64 = 0.3;
+
+/// D of E 10000, h 0.1, μ 0.3 (the defaults).
+fn rigidity(e: f64, h: f64) -> f64 {
+    e * h.powi(3) / (12.0 * (1.0 - MU * MU))
+}
+
+fn deform(args: &[&str]) -> serde_json::Value {
+    let out = Command::new(env!("CARGO_BIN_EXE_plate-sculpt"))
+        .arg("deform")
+        .args(["--resolution", "32"])
+        .args(args)
+        .args(["--stats", "-"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn number(v: &serde_json::Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+/// The unit circle as `n` boundary points: a smooth curve.
+fn circle(n: usize) -> String {
+    (0..n)
+        .map(|k| {
+            let t = TAU * k as f64 / n as f64;
+            format!("{},{},0", t.cos(), t.sin())
+        })
+        .collect::<Vec<_>>()
+        .join(";")
+}
+
+const SQUARE: &str = "-0.5,-0.5,0;0.5,-0.5,0;0.5,0.5,0;-0.5,0.5,0";
+
+#[test]
+fn the_papers_formula_simply_supported_is_the_closed_form() {
+    let stats = deform(&[
+        "--boundary",
+        &circle(64),
+        "--edge",
+        "simply-supported",
+        "--query",
+        "0,0,0",
+    ]);
+    let m = 100.0 / (64.0 * rigidity(1e4, 0.1));
+    let centre = number(&stats["query"][0]["displacement"][2]);
+    assert_relative(centre, m * (5.0 + MU) / (1.0 + MU), 1e-9, "centre");
+    // And clamped (the default) it is m itself.
+    let stats = deform(&["--boundary", &circle(64), "--query", "0,0,0"]);
+    assert_relative(
+        number(&stats["query"][0]["displacement"][2]),
+        m,
+        1e-9,
+        "clamped centre",
+    );
+}
+
+#[test]
+fn the_exact_disk_matches_roark_for_both_edges() {
+    let (q, d) = (100.0, rigidity(1e4, 0.1));
+    let args = |edge: &'static str| {
+        [
+            "--boundary".to_string(),
+            circle(128),
+            "--model".into(),
+            "exact".into(),
+            "--compare".into(),
+            "--solve-vertices".into(),
+            "3000".into(),
+            "--edge".into(),
+            edge.into(),
+        ]
+    };
+    let run = |edge| {
+        let a = args(edge);
+        deform(&a.iter().map(String::as_str).collect::<Vec<_>>())
+    };
+    let ss = run("simply-supported");
+    let exact = &ss["exact"];
+    assert_eq!(exact["edge"], "simply-supported");
+    assert_relative(
+        number(&exact["centre"]),
+        (5.0 + MU) * q / (64.0 * (1.0 + MU) * d),
+        0.01,
+        "SS disk centre",
+    );
+    // Roark 11.11 10a: the centre moment (3 + μ) q a² / 16 is the largest.
+    assert_relative(
+        number(&exact["moment_max"]),
+        (3.0 + MU) * q / 16.0,
+        0.03,
+        "SS disk centre moment",
+    );
+    assert_relative(
+        number(&exact["stress_max"]),
+        6.0 * (3.0 + MU) * q / 16.0 / 0.01,
+        0.03,
+        "SS disk stress",
+    );
+    let clamped = run("clamped");
+    let exact = &clamped["exact"];
+    assert_eq!(exact["edge"], "clamped");
+    assert_relative(
+        number(&exact["centre"]),
+        q / (64.0 * d),
+        0.01,
+        "clamped centre",
+    );
+    // The clamped disk's largest moment is the edge's −q a² / 8.
+    assert_relative(
+        number(&exact["moment_max"]),
+        -q / 8.0,
+        0.03,
+        "clamped disk edge moment",
+    );
+}
+
+#[test]
+fn the_exact_square_matches_the_plate_tables() {
+    let (q, d) = (100.0, rigidity(1e4, 0.1));
+    let run = |edge: &str| {
+        deform(&[
+            "--boundary",
+            SQUARE,
+            "--model",
+            "exact",
+            "--compare",
+            "--solve-vertices",
+            "4000",
+            "--edge",
+            edge,
+        ])
+    };
+    // Timoshenko & Woinowsky-Krieger, Tables 8 and 35 (b/a = 1).
+    let ss = run("simply-supported");
+    assert_relative(
+        number(&ss["exact"]["max"]),
+        0.004_062_4 * q / d,
+        0.01,
+        "SS square w_max",
+    );
+    assert_relative(
+        number(&ss["exact"]["moment_max"]),
+        0.0479 * q,
+        0.03,
+        "SS square centre moment",
+    );
+    let clamped = run("clamped");
+    assert_relative(
+        number(&clamped["exact"]["max"]),
+        0.001_265_3 * q / d,
+        0.01,
+        "clamped square w_max",
+    );
+    // The largest: the edge's middle, −0.0513 q a².
+    assert_relative(
+        number(&clamped["exact"]["moment_max"]).abs(),
+        0.0513 * q,
+        0.03,
+        "clamped square edge moment",
+    );
+}
+
+#[test]
+fn ways_large_deflection_disk() {
+    let stats = deform(&[
+        "--boundary",
+        &circle(96),
+        "--model",
+        "large",
+        "--force",
+        "0,0,10",
+        "--solve-vertices",
+        "1200",
+    ]);
+    let large = &stats["large"];
+    // Way (1934), clamped and held: w/h = 1.05195; the linear plate 1.70625.
+    assert_relative(number(&large["max"]), 0.105_195, 0.01, "large max");
+    assert_relative(
+        number(&large["linear_ratio"]),
+        0.170_625 / 0.105_195,
+        0.015,
+        "linear over large",
+    );
+    assert_relative(number(&large["w_over_h"]), 1.051_95, 0.01, "w/h");
+    assert!(number(&large["newton_steps"]) >= 4.0);
+    assert!(number(&large["membrane_max"]) > 0.0);
+    assert_relative(number(&stats["w_over_h"]), 1.051_95, 0.02, "shown w/h");
+    assert_eq!(stats["model"], "large");
+    assert!(stats["validity"].is_null(), "{}", stats["validity"]);
+}
+
+#[test]
+fn a_small_load_gives_the_linear_plate_and_no_validity_note() {
+    let stats = deform(&[
+        "--boundary",
+        &circle(96),
+        "--model",
+        "large",
+        "--force",
+        "0,0,0.01",
+        "--solve-vertices",
+        "1200",
+    ]);
+    assert_relative(
+        number(&stats["large"]["max"]),
+        number(&stats["exact"]["max"]),
+        5e-3,
+        "large vs linear at q = 0.01",
+    );
+    assert_relative(number(&stats["large"]["linear_ratio"]), 1.0, 5e-3, "ratio");
+    // The paper's formula at the paper's settings: w/h = 17, far outside.
+    let paper = deform(&["--boundary", &circle(64)]);
+    assert!(number(&paper["w_over_h"]) > 17.0);
+    let note = paper["validity"].as_str().unwrap();
+    assert!(note.contains("beyond small-deflection theory"), "{note}");
+}
+
+#[test]
+fn links_carry_the_edge_the_in_plane_edge_and_the_large_model() {
+    let hash = "surface=plane&res=16&model=large&edge=simply-supported&inplane=sliding";
+    let (spec, warnings) = SceneSpec::from_link(hash).unwrap();
+    assert!(warnings.is_empty(), "{warnings:?}");
+    let s = spec.settings;
+    assert_eq!(s.edge, plate_sculpt::plate::Edge::SimplySupported);
+    assert_eq!(s.in_plane, plate_sculpt::plate::InPlane::Sliding);
+    assert_eq!(s.model, plate_sculpt::scene::Model::Large);
+    let again = spec.to_link();
+    assert!(
+        again.contains("model=large&edge=simply-supported&inplane=sliding"),
+        "{again}"
+    );
+    assert_eq!(SceneSpec::from_link(&again).unwrap().0, spec);
+    // Absent means clamped and held, and such a link writes neither.
+    let (old, _) = SceneSpec::from_link("surface=plane&res=16&model=exact").unwrap();
+    assert_eq!(old.settings.edge, plate_sculpt::plate::Edge::Clamped);
+    assert_eq!(old.settings.in_plane, plate_sculpt::plate::InPlane::Held);
+    assert_eq!(old.to_link(), "surface=plane&res=16&model=exact");
+    assert!(
+        SceneSpec::from_link("edge=pinned").is_err() || {
+            let (_, w) = SceneSpec::from_link("edge=pinned").unwrap();
+            !w.is_empty()
+        }
+    );
+}
