@@ -678,9 +678,11 @@ pub const READOUTS: &[Readout] = &[
         Unit::None,
         "Why a solve failed, if one did.",
     ),
+    // Not a stats key of its own: the stats' "large" object (with
+    // --model large or --compare) has its max and more.
     readout(
         "large",
-        Some("large"),
+        None,
         "number | null",
         Unit::Length,
         "The large-deflection plate's largest displacement, signed along the force \
