@@ -7,7 +7,7 @@ use crate::geometry::camera::OrbitCamera;
 use crate::geometry::surfaces::DEFAULT_RESOLUTION;
 use crate::scene::link::{self, LinkError};
 use crate::scene::spec::{Built, ForceSpec, SpecBoundary, SpecError};
-use crate::scene::{SceneSpec, Settings, presets};
+use crate::scene::{SceneSpec, presets};
 
 /// What loading a link gave besides the scene.
 #[derive(Debug, Clone, PartialEq)]
@@ -93,14 +93,9 @@ impl Session {
                     .filter(|v| views.split(',').any(|w| w == *v))
                     .collect(),
             ),
-            // The settings a link carries; the link writes only those that
-            // are not the defaults, so that links stay short.
-            settings: Settings {
-                model: self.scene.model(),
-                map: self.scene.map_choice(),
-                mirror: self.scene.mirror(),
-                ..Settings::default()
-            },
+            // The link writes those of the table's settings that have a
+            // link key and are not the defaults (so that links stay short).
+            settings: self.scene.settings(),
         }
         .to_link()
     }

@@ -120,6 +120,42 @@ fn a_link_round_trips_the_scene() {
 }
 
 #[test]
+fn the_page_link_carries_every_choice_the_table_gives_a_link_key() {
+    use crate::scene::controls::{Kind, SETTINGS};
+    // Each choice setting set away from its default, one at a time: the
+    // page's link names it and opens a session with the same setting.
+    for setting in SETTINGS {
+        let (Some(key), Kind::Choice(choices)) = (setting.link, setting.kind) else {
+            continue;
+        };
+        let mut carried = 0;
+        for value in choices.iter().filter(|v| **v != setting.default) {
+            let mut session = Session::new(BuiltinSurface::Plane, viewport());
+            triangle(&mut session);
+            // The scene may refuse a value here (the plane's own mirror plane).
+            if session.set_setting(setting.key, value).is_err() {
+                continue;
+            }
+            carried += 1;
+            let hash = session.share_state("");
+            assert!(
+                hash.contains(&format!("{key}={value}")),
+                "{}={value}: {hash}",
+                setting.key
+            );
+            let mut other = Session::new(BuiltinSurface::Dome, viewport());
+            other.load_state(&hash).unwrap();
+            assert_eq!(other.setting(setting.key).unwrap(), *value, "{hash}");
+        }
+        assert!(
+            carried > 0,
+            "{}: no value other than the default was taken",
+            setting.key
+        );
+    }
+}
+
+#[test]
 fn a_bad_link_says_why_in_the_links_terms_and_keeps_the_scene() {
     let mut session = Session::new(BuiltinSurface::Plane, viewport());
     let before = session.share_state("");

@@ -3,6 +3,9 @@
 // maximum and ratio; the difference view and both profile curves draw; the
 // solver module is fetched only when first needed; the page answers clicks
 // during a 65k-vertex solve; and a new boundary cancels a solve in flight.
+// Figure 3 as the large-deflection plate: w/h and the note that the paper's
+// formula is outside its theory, the large plate solved in the worker while
+// the page answers clicks and drawn lower, and the simply supported edge.
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
@@ -120,6 +123,59 @@ for (const backend of BACKENDS) {
       const r = await readouts(page);
       assert.equal(r.region, 0, 'the cleared boundary stays cleared');
       assert.equal(await page.locator('[data-readout=exact]').textContent(), '');
+    });
+
+    it('Figure 3 as the large-deflection plate: w/h, the validity note, a solve that leaves the page live, the simply supported edge', async () => {
+      const page = await suite.open('index.html#preset=fig3', { modules: [backend.wasm, SOLVER] });
+      const texts = () => page.$$eval('[data-readout]', (nodes) => Object.fromEntries(nodes.map((n) => [n.dataset.readout, n.textContent])));
+      const h = Number(await page.locator('#h').inputValue());
+      let r = await readouts(page);
+      // The paper's formula on Figure 3: tens of thicknesses, and the page says so.
+      assert.ok(Math.abs(r['w-over-h'] - r.max / h) < 1e-3 * r['w-over-h'], `w/h ${r['w-over-h']} against max ${r.max} over h ${h}`);
+      assert.ok(r['w-over-h'] > 10, `w/h ${r['w-over-h']}`);
+      const note = (await texts()).validity;
+      assert.match(note, /beyond small-deflection theory/);
+      assert.match(note, /an estimate/, 'before any solve the note estimates from the disk');
+      assert.equal(await page.locator('#validity').isVisible(), true);
+      const paper = await canvasPixels(page);
+      const paperMax = r.max;
+
+      // The large-deflection plate, solved in the worker (a coarser solve
+      // mesh than the page's default: the suite's time) while the page answers.
+      await page.evaluate(() => window.plateSculptView.setSolveVertices(4000));
+      await page.getByLabel('Model', { exact: true }).selectOption('large');
+      await page.waitForFunction(() => document.querySelector('.viewport').dataset.solving === '1');
+      const formulas = page.getByLabel('Formulas');
+      const before = await formulas.isChecked();
+      await formulas.click();
+      assert.equal(await formulas.isChecked(), !before, 'a click is answered during the solve');
+      await page.waitForFunction(
+        () => !document.querySelector('.viewport').dataset.solving && document.querySelector('[data-readout=large]').textContent !== '',
+        null,
+        { timeout: 180_000 },
+      );
+      r = await readouts(page);
+      assert.ok(r.large > 0 && r.large < paperMax / 3, `the large plate rises ${r.large}, the paper's ${paperMax}`);
+      assert.ok(Math.abs(r.max / r.large - 1) < 0.02, `the large plate is shown: max ${r.max}, large ${r.large}`);
+      assert.ok(Math.abs(r['w-over-h'] - r.max / h) < 1e-3 * r['w-over-h'], `w/h ${r['w-over-h']}`);
+      assert.equal((await texts()).validity, '', 'the large-deflection model is within its theory');
+      await afterFrame(page, () => page.evaluate(() => window.plateSculptView.requestRender()));
+      assert.ok(changedFraction(paper, await canvasPixels(page)) > 0.01, 'the lower surface is drawn');
+      await page.waitForFunction(() => location.hash.includes('model=large'));
+
+      // Back to the paper's formula: the note now uses the solved large plate.
+      await page.getByLabel('Model', { exact: true }).selectOption('paper');
+      await page.waitForFunction(() => /solved/.test(document.querySelector('[data-readout=validity]').textContent));
+      const ratio = Number((await texts()).validity.match(/overstates it ([\d.]+)×/)[1]);
+      assert.ok(Math.abs(ratio - paperMax / r.large) < 0.01 * ratio, `the note's ratio ${ratio}, paper over large ${paperMax / r.large}`);
+
+      // A simply supported edge: the paper's centre m (5 + μ)/(1 + μ) against m when clamped.
+      const mu = Number(await page.locator('#nu').inputValue());
+      await page.getByLabel('Edge', { exact: true }).selectOption('simply-supported');
+      await page.waitForFunction(() => location.hash.includes('edge=simply-supported'));
+      const supported = await readouts(page);
+      const expected = (5 + mu) / (1 + mu);
+      assert.ok(Math.abs(supported.max / paperMax / expected - 1) < 1e-4, `simply supported over clamped ${supported.max / paperMax}, expected ${expected}`);
     });
 
     it('an element with model="exact" solves in its worker and says so with data-solving', async () => {
