@@ -435,6 +435,14 @@ proptest! {
     fn an_accepted_link_reproduces_its_readouts(spec in spec(1500)) {
         // No figure (each has its own grid) and a coarse grid: speed.
         let spec = SceneSpec { preset: None, resolution: Some(spec.resolution.unwrap_or(16).min(16)), ..spec };
+        // The large model's Newton solve at the default 20 000 solve
+        // vertices takes minutes in a debug build: its links are checked
+        // by the round trip above and by edges.rs, here it stands in as the
+        // linear plate.
+        let spec = match spec.settings.model {
+            Model::Large => SceneSpec { settings: Settings { model: Model::Exact, ..spec.settings }, ..spec },
+            _ => spec,
+        };
         let link = spec.to_link();
         let viewport = Viewport::new(640.0, 480.0, 1.0);
         let mut first = Session::new(BuiltinSurface::Plane, viewport);
@@ -453,6 +461,9 @@ proptest! {
 fn timeless(mut readouts: plate_sculpt::scene::Readouts) -> plate_sculpt::scene::Readouts {
     if let Some(exact) = readouts.exact.as_mut() {
         exact.seconds = 0.0;
+    }
+    if let Some(large) = readouts.large.as_mut() {
+        large.seconds = 0.0;
     }
     readouts
 }
