@@ -300,10 +300,32 @@ fn times_file(root: &Path) -> PathBuf {
     root.join("target/xtask/suite-seconds.txt")
 }
 
+/// Each suite's seconds (both backends) as measured on the 2-core machine
+/// in a full run, for a clone that has no run of its own on record: there
+/// the longrun suite, started last by name, ran alone for minutes at the end.
+const MEASURED_SECONDS: [(&str, f64); 10] = [
+    ("longrun", 628.0),
+    ("embed", 177.0),
+    ("page", 155.0),
+    ("mesh", 142.0),
+    ("figures", 126.0),
+    ("element", 97.0),
+    ("exact", 88.0),
+    ("regions", 83.0),
+    ("lazy", 81.0),
+    ("package", 42.0),
+];
+
 /// The suites in the order to start them: longest first by the last run's
-/// times (unknown ones first, by name), so that two at a time end together.
+/// times, else by [`MEASURED_SECONDS`] (suites in neither first, by name),
+/// so that two at a time end together.
 fn longest_first(root: &Path, suites: &[String]) -> Vec<String> {
-    let known = read_times(root);
+    let mut known = read_times(root);
+    for (name, seconds) in MEASURED_SECONDS {
+        if !known.iter().any(|(n, _)| n == name) {
+            known.push((name.to_string(), seconds));
+        }
+    }
     let mut ordered = suites.to_vec();
     ordered.sort_by(|a, b| {
         let time = |s: &String| known.iter().find(|(n, _)| n == s).map(|(_, t)| *t);
@@ -417,5 +439,15 @@ mod tests {
         assert!(suites.contains(&"page".to_string()), "{suites:?}");
         assert!(suites.contains(&"longrun".to_string()), "{suites:?}");
         assert!(suites.iter().all(|s| !s.ends_with(".mjs")), "{suites:?}");
+    }
+
+    #[test]
+    fn a_clone_with_no_times_starts_the_longest_suite_first() {
+        let empty = std::env::temp_dir().join(format!("xtask-no-times-{}", std::process::id()));
+        let suites: Vec<String> = ["element", "longrun", "package", "zzz-new"]
+            .map(String::from)
+            .into();
+        let ordered = longest_first(&empty, &suites);
+        assert_eq!(ordered, ["zzz-new", "longrun", "element", "package"]);
     }
 }
