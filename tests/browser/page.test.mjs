@@ -29,9 +29,10 @@ for (const backend of BACKENDS) {
       assert.deepEqual(shot.at(12, 12), [231, 235, 240]);
       const centre = shot.at(shot.width / 2, shot.height / 2);
       assert.ok(difference(shot, { at: () => [231, 235, 240] }, shot.width / 2, shot.height / 2) > 30, `plane drawn at the centre: ${centre}`);
-      // Before a region, the exact plate's readouts are empty.
+      // Before a region, the solved plates' readouts and the validity note are empty.
       assert.deepEqual(await readoutTexts(page), {
         D: '0.915751', m: '1.70625', max: '0', region: '0', map: '', paper: '0', exact: '', ratio: '', shape: '', estimate: '',
+        large: '', 'w-over-h': '0', stress: '', validity: '',
       });
     });
 
