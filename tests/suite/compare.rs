@@ -8,18 +8,7 @@ use std::f64::consts::TAU;
 use std::process::Command;
 
 fn deform(args: &[&str]) -> serde_json::Value {
-    let out = Command::new(env!("CARGO_BIN_EXE_plate-sculpt"))
-        .arg("deform")
-        .args(args)
-        .args(["--stats", "-"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    support::deform_stats(args)
 }
 
 /// "x,y,0;…" for an ellipse of `n` points.

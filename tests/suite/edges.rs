@@ -5,10 +5,9 @@
 //! and the links that carry the new settings.
 #![cfg(all(not(target_arch = "wasm32"), feature = "solver"))]
 
-use crate::support::assert_relative;
+use crate::support::{self, assert_relative};
 use plate_sculpt::scene::spec::SceneSpec;
 use std::f64::consts::TAU;
-use std::process::Command;
 
 const MU: f64 = 0.3;
 
@@ -17,20 +16,9 @@ fn rigidity(e: f64, h: f64) -> f64 {
     e * h.powi(3) / (12.0 * (1.0 - MU * MU))
 }
 
+/// The CLI's stats on a coarse display grid (the solves have their own mesh).
 fn deform(args: &[&str]) -> serde_json::Value {
-    let out = Command::new(env!("CARGO_BIN_EXE_plate-sculpt"))
-        .arg("deform")
-        .args(["--resolution", "32"])
-        .args(args)
-        .args(["--stats", "-"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    support::deform_stats(["--resolution", "32"].iter().chain(args))
 }
 
 fn number(v: &serde_json::Value) -> f64 {

@@ -16,6 +16,17 @@ use glam::DVec2;
 /// A symmetric 2 × 2 tensor as (xx, yy, xy).
 type Sym = [f64; 3];
 
+/// The membrane force N = c ((1 − μ) ε + μ tr ε I) of strain `e`, for the
+/// stiffness `c = E h / (1 − μ²)`.
+fn stress(e: &Sym, c: f64, mu: f64) -> Sym {
+    let trace = e[0] + e[1];
+    [
+        c * ((1.0 - mu) * e[0] + mu * trace),
+        c * ((1.0 - mu) * e[1] + mu * trace),
+        c * (1.0 - mu) * e[2],
+    ]
+}
+
 /// One triangle's fixed data: area, hat gradients and ∇w₀.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Element {
@@ -54,8 +65,14 @@ impl Element {
     /// The stress resultant N (xx, yy, xy) for the local unknowns `x`, as
     /// [`Element::evaluate`] reads them.
     pub(super) fn force(&self, x: &[f64; 9], c: f64, mu: f64) -> [f64; 3] {
+        stress(&self.strain(x).0, c, mu)
+    }
+
+    /// The membrane strain (xx, yy, xy) of the local unknowns `x`, and the
+    /// slope ∇w it was made with.
+    fn strain(&self, x: &[f64; 9]) -> (Sym, DVec2) {
         let b = &self.b;
-        let mut grad_u = [[0.0; 2]; 2];
+        let mut grad_u = [[0.0; 2]; 2]; // [α][β] = ∂u_α/∂x_β
         let mut g = DVec2::ZERO;
         for k in 0..3 {
             for alpha in 0..2 {
@@ -65,17 +82,12 @@ impl Element {
             g += b[k] * x[3 * k + 2];
         }
         let g0 = self.initial_slope;
-        let e = [
+        let strain = [
             grad_u[0][0] + 0.5 * g.x * g.x + g0.x * g.x,
             grad_u[1][1] + 0.5 * g.y * g.y + g0.y * g.y,
             0.5 * (grad_u[0][1] + grad_u[1][0]) + 0.5 * g.x * g.y + 0.5 * (g0.x * g.y + g0.y * g.x),
         ];
-        let trace = e[0] + e[1];
-        [
-            c * ((1.0 - mu) * e[0] + mu * trace),
-            c * ((1.0 - mu) * e[1] + mu * trace),
-            c * (1.0 - mu) * e[2],
-        ]
+        (strain, g)
     }
 
     /// Energy, gradient and (when asked) Hessian for the local unknowns
@@ -90,30 +102,9 @@ impl Element {
         hessian: Option<&mut [[f64; 9]; 9]>,
     ) -> f64 {
         let b = &self.b;
-        let mut grad_u = [[0.0; 2]; 2]; // [α][β] = ∂u_α/∂x_β
-        let mut g = DVec2::ZERO;
-        for k in 0..3 {
-            for alpha in 0..2 {
-                grad_u[alpha][0] += x[3 * k + alpha] * b[k].x;
-                grad_u[alpha][1] += x[3 * k + alpha] * b[k].y;
-            }
-            g += b[k] * x[3 * k + 2];
-        }
-        let g0 = self.initial_slope;
-        let big = g + g0;
-        let strain: Sym = [
-            grad_u[0][0] + 0.5 * g.x * g.x + g0.x * g.x,
-            grad_u[1][1] + 0.5 * g.y * g.y + g0.y * g.y,
-            0.5 * (grad_u[0][1] + grad_u[1][0]) + 0.5 * g.x * g.y + 0.5 * (g0.x * g.y + g0.y * g.x),
-        ];
-        let stress = |e: &Sym| -> Sym {
-            let trace = e[0] + e[1];
-            [
-                c * ((1.0 - mu) * e[0] + mu * trace),
-                c * ((1.0 - mu) * e[1] + mu * trace),
-                c * (1.0 - mu) * e[2],
-            ]
-        };
+        let (strain, g) = self.strain(x);
+        let big = g + self.initial_slope;
+        let stress = |e: &Sym| stress(e, c, mu);
         let contract = |n: &Sym, e: &Sym| n[0] * e[0] + n[1] * e[1] + 2.0 * n[2] * e[2];
         let n = stress(&strain);
         let mut d: [Sym; 9] = [[0.0; 3]; 9];

@@ -99,3 +99,26 @@ pub fn closed_scene(surface: BuiltinSurface, resolution: u32, boundary: &[DVec2]
     scene.close().unwrap_or_else(|e| panic!("{surface:?}: {e}"));
     scene
 }
+
+/// `plate-sculpt deform ARGS --stats -`: the stats JSON, after asserting
+/// that the command succeeded (its standard error in the message if not).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn deform_stats<I, S>(args: I) -> serde_json::Value
+where
+    I: IntoIterator<Item = S>,
+    S: AsRef<std::ffi::OsStr>,
+{
+    let args: Vec<std::ffi::OsString> = args.into_iter().map(|a| a.as_ref().into()).collect();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_plate-sculpt"))
+        .arg("deform")
+        .args(&args)
+        .args(["--stats", "-"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
