@@ -1,7 +1,9 @@
 //! The large-deflection solver on Way's plate (clamped, held unit disk,
 //! E 10000, h 0.1, μ 0.3, q = 10): one whole Newton solve at about 20k
 //! vertices, with its load steps, Newton iterations and seconds per
-//! iteration printed after the run. Run with `cargo bench --bench large`;
+//! iteration printed after the run (the solve starts from a coarser mesh's
+//! solution at the full load, so one load step; its seconds include that
+//! coarse solve and the set-up). Run with `cargo bench --bench large`;
 //! in a debug build (`cargo test --all-targets` runs each benchmark once)
 //! a 2k-vertex disk stands in.
 

@@ -20,9 +20,10 @@
 //! | 4 | [`scene`] | the scene and its settings; what a visitor edits (`edit`: boundary, close, apply, solves, history), what describes a scene (`describe`: `SceneSpec`, links, figures), what is derived for display (`derived`: readouts, teaching views, queries) |
 //! | 4 | [`render`] | wgpu: meshes, per-vertex samples, one amplitude, overlay instances |
 //! | 5 | [`session`] | a scene with its camera and shown choices (links, surfaces, solves as bytes, each in its file); what the renderer draws of it |
+//! | 5 | `report` | native only: a deformation asked for (surface or mesh, boundary, plate, settings) built into a scene, and its stats (the command line's and the Python package's) |
 //! | 6 | `web` | the browser's `#[wasm_bindgen]` shell (wasm32 only): conversions to and from JS |
 //! | 6 | `worker` | the solver worker's shell (wasm32, `worker` feature): job bytes in, answer bytes out |
-//! |   | `bin/plate-sculpt` | the command line: arguments to a `SceneSpec`, stats, files, figures |
+//! |   | `bin/plate-sculpt` | the command line: arguments to a `report::DeformRequest`, stats, files, figures |
 //!
 //! The math (`plate`, `geometry`, `map`) names no wgpu, web or scene type;
 //! `render` names no scene; the shells hold no product rule of their own.
@@ -35,6 +36,8 @@ pub mod map;
 pub mod names;
 pub mod plate;
 pub mod render;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod report;
 pub mod scene;
 pub mod session;
 pub mod solve;

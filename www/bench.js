@@ -159,6 +159,33 @@ async function exact(app, vertices, repeats) {
   };
 }
 
+/**
+ * The large-deflection plate of Figure 3 (`preset=fig3&model=large`, the
+ * default solve vertices) in the solver worker: the round trip of its job
+ * (the linear plate, then Newton's method on von Kármán's plate), median of
+ * `repeats` after one run that starts the worker and compiles its module.
+ */
+async function large(app, repeats) {
+  // The page's default (the exact benchmark above left 250k set).
+  app.setSolveVertices(20_000);
+  app.loadState('preset=fig3&model=large');
+  const [job] = app.jobs();
+  const solver = new Solver();
+  const roundTrip = [];
+  let answerOk = false;
+  for (let i = 0; i <= repeats; i++) {
+    const start = performance.now();
+    const answer = await solver.run(job);
+    const taken = performance.now();
+    answerOk = app.finishSolve(answer);
+    if (i > 0) roundTrip.push(taken - start);
+  }
+  solver.destroy();
+  const r = app.readouts();
+  if (!answerOk || typeof r.large !== 'number') throw new Error('the large-deflection solve gave no answer');
+  return { vertices: r.exactVertices, max: r.large, roundTripMs: median(roundTrip) };
+}
+
 const canvas = /** @type {HTMLCanvasElement} */ (document.getElementById('canvas'));
 const out = document.getElementById('results');
 try {
@@ -181,6 +208,7 @@ try {
     '65k': await exact(app, 65_000, 3),
     '250k': await exact(app, 250_000, 1),
   };
+  results.large = { fig3: await large(app, 3) };
   out.textContent = JSON.stringify(results, null, 2);
   out.dataset.done = 'true';
 } catch (error) {

@@ -3,6 +3,7 @@
 // surface and figure menus, the boundary and sculpting buttons, mesh files
 // (picker and drop), export, and the keys that reach the view from anywhere.
 import { SETTINGS, setting } from './controls.generated.js';
+import { meshAmong } from './fetch-mesh.js';
 
 /** The page's element with this id (the page's own ids; any, so that each is used as what it is). */
 const $ = (/** @type {string} */ id) => /** @type {any} */ (document.getElementById(id));
@@ -77,10 +78,11 @@ export function bindControls(view, { attempt, showAlert }) {
 
   // Meshes from files: the picker and drag-and-drop.
   const viewport = $('canvas').closest('.viewport');
-  const openMesh = async (file) => {
+  const openMesh = async (files) => {
+    const { file, others } = meshAmong(files);
     if (!file) return;
     try {
-      await view.loadMesh(file);
+      await view.loadMesh(file, file.name, others.length ? others : undefined);
       showAlert(null);
       presetSelect.value = '';
       showSurface(view);
@@ -88,13 +90,13 @@ export function bindControls(view, { attempt, showAlert }) {
       showAlert(`Cannot open ${file.name}: ${error?.message ?? error}`);
     }
   };
-  $('mesh-file').addEventListener('change', () => openMesh($('mesh-file').files[0]));
+  $('mesh-file').addEventListener('change', () => openMesh($('mesh-file').files));
   viewport.addEventListener('dragover', (event) => { event.preventDefault(); viewport.classList.add('dropping'); });
   viewport.addEventListener('dragleave', () => viewport.classList.remove('dropping'));
   viewport.addEventListener('drop', (/** @type {DragEvent} */ event) => {
     event.preventDefault();
     viewport.classList.remove('dropping');
-    openMesh(event.dataTransfer?.files?.[0]);
+    openMesh(event.dataTransfer?.files);
   });
 
   // Sculpting: apply, undo, redo, reset; the boundary buttons.

@@ -7,7 +7,7 @@
 // detail.type, toBlob) and Observable (value, a bubbling input event).
 import { PlateSculptView } from './view.js';
 import { alertBox, fillReadouts, messageOf, showNoGpu, statusSentence } from './format.js';
-import { FetchError, fetchMesh, meshName } from './fetch-mesh.js';
+import { FetchError, fetchBuffers, fetchMesh, meshAmong, meshName } from './fetch-mesh.js';
 import { SETTING_ATTRIBUTES, setting } from './controls.generated.js';
 
 /** A lazy element starts when it is within half a viewport of being seen. */
@@ -188,8 +188,8 @@ export class PlateSculptElement extends HTMLElement {
     frame.addEventListener('dragover', (event) => event.preventDefault());
     frame.addEventListener('drop', (event) => {
       event.preventDefault();
-      const file = event.dataTransfer?.files?.[0];
-      if (file) this.#openFile(file);
+      const { file, others } = meshAmong(event.dataTransfer?.files);
+      if (file) this.#openFile(file, others);
     });
     this.#root.replaceChildren(sheet, frame, alert, status);
     this.#showAlert = alertBox(alert);
@@ -339,8 +339,10 @@ export class PlateSculptElement extends HTMLElement {
       const bytes = await fetchMesh(url, view.maxFileBytes(), (f) => progress(0.9 * f));
       if (view !== this.#view || this.#meshPending !== url) return;
       const name = meshName(url);
+      const buffers = await fetchBuffers(url, bytes, view.maxFileBytes());
+      if (view !== this.#view || this.#meshPending !== url) return;
       try {
-        await view.loadMesh(bytes, name);
+        await view.loadMesh(bytes, name, buffers);
       } catch (error) {
         this.#fail(ERROR.badFile, `Cannot open ${name}: ${messageOf(error)}`);
         return;
@@ -357,10 +359,10 @@ export class PlateSculptElement extends HTMLElement {
     }
   }
 
-  async #openFile(file) {
+  async #openFile(file, others = []) {
     if (!this.#view) return;
     try {
-      await this.#view.loadMesh(file);
+      await this.#view.loadMesh(file, file.name, others.length ? others : undefined);
       this.#showAlert(null);
     } catch (error) {
       this.#fail(ERROR.badFile, `Cannot open ${file.name}: ${messageOf(error)}`);

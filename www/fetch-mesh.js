@@ -1,6 +1,7 @@
 // Mesh files fetched by URL (the element's `src`, the page's `mesh=`):
 // once per page per URL, with progress, refused past the size limit, an
-// error of fetching told apart from an error of the file.
+// error of fetching told apart from an error of the file; a .gltf's buffer
+// files fetched beside it; the mesh among files dropped together.
 import { messageOf } from './format.js';
 
 /** The mesh files `src` fetched, by absolute URL: each is fetched once per page. */
@@ -58,4 +59,38 @@ async function download(url, limit, progress) {
 /** The file name at the end of `url` (what the readers and messages call it). */
 export function meshName(url) {
   return decodeURIComponent(new URL(url, location.href).pathname.split('/').pop() || 'mesh');
+}
+
+/**
+ * The files a .gltf at `url` keeps its arrays in (its buffers' URIs other than `data:`),
+ * fetched beside it: a Map of the URIs as the Rust reader asks for them (%-escapes decoded)
+ * to their bytes, or undefined for any other file.
+ * @returns {Promise<Map<string, Uint8Array> | undefined>}
+ */
+export async function fetchBuffers(url, bytes, limit) {
+  if (!/\.gltf$/i.test(new URL(url, location.href).pathname)) return undefined;
+  let document;
+  try {
+    document = JSON.parse(new TextDecoder().decode(bytes));
+  } catch {
+    return undefined; // The reader says what is wrong with it.
+  }
+  const uris = (Array.isArray(document?.buffers) ? document.buffers : [])
+    .map((b) => b?.uri).filter((uri) => typeof uri === 'string' && !uri.startsWith('data:'));
+  const files = await Promise.all(uris.map((uri) => fetchMesh(new URL(uri, url).href, limit, () => {})));
+  return new Map(uris.map((uri, i) => [decodeURIComponent(uri), files[i]]));
+}
+
+/** Mesh files by extension, a .gltf first: the one to open among files dropped or picked together. */
+const MESH_FILE = [/\.gltf$/i, /\.(glb|obj|stl|ply)$/i];
+
+/**
+ * The mesh among `files` dropped or picked together, and the others (a .gltf's buffer files):
+ * a .gltf first, else a GLB, OBJ, STL or PLY, else the first file (refused by its name).
+ * @returns {{ file: File | undefined, others: File[] }}
+ */
+export function meshAmong(files) {
+  const list = [...(files ?? [])];
+  const file = MESH_FILE.map((re) => list.find((f) => re.test(f.name))).find(Boolean) ?? list[0];
+  return { file, others: list.filter((f) => f !== file) };
 }

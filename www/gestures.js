@@ -83,6 +83,9 @@ export class Gestures {
       const at = [event.clientX - box.left, event.clientY - box.top];
       if (this.#handlers.grab(...at)) {
         press.handle = true;
+        // Where the pull is: the pointer, or for a pen its motion scaled by
+        // the pressure (below).
+        press.pulled = at;
         return;
       }
       // The lasso and the circle draw with a plain press; Alt (or a second
@@ -112,7 +115,13 @@ export class Gestures {
     }
     if (this.#handlers.busy()) return;
     if (this.#press?.handle) {
-      this.#handlers.pull(event.clientX - box.left, event.clientY - box.top);
+      // A pen pulls at a rate of twice its pressure: 1 at the 0.5 a device
+      // without pressure reports, finer when held lightly, faster pressed
+      // hard. Any other pointer pulls to where it is.
+      const rate = event.pointerType === 'pen' && event.pressure > 0 ? 2 * event.pressure : 1;
+      const [px, py] = this.#press.pulled;
+      this.#press.pulled = [px + rate * (event.clientX - last.x), py + rate * (event.clientY - last.y)];
+      this.#handlers.pull(...this.#press.pulled);
       this.#pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
       return;
     }

@@ -2,7 +2,7 @@
 // reload or a copied address reproduces it; a link opened loads its scene;
 // Copy link puts the address on the clipboard.
 import { showParameters } from './controls.js';
-import { fetchMesh, meshName } from './fetch-mesh.js';
+import { fetchBuffers, fetchMesh, meshName } from './fetch-mesh.js';
 
 /** The page's element with this id (the page's own ids; any, so that each is used as what it is). */
 const $ = (/** @type {string} */ id) => /** @type {any} */ (document.getElementById(id));
@@ -46,7 +46,8 @@ export function linkScene(view, { shownViews, showViews, showAlert, status }) {
         hash = parts.filter((p) => p !== mesh).join('&');
         const url = new URL(decodeURIComponent(mesh.slice(5)), location.href).href;
         status.textContent = `Fetching ${meshName(url)}…`;
-        await view.loadMesh(await fetchMesh(url, view.maxFileBytes(), () => {}), meshName(url));
+        const bytes = await fetchMesh(url, view.maxFileBytes(), () => {});
+        await view.loadMesh(bytes, meshName(url), await fetchBuffers(url, bytes, view.maxFileBytes()));
         meshUrl = decodeURIComponent(mesh.slice(5));
       }
       const { warnings, views } = view.loadState(hash);

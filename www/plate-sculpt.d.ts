@@ -43,7 +43,7 @@ export interface SettingValues {
 /** A force direction as the sliders and links name it. */
 export type ForceAxis = 'x' | 'y' | 'z' | 'normal';
 /** A mesh file format. */
-export type MeshFormatName = 'obj' | 'stl' | 'ply' | 'glb';
+export type MeshFormatName = 'obj' | 'stl' | 'ply' | 'glb' | 'gltf';
 
 /** Options of `PlateSculptView.create`. */
 export interface ViewOptions {
@@ -204,7 +204,7 @@ export class PlateSculptView extends EventTarget {
   lookFrom(side: 'front' | 'side' | 'top'): void;
   /** Frames the region (key F), or with `all` the whole surface (Home); keeps the direction. */
   frame(all?: boolean): void;
-  loadMesh(file: Blob | ArrayBuffer | Uint8Array, name?: string): Promise<void>;
+  loadMesh(file: Blob | ArrayBuffer | Uint8Array, name?: string, buffers?: Iterable<File> | Map<string, Uint8Array>): Promise<void>;
   requestRender(): void;
   /** A snapshot of the view, drawn for it (PNG by default). */
   toBlob(type?: string, quality?: number): Promise<Blob>;

@@ -353,15 +353,24 @@ export class PlateSculptView extends EventTarget {
   /** Frames the region (key F), or with `all` the whole surface (Home), keeping the direction. */
   frame(all = false) { this.#camera((s) => s.frame(all)); }
 
-  /** Replaces the surface with a mesh file (a File, Blob, ArrayBuffer or Uint8Array, and its name). */
-  async loadMesh(file, name = file?.name) {
+  /**
+   * Replaces the surface with a mesh file (a File, Blob, ArrayBuffer or Uint8Array, and its name).
+   * `buffers` are the files a .gltf keeps its arrays in: Files (found by name), or a Map of the
+   * names its URIs write to their bytes.
+   */
+  async loadMesh(file, name = file?.name, buffers = undefined) {
     const limit = this.maxFileBytes();
     const size = file?.size ?? file?.byteLength ?? 0;
     if (size > limit) {
       throw new Error(`${name} is ${(size / 2 ** 20).toFixed(0)} MiB, more than the ${limit / 2 ** 20} MiB limit`);
     }
     const bytes = file instanceof Uint8Array ? file : new Uint8Array(file.arrayBuffer ? await file.arrayBuffer() : file);
-    return this.#edit((s) => s.importMesh(bytes, name));
+    let files = buffers instanceof Map ? buffers : buffers && new Map(await Promise.all(
+      [...buffers].map(async (f) => /** @type {[string, Uint8Array]} */ ([f.name, new Uint8Array(await f.arrayBuffer())]))));
+    let read = bytes;
+    // The meshopt decoder is fetched only for a file that needs it.
+    if (usesMeshopt(bytes, name)) ({ bytes: read, buffers: files } = await (await import('./meshopt.js')).decodeMeshopt(bytes, files));
+    return this.#edit((s) => s.importMesh(read, name, files));
   }
 
   /** Asks for a frame at the next animation frame (several asks make one frame). */
@@ -582,4 +591,12 @@ export class PlateSculptView extends EventTarget {
     if (this.#restoring) this.#restoring.then(free, free);
     else free();
   }
+}
+
+/** Whether a glTF file (GLB, or a .gltf by its name) names meshopt compression in its JSON. */
+function usesMeshopt(bytes, name) {
+  const glb = bytes.length >= 20 && bytes[0] === 0x67 && bytes[1] === 0x6c && bytes[2] === 0x54 && bytes[3] === 0x46;
+  if (!glb && !/\.gltf$/i.test(name ?? '')) return false;
+  const json = glb ? bytes.subarray(20, 20 + new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength).getUint32(12, true)) : bytes;
+  return new TextDecoder().decode(json).includes('meshopt_compression"');
 }

@@ -13,7 +13,7 @@ use crate::geometry::mesh::MeshError;
 pub enum ImportError {
     /// The extension is none of the formats this module reads.
     #[error(
-        "{file} is not a mesh file this program reads: the name should end in .obj, .stl, .ply or .glb"
+        "{file} is not a mesh file this program reads: the name should end in .obj, .stl, .ply, .glb or .gltf"
     )]
     UnknownFormat {
         /// The file's name.
@@ -61,6 +61,17 @@ pub enum ImportError {
         /// The file's name.
         file: String,
         /// The feature.
+        detail: String,
+    },
+    /// A glTF file keeps its arrays in another file, which could not be
+    /// read (not given, or not there).
+    #[error("{file} keeps its arrays in {buffer}, which could not be read: {detail}")]
+    MissingFile {
+        /// The file's name.
+        file: String,
+        /// The other file's name, as the glTF document writes it.
+        buffer: String,
+        /// Why it could not be read.
         detail: String,
     },
     /// A coordinate is NaN or infinite.
@@ -133,6 +144,7 @@ impl ImportError {
             | ImportError::Truncated { file, .. }
             | ImportError::Invalid { file, .. }
             | ImportError::Unsupported { file, .. }
+            | ImportError::MissingFile { file, .. }
             | ImportError::NotFinite { file, .. }
             | ImportError::IndexOutOfRange { file, .. }
             | ImportError::NoFaces { file }
@@ -162,6 +174,10 @@ pub(crate) enum Problem {
     Truncated(String),
     Invalid(String),
     Unsupported(String),
+    MissingFile {
+        name: String,
+        detail: String,
+    },
     NotFinite {
         element: &'static str,
         number: usize,
@@ -188,6 +204,11 @@ impl Problem {
                 detail,
             },
             Problem::Unsupported(detail) => ImportError::Unsupported { file, detail },
+            Problem::MissingFile { name, detail } => ImportError::MissingFile {
+                file,
+                buffer: name,
+                detail,
+            },
             Problem::NotFinite { element, number } => ImportError::NotFinite {
                 file,
                 element,

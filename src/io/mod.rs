@@ -1,5 +1,6 @@
 //! Reading and writing triangle-mesh files: OBJ, STL (ASCII and binary), PLY
-//! (ASCII and binary, either byte order) and GLB (binary glTF 2.0).
+//! (ASCII and binary, either byte order) and glTF 2.0 (GLB, and .gltf with
+//! its buffers embedded or in files beside it, which the caller reads).
 //!
 //! Everything works on bytes in memory (the browser hands over an
 //! `ArrayBuffer`; a native caller reads the file first), needs no threads and
@@ -18,7 +19,7 @@
 //! ("Why the mesh readers are our own").
 
 mod error;
-mod glb;
+mod gltf;
 mod json;
 mod obj;
 mod ply;
@@ -83,15 +84,19 @@ pub enum MeshFormat {
     Ply,
     /// Binary glTF 2.0.
     Glb,
+    /// glTF 2.0 as JSON text: read with its buffers embedded or in files
+    /// beside it, written with the buffer embedded (base64).
+    Gltf,
 }
 
 impl MeshFormat {
     /// Every format, in the order a file picker lists them.
-    pub const ALL: [MeshFormat; 4] = [
+    pub const ALL: [MeshFormat; 5] = [
         MeshFormat::Obj,
         MeshFormat::Stl,
         MeshFormat::Ply,
         MeshFormat::Glb,
+        MeshFormat::Gltf,
     ];
 
     /// The format a file name's extension names (case-insensitive), if any.
@@ -107,6 +112,7 @@ impl MeshFormat {
             MeshFormat::Stl => "stl",
             MeshFormat::Ply => "ply",
             MeshFormat::Glb => "glb",
+            MeshFormat::Gltf => "gltf",
         }
     }
 
@@ -118,16 +124,18 @@ impl MeshFormat {
             MeshFormat::Stl => "model/stl",
             MeshFormat::Ply => "application/octet-stream",
             MeshFormat::Glb => "model/gltf-binary",
+            MeshFormat::Gltf => "model/gltf+json",
         }
     }
 
-    /// A short name to show a person ("OBJ", "STL", "PLY", "GLB").
+    /// A short name to show a person ("OBJ", "STL", "PLY", "GLB", "glTF").
     pub fn label(self) -> &'static str {
         match self {
             MeshFormat::Obj => "OBJ",
             MeshFormat::Stl => "STL",
             MeshFormat::Ply => "PLY",
             MeshFormat::Glb => "GLB",
+            MeshFormat::Gltf => "glTF",
         }
     }
 
@@ -147,7 +155,8 @@ impl MeshFormat {
 impl std::str::FromStr for MeshFormat {
     type Err = crate::names::UnknownName;
 
-    /// The format with this [`MeshFormat::extension`] ("obj", "stl", "ply", "glb").
+    /// The format with this [`MeshFormat::extension`] ("obj", "stl", "ply",
+    /// "glb", "gltf").
     fn from_str(name: &str) -> Result<Self, Self::Err> {
         crate::names::lookup("format", name, &Self::ALL, Self::extension)
     }
@@ -173,8 +182,15 @@ pub struct Imported {
     pub welded_vertices: usize,
 }
 
+/// Reads the file a glTF buffer's URI names (percent-escapes decoded, as
+/// written: usually a name relative to the .gltf, "model.bin"), or says why
+/// it cannot. The command line reads it beside the .gltf; the browser
+/// looks among the files dropped together or fetches it beside the URL.
+pub type BufferResolver<'a> = dyn FnMut(&str) -> Result<Vec<u8>, String> + 'a;
+
 /// Reads a mesh from a file's bytes; `file_name` picks the format by its
-/// extension and names the file in errors.
+/// extension and names the file in errors. A glTF file that keeps its
+/// arrays in other files is refused ([`import_with_buffers`] reads them).
 ///
 /// The format comes from the extension, except that content opening with
 /// PLY's or GLB's magic word is read as that format. STL is read as binary
@@ -182,6 +198,18 @@ pub struct Imported {
 /// header starts with "solid" as some binary writers' do, and as ASCII
 /// otherwise.
 pub fn import(bytes: &[u8], file_name: &str) -> Result<Imported, ImportError> {
+    import_with_buffers(bytes, file_name, &mut |_| {
+        Err("only the file itself was given (give its buffer files with it)".to_owned())
+    })
+}
+
+/// [`import`], with the files a glTF document's buffers name read by
+/// `buffers` (called once for each, when the file is glTF).
+pub fn import_with_buffers(
+    bytes: &[u8],
+    file_name: &str,
+    buffers: &mut BufferResolver<'_>,
+) -> Result<Imported, ImportError> {
     let Some(named) = MeshFormat::from_file_name(file_name) else {
         return Err(ImportError::UnknownFormat {
             file: file_name.to_owned(),
@@ -200,15 +228,20 @@ pub fn import(bytes: &[u8], file_name: &str) -> Result<Imported, ImportError> {
         });
     }
     let format = MeshFormat::sniff(bytes).unwrap_or(named);
-    read(bytes, format).map_err(|p| p.in_file(file_name, format))
+    read(bytes, format, buffers).map_err(|p| p.in_file(file_name, format))
 }
 
-fn read(bytes: &[u8], format: MeshFormat) -> Result<Imported, Problem> {
+fn read(
+    bytes: &[u8],
+    format: MeshFormat,
+    buffers: &mut BufferResolver<'_>,
+) -> Result<Imported, Problem> {
     let raw = match format {
         MeshFormat::Obj => obj::read(bytes)?,
         MeshFormat::Stl => stl::read(bytes)?,
         MeshFormat::Ply => ply::read(bytes)?,
-        MeshFormat::Glb => glb::read(bytes)?,
+        MeshFormat::Glb => gltf::read_glb(bytes, buffers)?,
+        MeshFormat::Gltf => gltf::read_gltf(bytes, buffers)?,
     };
     let welded = weld::weld(raw)?;
     let mesh = Mesh::new(welded.positions, welded.triangles, None).map_err(Problem::from)?;
@@ -221,7 +254,8 @@ fn read(bytes: &[u8], format: MeshFormat) -> Result<Imported, Problem> {
 
 /// Writes `mesh` (positions as they are, its vertex normals and its
 /// triangles) in `format`: OBJ text, binary STL (face normals; STL has no
-/// others), binary little-endian PLY, or GLB.
+/// others), binary little-endian PLY, GLB, or a .gltf with its buffer
+/// embedded.
 pub fn export(mesh: &Mesh, format: MeshFormat) -> Vec<u8> {
     match format {
         MeshFormat::Obj => {
@@ -231,6 +265,7 @@ pub fn export(mesh: &Mesh, format: MeshFormat) -> Vec<u8> {
         }
         MeshFormat::Stl => stl::write(mesh),
         MeshFormat::Ply => ply::write(mesh),
-        MeshFormat::Glb => glb::write(mesh),
+        MeshFormat::Glb => gltf::write_glb(mesh),
+        MeshFormat::Gltf => gltf::write_gltf(mesh),
     }
 }

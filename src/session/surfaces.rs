@@ -26,8 +26,20 @@ impl Session {
         self.start_fresh(Scene::imported(imported, file_name))
     }
 
+    /// [`Session::import_mesh`] for a glTF file whose buffers are in other
+    /// files, which `buffers` reads (see [`crate::io::import_with_buffers`]).
+    pub fn import_mesh_with_buffers(
+        &mut self,
+        bytes: &[u8],
+        file_name: &str,
+        buffers: &mut crate::io::BufferResolver<'_>,
+    ) -> Result<(), SessionError> {
+        let imported = crate::io::import_with_buffers(bytes, file_name, buffers)?;
+        self.start_fresh(Scene::imported(imported, file_name))
+    }
+
     /// The current mesh with its deformation as a file in `format` ("obj",
-    /// "stl", "ply" or "glb"), in the units it was loaded in.
+    /// "stl", "ply", "glb" or "gltf"), in the units it was loaded in.
     pub fn export_mesh(&self, format: &str) -> Result<Vec<u8>, SessionError> {
         let format: MeshFormat = format.parse()?;
         Ok(crate::io::export(&self.scene.export_mesh()?, format))

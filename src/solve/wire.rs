@@ -204,49 +204,76 @@ impl<'a> Reader<'a> {
         Ok(DVec3::new(self.f64()?, self.f64()?, self.f64()?))
     }
 
+    /// `n` items of `N` bytes each (`n` read first), each made by `item`:
+    /// one bounds check for the whole run, then a loop over exact chunks
+    /// (the page's module is optimised for size, where reading item by
+    /// item through `Result`s cost a 65k-vertex answer about 15 ms).
+    fn items<const N: usize, T>(
+        &mut self,
+        item: impl Fn(&[u8; N]) -> T,
+    ) -> Result<Vec<T>, WireError> {
+        let n = self.len(N)?;
+        let bytes = self.take(n * N)?;
+        Ok(bytes
+            .chunks_exact(N)
+            .map(|c| {
+                let mut a = [0u8; N];
+                a.copy_from_slice(c);
+                item(&a)
+            })
+            .collect())
+    }
+
     /// Doubles.
     pub fn f64s(&mut self) -> Result<Vec<f64>, WireError> {
-        let n = self.len(8)?;
-        (0..n).map(|_| self.f64()).collect()
+        self.items(|c: &[u8; 8]| f64::from_le_bytes(*c))
     }
 
     /// 2D points.
     pub fn dvec2s(&mut self) -> Result<Vec<DVec2>, WireError> {
-        let n = self.len(16)?;
-        (0..n).map(|_| self.dvec2()).collect()
+        self.items(|c: &[u8; 16]| DVec2::new(f64_at(c, 0), f64_at(c, 8)))
     }
 
     /// 3D points.
     pub fn dvec3s(&mut self) -> Result<Vec<DVec3>, WireError> {
-        let n = self.len(24)?;
-        (0..n).map(|_| self.dvec3()).collect()
+        self.items(|c: &[u8; 24]| DVec3::new(f64_at(c, 0), f64_at(c, 8), f64_at(c, 16)))
     }
 
     /// Single-precision 3D vectors.
     pub fn vec3s(&mut self) -> Result<Vec<Vec3>, WireError> {
-        let n = self.len(12)?;
-        (0..n)
-            .map(|_| {
-                let c: [u8; 12] = self.array()?;
-                let f = |i: usize| f32::from_le_bytes([c[i], c[i + 1], c[i + 2], c[i + 3]]);
-                Ok(Vec3::new(f(0), f(4), f(8)))
-            })
-            .collect()
+        self.items(|c: &[u8; 12]| Vec3::new(f32_at(c, 0), f32_at(c, 4), f32_at(c, 8)))
     }
 
     /// Indices.
     pub fn u32s(&mut self) -> Result<Vec<u32>, WireError> {
-        let n = self.len(4)?;
-        (0..n).map(|_| self.u32()).collect()
+        self.items(|c: &[u8; 4]| u32::from_le_bytes(*c))
     }
 
     /// Triangles.
     pub fn triangles(&mut self) -> Result<Vec<[u32; 3]>, WireError> {
-        let n = self.len(12)?;
-        (0..n)
-            .map(|_| Ok([self.u32()?, self.u32()?, self.u32()?]))
-            .collect()
+        self.items(|c: &[u8; 12]| [u32_at(c, 0), u32_at(c, 4), u32_at(c, 8)])
     }
+}
+
+/// The little-endian double at byte `at` of `c` (which holds it).
+fn f64_at(c: &[u8], at: usize) -> f64 {
+    let mut a = [0u8; 8];
+    a.copy_from_slice(&c[at..at + 8]);
+    f64::from_le_bytes(a)
+}
+
+/// The little-endian float at byte `at` of `c`.
+fn f32_at(c: &[u8], at: usize) -> f32 {
+    let mut a = [0u8; 4];
+    a.copy_from_slice(&c[at..at + 4]);
+    f32::from_le_bytes(a)
+}
+
+/// The little-endian 32-bit integer at byte `at` of `c`.
+fn u32_at(c: &[u8], at: usize) -> u32 {
+    let mut a = [0u8; 4];
+    a.copy_from_slice(&c[at..at + 4]);
+    u32::from_le_bytes(a)
 }
 
 #[cfg(test)]

@@ -42,6 +42,14 @@ pub struct PlateSculpt {
 /// Session ids, so that a page with several sessions knows whose device went.
 static NEXT_ID: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(1);
 
+/// CSS pixels sent as x, y pairs (a stroke): a trailing odd number is dropped.
+fn pixel_pairs(pixels: &[f32]) -> Vec<glam::Vec2> {
+    pixels
+        .chunks_exact(2)
+        .map(|p| glam::Vec2::new(p[0], p[1]))
+        .collect()
+}
+
 fn error(message: impl std::fmt::Display) -> JsError {
     JsError::new(&message.to_string())
 }
@@ -318,13 +326,37 @@ impl PlateSculpt {
         js::readouts(&self.session.readout_entries())
     }
 
-    /// Replaces the surface with a mesh file (OBJ, STL, PLY or GLB; its
-    /// name picks the format): welded, centred and scaled into view, its own
-    /// units kept for export. The parameters stay. On a bad file this
-    /// throws with the file's problem and the current mesh stays.
+    /// Replaces the surface with a mesh file (OBJ, STL, PLY, GLB or glTF;
+    /// its name picks the format): welded, centred and scaled into view, its
+    /// own units kept for export. The parameters stay. A glTF file's buffers
+    /// in other files come from `files`, a `Map` of their names (as the
+    /// file's URIs write them) to their bytes. On a bad file this throws
+    /// with the file's problem and the current mesh stays.
     #[wasm_bindgen(js_name = importMesh)]
-    pub fn import_mesh(&mut self, bytes: &[u8], file_name: &str) -> Result<(), JsError> {
-        self.edit(|s| s.import_mesh(bytes, file_name))
+    pub fn import_mesh(
+        &mut self,
+        bytes: &[u8],
+        file_name: &str,
+        files: Option<js_sys::Map>,
+    ) -> Result<(), JsError> {
+        let Some(files) = files else {
+            return self.edit(|s| s.import_mesh(bytes, file_name));
+        };
+        self.edit(|s| {
+            s.import_mesh_with_buffers(bytes, file_name, &mut |name| {
+                // Dropped files have only their own names: "bin/a.bin" is
+                // found as "a.bin" too.
+                let mut file = files.get(&JsValue::from_str(name));
+                if file.is_undefined() {
+                    let own = name.rsplit('/').next().unwrap_or(name);
+                    file = files.get(&JsValue::from_str(own));
+                }
+                if file.is_undefined() {
+                    return Err("it was not given with it (drop or pick them together)".to_owned());
+                }
+                Ok(js_sys::Uint8Array::new(&file).to_vec())
+            })
+        })
     }
 
     /// The largest mesh file `importMesh` reads, in bytes (check before
@@ -515,10 +547,7 @@ impl PlateSculpt {
     /// Closes the region a lasso stroke outlines: the pointer's positions
     /// as x, y pairs (CSS pixels).
     pub fn lasso(&mut self, pixels: &[f32]) -> Result<(), JsError> {
-        let points: Vec<glam::Vec2> = pixels
-            .chunks_exact(2)
-            .map(|p| glam::Vec2::new(p[0], p[1]))
-            .collect();
+        let points = pixel_pairs(pixels);
         self.edit(|s| s.lasso(&points))
     }
 
@@ -531,11 +560,7 @@ impl PlateSculpt {
     /// Shows a stroke being drawn (x, y pairs in CSS pixels; empty: none).
     #[wasm_bindgen(js_name = previewStroke)]
     pub fn preview_stroke(&mut self, pixels: &[f32]) {
-        let points: Vec<glam::Vec2> = pixels
-            .chunks_exact(2)
-            .map(|p| glam::Vec2::new(p[0], p[1]))
-            .collect();
-        self.session.preview_stroke(&points);
+        self.session.preview_stroke(&pixel_pairs(pixels));
     }
 
     /// Whether the canvas point (CSS pixels) is on the region's handle O.

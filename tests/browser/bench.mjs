@@ -33,6 +33,10 @@ try {
   for (const [name, r] of Object.entries(results.exact)) {
     console.log(`  ${name.padEnd(6)} ${String(r.vertices).padStart(8)} solve vertices  worker ${r.workerMs.toFixed(0).padStart(6)} ms  round trip ${r.roundTripMs.toFixed(0).padStart(6)} ms  answer taken ${r.finishMs.toFixed(1).padStart(6)} ms`);
   }
+  console.log('large-deflection plate in the solver worker (median round trip):');
+  for (const [name, r] of Object.entries(results.large)) {
+    console.log(`  ${name.padEnd(6)} ${String(r.vertices).padStart(8)} solve vertices  ${r.roundTripMs.toFixed(0).padStart(6)} ms  (max ${r.max.toFixed(4)})`);
+  }
   console.log('slider change (setForce + readouts, wasm):');
   for (const [name, r] of Object.entries(results.slider)) {
     console.log(`  ${name.padEnd(14)} ${String(r.vertices).padStart(8)} vertices  ${r.usPerChange.toFixed(2).padStart(8)} µs per change (region ${r.region})`);

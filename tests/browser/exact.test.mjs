@@ -10,7 +10,7 @@
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  BACKENDS, pageSuite, afterFrame, readouts, canvasPixels, changedFraction, canvas2d, changed2d,
+  BACKENDS, pageSuite, afterFrame, readouts, canvasPixels, changedFraction, canvas2d, changed2d, setInput,
 } from './harness.mjs';
 
 const SOLVER = 'pkg/plate_sculpt_solver_bg.wasm';
@@ -162,6 +162,40 @@ for (const backend of BACKENDS) {
       const square = (await readouts(page)).exact;
       assert.ok(square > 0, `the square's exact max ${square}`);
 
+      // The handle dragged on the 65k-vertex plate: each pointer move's
+      // handlers (capture at the window to the end of the canvas's own), and
+      // every main-thread task over 50 ms meanwhile. Printed, not asserted.
+      await page.evaluate(() => {
+        window.longTasks = [];
+        window.pullMs = [];
+        let started = 0;
+        window.addEventListener('pointermove', () => { started = performance.now(); }, { capture: true });
+        document.getElementById('canvas').addEventListener('pointermove', () => {
+          queueMicrotask(() => window.pullMs.push(performance.now() - started));
+        });
+      });
+      // The formulas panel back as it was (it may cover the view), and at
+      // q = 1: at 100 the 5 × 5 square rises 86, far off the screen.
+      await formulas.click();
+      await setInput(page, 'Force q', 1);
+      const centre = await page.evaluate(() => {
+        const r = window.plateSculptView.readouts();
+        return [r.centre[0], r.centre[1], r.centre[2] + r.max];
+      });
+      const [hx, hy] = await page.evaluate((p) => window.plateSculpt.project(...p), centre);
+      // (The click on the formulas scrolled the page.)
+      await page.locator('#canvas').scrollIntoViewIfNeeded();
+      const box = await page.locator('#canvas').boundingBox();
+      await page.mouse.move(box.x + hx + 2, box.y + hy - 1);
+      await page.mouse.down();
+      for (let k = 1; k <= 6; k++) await page.mouse.move(box.x + hx + 2, box.y + hy - 1 - 6 * k);
+      await page.mouse.up();
+      await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+      const pulls = (await page.evaluate(() => window.pullMs)).sort((a, b) => a - b);
+      const dragLongest = Math.max(0, ...(await page.evaluate(() => window.longTasks)));
+      assert.ok(pulls.length >= 6, `the drag's moves were handled: ${pulls.length}`);
+      console.log(`  ${backend.name}: handle drag on the 65k-vertex plate: ${pulls.length} pointer moves, main-thread time per move median ${pulls[pulls.length >> 1].toFixed(1)} ms, most ${pulls.at(-1).toFixed(1)} ms; longest task meanwhile ${dragLongest.toFixed(0)} ms (over 50 ms only)`);
+
       // A new boundary mid-solve: the solve is dropped, nothing stale lands.
       await page.evaluate(() => window.plateSculptView.setSolveVertices(65_000));
       await drawOnPlane(page, [[-2, -2], [2, -2], [2, 2], [-2, 2]]);
@@ -245,13 +279,28 @@ for (const backend of BACKENDS) {
       // A new load: the last answer stays drawn, scaled to it and labelled
       // "updating", until the new solve lands.
       const q = Number(await page.locator('#q-value').inputValue());
+      // What the page shows on the first change after the new load, seen
+      // from a listener (after the page's own): the solve now lands in
+      // about a second, sooner than a poll could be sure to look.
+      await page.evaluate(() => {
+        window.seenUpdating = null;
+        window.plateSculptView.addEventListener('change', () => {
+          const r = window.plateSculptView.readouts();
+          if (r.updating && !window.seenUpdating) {
+            window.seenUpdating = {
+              max: r.max,
+              label: !document.getElementById('updating').hidden,
+              status: document.getElementById('status').textContent,
+            };
+          }
+        });
+      });
       // The slider, as a hand moves it.
       await page.locator('#q').fill(String(q / 2));
-      await page.waitForFunction(() => document.querySelector('.viewport').dataset.solving === '1');
-      assert.equal(await page.locator('#updating').isVisible(), true, 'the label says the surface is updating');
-      assert.match(await page.locator('#status').textContent(), /^Updating/);
-      const scaled = await readouts(page);
-      assert.ok(Math.abs(scaled.max / ss.max - 0.5) < 0.01, `scaled with the load: ${scaled.max} against ${ss.max}`);
+      const seen = await (await page.waitForFunction(() => window.seenUpdating)).jsonValue();
+      assert.equal(seen.label, true, 'the label says the surface is updating');
+      assert.match(seen.status, /^Updating/);
+      assert.ok(Math.abs(seen.max / ss.max - 0.5) < 0.01, `scaled with the load: ${seen.max} against ${ss.max}`);
       await solvedLarge();
       await page.waitForFunction(() => document.getElementById('updating').hidden);
       const half = await readouts(page);

@@ -6,6 +6,7 @@ import assert from 'node:assert/strict';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 import http from 'node:http';
+import net from 'node:net';
 import fs from 'node:fs/promises';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -207,9 +208,9 @@ export async function clickCanvas(page, fx, fy) {
   await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
 }
 
-/** The canvas as decoded pixels: { width, height, at(x, y) → [r, g, b] }. */
-export async function canvasPixels(page) {
-  const png = PNG.sync.read(await page.locator('#canvas').screenshot());
+/** PNG bytes as decoded pixels: { width, height, at(x, y) → [r, g, b] }. */
+export function decodePixels(bytes) {
+  const png = PNG.sync.read(bytes);
   return {
     width: png.width,
     height: png.height,
@@ -218,6 +219,11 @@ export async function canvasPixels(page) {
       return [png.data[i], png.data[i + 1], png.data[i + 2]];
     },
   };
+}
+
+/** The canvas as decoded pixels (see `decodePixels`). */
+export async function canvasPixels(page) {
+  return decodePixels(await page.locator('#canvas').screenshot());
 }
 
 /**
@@ -344,4 +350,26 @@ export function changed2d(a, b) {
     if (a.data[i] !== b.data[i] || a.data[i + 1] !== b.data[i + 1] || a.data[i + 2] !== b.data[i + 2] || a.data[i + 3] !== b.data[i + 3]) changed++;
   }
   return changed / a.total;
+}
+
+/** A free TCP port on 127.0.0.1 (for a server a test starts: WebKitWebDriver, JupyterLab, marimo). */
+export function freePort() {
+  return new Promise((resolve, reject) => {
+    const server = net.createServer();
+    server.on('error', reject);
+    server.listen(0, '127.0.0.1', () => {
+      const { port } = server.address();
+      server.close(() => resolve(port));
+    });
+  });
+}
+
+/** A function that prints how long the step since its last call (or since this one) took. */
+export function stepTimer() {
+  let last = Date.now();
+  return (what) => {
+    const now = Date.now();
+    console.log(`  ${what}: ${((now - last) / 1000).toFixed(1)} s`);
+    last = now;
+  };
 }

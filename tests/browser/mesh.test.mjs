@@ -2,7 +2,8 @@
 // bunny (converted from the npm package at setup) through the file picker
 // and by drag-and-drop; a region, apply, undo, redo (buttons and keys);
 // export as a download that parses; broken files refused with the old mesh
-// kept; and the force along the surface normal.
+// kept; the force along the surface normal; and glTF as the tools write it
+// (quantized, meshopt-compressed, a .gltf with its .bin), made at setup.
 import { describe, it, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs/promises';
@@ -13,6 +14,16 @@ import {
   clickCanvas, canvasPixels, changedFraction, setInput,
 } from './harness.mjs';
 import { bunnyObj } from './bunny-obj.mjs';
+import { makeFixtures } from './gltf-fixtures.mjs';
+
+/** The tools' glTF files of the bunny, made once (cargo xtask test makes them before the Rust tests). */
+const GLTF = path.resolve(new URL('../../target/test-data/gltf', import.meta.url).pathname);
+
+/** A ring round the top of the bunny's back in its own units, as the CLI's test (tests/suite/gltf_tools.rs) draws it. */
+const RING = Array.from({ length: 7 }, (_, k) => {
+  const a = (2 * Math.PI * k) / 7;
+  return `${2 + 1.1 * Math.cos(a)},6.1,${1.2 + 1.1 * Math.sin(a)}`;
+}).join(';');
 
 const BACKGROUND = [231, 235, 240];
 
@@ -34,11 +45,15 @@ function silhouetteCentre(shot) {
 
 for (const backend of BACKENDS) {
   describe(`meshes on ${backend.name}`, () => {
-    const suite = pageSuite(backend);
+    /** The glTF files served beside the page, under models/. */
+    const served = {};
+    const suite = pageSuite(backend, undefined, served);
     let dir;
     let bunny;
 
     before(async () => {
+      makeFixtures(GLTF);
+      for (const name of ['copy.gltf', 'copy.bin']) served[`models/${name}`] = await fs.readFile(path.join(GLTF, name));
       dir = await fs.mkdtemp(path.join(os.tmpdir(), 'plate-sculpt-mesh-'));
       bunny = path.join(dir, 'bunny.obj');
       await fs.writeFile(bunny, bunnyObj());
@@ -164,6 +179,62 @@ for (const backend of BACKENDS) {
         await page.dispatchEvent('.viewport', 'drop', { dataTransfer: transfer });
       });
       assert.match(await page.locator('#status').textContent(), /^dropped-bunny\.obj: /);
+    });
+
+    it('glTF files as the tools write them open and deform like their source', async () => {
+      const page = await open();
+      const fixture = (name) => path.join(GLTF, name);
+      // The same boundary on each, in the file's units.
+      const sculpt = async (files, name) => {
+        await afterFrame(page, () => page.setInputFiles('#mesh-file', files.map(fixture)));
+        assert.equal(await page.locator('[role=alert]').isVisible(), false, await page.locator('[role=alert]').textContent());
+        assert.match(await page.locator('#status').textContent(), new RegExp(`^${name.replace('.', '\\.')}: `));
+        await afterFrame(page, () => page.evaluate((pts) => window.plateSculptView.loadState(`pts=${pts}&closed=1&refine=off`), RING));
+        return readouts(page);
+      };
+      const source = await sculpt(['bunny.glb'], 'bunny.glb');
+      assert.ok(source.region > 20 && source.max > 0, `region of ${source.region} vertices`);
+      // meshoptimizer's decoder is fetched once a file needs it, and only then.
+      const decoders = () => suite.server.log.filter((e) => e.path === 'meshopt-decoder.js').length;
+      for (const [files, decoder] of [[['quantize.glb'], 0], [['gltfpack-cc.glb'], 1], [['meshopt.glb'], 1], [['copy.gltf', 'copy.bin'], 1]]) {
+        const r = await sculpt(files, files[0]);
+        assert.equal(decoders(), decoder, `${files[0]}: meshopt-decoder.js fetched ${decoders()} times`);
+        assert.equal(r.region, source.region, `${files[0]}: the region's vertices`);
+        assert.ok(Math.abs(r.max - source.max) <= 1e-3 * source.max, `${files[0]}: largest displacement ${r.max}, the source's ${source.max}`);
+      }
+      // The .gltf alone: its .bin is named.
+      await page.setInputFiles('#mesh-file', fixture('copy.gltf'));
+      await page.waitForFunction(() => !document.querySelector('[role=alert]').hidden);
+      assert.match(await page.locator('[role=alert]').textContent(), /copy\.gltf keeps its arrays in copy\.bin, which could not be read: only the file itself was given/);
+    });
+
+    it('a .gltf and its .bin dropped together open, and a link and `src` fetch the .bin beside the .gltf', async () => {
+      const page = await open();
+      await afterFrame(page, async () => {
+        const files = await Promise.all(['copy.bin', 'copy.gltf'].map(async (name) => [name, [...await fs.readFile(path.join(GLTF, name))]]));
+        const transfer = await page.evaluateHandle((list) => {
+          const data = new DataTransfer();
+          for (const [name, bytes] of list) data.items.add(new File([new Uint8Array(bytes)], name));
+          return data;
+        }, files);
+        await page.dispatchEvent('.viewport', 'drop', { dataTransfer: transfer });
+      });
+      assert.match(await page.locator('#status').textContent(), /^copy\.gltf: /);
+      const linked = await suite.open('index.html#mesh=models%2Fcopy.gltf', { width: 1100, height: 800 });
+      await linked.waitForFunction(() => /^copy\.gltf: /.test(document.querySelector('#status').textContent));
+      assert.equal(suite.server.log.filter((e) => e.path === 'models/copy.bin').length, 1, 'the .bin is fetched beside the .gltf');
+      // An element's `src` too, with a state on it.
+      served['gltf-src.html'] = `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>A .gltf by src</title>
+<link rel="icon" href="favicon.svg" type="image/svg+xml">
+<script type="module" src="plate-sculpt.js"></script>
+</head><body>
+<plate-sculpt id="fig" src="models/copy.gltf" state="pts=${RING}&amp;closed=1" loading="eager" height="240"></plate-sculpt>
+</body></html>`;
+      const element = await suite.open('gltf-src.html', { ready: () => document.getElementById('fig')?.value?.closed === true });
+      const r = await element.evaluate(() => document.getElementById('fig').value);
+      assert.ok(r.region > 20, `the state's ring closed a region on copy.gltf: ${r.region} vertices`);
+      assert.equal(suite.server.log.filter((e) => e.path === 'models/copy.bin').length, 2, 'fetched again by the new page');
     });
 
     it('the force along the normal pushes a cap on the sphere outwards', async () => {

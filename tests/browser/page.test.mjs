@@ -266,6 +266,36 @@ for (const backend of BACKENDS) {
       assert.equal(await page.evaluate(() => window.plateSculptView.readouts().points), 3, 'Escape let go of the handle, not of the boundary');
     });
 
+    it('a pen pulls the handle at twice its pressure: held lightly, half as far', async () => {
+      const page = await open();
+      await clickTriangle(page);
+      await page.keyboard.press('Enter');
+      const start = await page.evaluate(() => {
+        const r = window.plateSculptView.readouts();
+        return { centre: r.centre, m: r.m };
+      });
+      const project = (p) => page.evaluate((p) => window.plateSculpt.project(...p), p);
+      const box = await page.locator('#canvas').boundingBox();
+      const [tx, ty] = await project([start.centre[0], start.centre[1], start.centre[2] + start.m]);
+      // Playwright sends no pen: the pen's events as the browser would fire them.
+      const pen = (type, dy, pressure) => page.dispatchEvent('#canvas', type, {
+        pointerId: 7, pointerType: 'pen', isPrimary: true, bubbles: true, button: 0, buttons: type === 'pointerup' ? 0 : 1,
+        pressure, clientX: box.x + tx + 3, clientY: box.y + ty - 2 - dy,
+      });
+      await pen('pointerdown', 0, 0.25);
+      for (const dy of [20, 40, 60]) await pen('pointermove', dy, 0.25);
+      await pen('pointerup', 60, 0);
+      // 60 pixels of pen at the rate 2 × 0.25: the height 30 pixels above the grab.
+      let [lo, hi] = [start.m, start.m * 10];
+      for (let k = 0; k < 40; k++) {
+        const mid = (lo + hi) / 2;
+        const [, y] = await project([start.centre[0], start.centre[1], start.centre[2] + mid]);
+        if (y > ty - 2 - 30) lo = mid; else hi = mid;
+      }
+      const max = await page.evaluate(() => window.plateSculptView.readouts().max);
+      assert.ok(Math.abs(max / lo - 1) < 0.01, `the largest displacement ${max} is half the pen's stroke up, ${lo}`);
+    });
+
     it('the lasso closes a region of the area drawn, the circle the radius asked; a stroke that crosses itself is refused', async () => {
       const page = await open();
       // 120 quads a side on the 6-wide plane: 400 vertices per unit area.

@@ -24,7 +24,6 @@
 #![cfg(all(not(target_arch = "wasm32"), feature = "solver"))]
 
 use crate::support::{self, assert_relative};
-use std::f64::consts::TAU;
 
 /// The plate of Way's test: radius 1, E 10000, h 0.1, μ 0.3.
 const E: f64 = 1e4;
@@ -213,13 +212,7 @@ fn the_ode_gives_the_closed_forms_in_the_linear_limit_and_ways_disk() {
 /// The crate's large-deflection plate on the unit disk (96 boundary
 /// points, read as a smooth edge), through the CLI.
 fn finite_elements(edge: &str, inplane: &str) -> f64 {
-    let circle = (0..96)
-        .map(|k| {
-            let t = TAU * k as f64 / 96.0;
-            format!("{},{},0", t.cos(), t.sin())
-        })
-        .collect::<Vec<_>>()
-        .join(";");
+    let circle = support::boundary_loop(96, |t| [t.cos(), t.sin(), 0.0]);
     let stats = support::deform_stats([
         "--resolution",
         "32",
@@ -280,13 +273,7 @@ fn a_spherical_cap_matches_the_shallow_shell_ode() {
     // seen along x: its heights over that plane are the cap √(R² − r²).
     let (big, a) = (2.5_f64, 1.0_f64);
     let x = (big * big - a * a).sqrt();
-    let circle = (0..96)
-        .map(|k| {
-            let t = TAU * k as f64 / 96.0;
-            format!("{x},{},{}", a * t.cos(), a * t.sin())
-        })
-        .collect::<Vec<_>>()
-        .join(";");
+    let circle = support::boundary_loop(96, |t| [x, a * t.cos(), a * t.sin()]);
     let stats = support::deform_stats([
         "--surface",
         "sphere",

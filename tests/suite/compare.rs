@@ -27,7 +27,7 @@ fn number(v: &serde_json::Value) -> f64 {
 }
 
 #[test]
-fn compare_reproduces_every_reference_maximum() {
+fn the_exact_model_reproduces_every_reference_maximum_and_compare_reports_it() {
     let triangle = (0..3)
         .map(|k| {
             let t = std::f64::consts::FRAC_PI_2 + TAU * k as f64 / 3.0;
@@ -45,37 +45,64 @@ fn compare_reproduces_every_reference_maximum() {
             2.46779,
             0.461,
         ),
-        (triangle, &[], 0.164781, 10.35),
+        (triangle.clone(), &[], 0.164781, 10.35),
         ("0,0,0;2,0,0;0,2,0".into(), &[], 0.324805, 5.25),
     ];
+    // The exact model shows the solved plate: its largest displacement is
+    // the reference. (Not --compare for each: that solves the
+    // large-deflection plate too, minutes in a test build at the 2 m disk's
+    // w/h of 273.)
     for (boundary, extra, max, ratio) in rows {
-        let mut args = vec!["--resolution", "256", "--boundary", &boundary, "--compare"];
+        let mut args = vec![
+            "--resolution",
+            "256",
+            "--boundary",
+            &boundary,
+            "--model",
+            "exact",
+        ];
         args.extend_from_slice(extra);
         let stats = deform(&args);
-        let exact = &stats["exact"];
+        let shown = number(&stats["max_displacement"]);
+        assert_relative(shown, max, 5e-3, &format!("exact max of {boundary:.40}"));
         assert_relative(
-            number(&exact["max"]),
-            max,
-            5e-3,
-            &format!("exact max of {boundary:.40}"),
-        );
-        assert_relative(
-            number(&exact["ratio"]),
+            number(&stats["m"][2]) / shown,
             ratio,
             1e-2,
             "paper's m over the exact max",
         );
-        assert!(number(&exact["vertices"]) >= 15000.0);
-        assert!(exact["seconds"].as_f64().is_some());
-        assert_eq!(
-            stats["model"], "paper",
-            "the paper's deformation is still the one shown"
-        );
-        assert!(
-            stats["size_aware"]["warning"].is_null(),
-            "convex regions have no warning"
-        );
+        assert_eq!(stats["model"], "exact");
     }
+    // --compare on the triangle: the paper's deformation shown, the exact
+    // plate and the size-aware estimate beside it.
+    let stats = deform(&["--resolution", "256", "--boundary", &triangle, "--compare"]);
+    let exact = &stats["exact"];
+    assert_relative(
+        number(&exact["max"]),
+        0.164781,
+        5e-3,
+        "--compare's exact max",
+    );
+    assert_relative(
+        number(&exact["ratio"]),
+        10.35,
+        1e-2,
+        "paper's m over the exact max",
+    );
+    assert!(number(&exact["vertices"]) >= 15000.0);
+    assert!(exact["seconds"].as_f64().is_some());
+    assert_eq!(
+        stats["model"], "paper",
+        "the paper's deformation is still the one shown"
+    );
+    assert!(
+        stats["size_aware"]["warning"].is_null(),
+        "convex regions have no warning"
+    );
+    assert!(
+        stats["large"]["max"].as_f64().is_some(),
+        "and the large plate"
+    );
 }
 
 #[test]

@@ -7,7 +7,6 @@
 
 use crate::support::{self, assert_relative};
 use plate_sculpt::scene::spec::SceneSpec;
-use std::f64::consts::TAU;
 
 const MU: f64 = 0.3;
 
@@ -27,13 +26,7 @@ fn number(v: &serde_json::Value) -> f64 {
 
 /// The unit circle as `n` boundary points: a smooth curve.
 fn circle(n: usize) -> String {
-    (0..n)
-        .map(|k| {
-            let t = TAU * k as f64 / n as f64;
-            format!("{},{},0", t.cos(), t.sin())
-        })
-        .collect::<Vec<_>>()
-        .join(";")
+    support::boundary_loop(n, |t| [t.cos(), t.sin(), 0.0])
 }
 
 const SQUARE: &str = "-0.5,-0.5,0;0.5,-0.5,0;0.5,0.5,0;-0.5,0.5,0";
@@ -279,18 +272,11 @@ fn colour_near(scene: &plate_sculpt::scene::Scene, chart: glam::DVec2) -> (f32, 
 #[test]
 fn the_stress_view_colours_the_clamped_square_by_its_moments() {
     use glam::DVec2;
-    use plate_sculpt::geometry::surfaces::BuiltinSurface;
-    use plate_sculpt::scene::{Model, Scene, Shading};
+    use plate_sculpt::scene::Shading;
     // The square [−1, 1]² on a fine plane: the edge's middle carries the
     // largest moment, −0.0513 q a², the centre 0.0229 q a² (Timoshenko &
     // Woinowsky-Krieger, Table 35), so the centre's colour is 0.0229 / 0.0513.
-    let mut scene = Scene::new(BuiltinSurface::Plane, 192);
-    scene.set_solve_vertices(8_000);
-    for p in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
-        scene.add_chart_point(DVec2::new(p.0, p.1)).unwrap();
-    }
-    scene.close().unwrap();
-    scene.set_model(Model::Exact).unwrap();
+    let mut scene = exact_square();
     let (displaced_centre, _) = colour_near(&scene, DVec2::ZERO);
     let (displaced_edge, _) = colour_near(&scene, DVec2::new(0.0, -0.97));
     assert!(
@@ -319,4 +305,62 @@ fn the_stress_view_colours_the_clamped_square_by_its_moments() {
     // Back to the displacement: the colours are the displacement's again.
     scene.set_shading(Shading::Displacement).unwrap();
     assert_eq!(colour_near(&scene, DVec2::ZERO).0, displaced_centre);
+}
+
+/// The clamped plate's φ does not depend on μ, its moments do: at the
+/// square's centre Mx = My = −D (1 + μ) w_xx, while at an edge's middle
+/// (w = w_t = w_tt = 0) M_n = −D w_nn whatever μ. So with μ from 0.3 to 0
+/// the stress view's centre goes from 0.0229 / 0.0513 to that over 1.3,
+/// solved again for the moments, and matches a scene made at μ = 0.
+#[test]
+fn a_change_of_mu_alone_recomputes_the_clamped_plates_moments() {
+    use glam::DVec2;
+    use plate_sculpt::plate::Material;
+    use plate_sculpt::scene::Shading;
+    let square = |mu: f64| {
+        let mut scene = exact_square();
+        scene.set_shading(Shading::Stress).unwrap();
+        let load = scene.load();
+        scene
+            .set_plate(Material::new(10_000.0, mu, 0.1).unwrap(), load)
+            .unwrap();
+        scene
+    };
+    let mut scene = square(0.3);
+    let (at_03, _) = colour_near(&scene, DVec2::ZERO);
+    assert_relative(at_03 as f64, 0.0229 / 0.0513, 0.05, "centre at μ 0.3");
+    let load = scene.load();
+    scene
+        .set_plate(Material::new(10_000.0, 0.0, 0.1).unwrap(), load)
+        .unwrap();
+    let (at_0, _) = colour_near(&scene, DVec2::ZERO);
+    assert_relative(
+        at_0 as f64 / at_03 as f64,
+        1.0 / 1.3,
+        0.01,
+        "the centre's moment over (1 + μ)",
+    );
+    let fresh = square(0.0);
+    assert_relative(
+        at_0 as f64,
+        colour_near(&fresh, DVec2::ZERO).0 as f64,
+        1e-6,
+        "the same as a scene made at μ 0",
+    );
+}
+
+/// The square [−1, 1]² on a fine plane, closed, in the exact model (8000
+/// solve vertices).
+fn exact_square() -> plate_sculpt::scene::Scene {
+    use glam::DVec2;
+    use plate_sculpt::geometry::surfaces::BuiltinSurface;
+    use plate_sculpt::scene::{Model, Scene};
+    let mut scene = Scene::new(BuiltinSurface::Plane, 192);
+    scene.set_solve_vertices(8_000);
+    for p in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+        scene.add_chart_point(DVec2::new(p.0, p.1)).unwrap();
+    }
+    scene.close().unwrap();
+    scene.set_model(Model::Exact).unwrap();
+    scene
 }

@@ -68,7 +68,8 @@ fn every_seed_passes_its_targets_checks_and_every_file_seed_is_read() {
         counts.push((target.clone(), seeds.len()));
     }
     let expected = [
-        ("glb", 14),
+        ("glb", 18),
+        ("gltf", 2),
         ("link", 11),
         ("obj", 9),
         ("ply_ascii", 5),

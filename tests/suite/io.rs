@@ -91,7 +91,12 @@ fn formats_know_their_names() {
         Some(MeshFormat::Stl)
     );
     assert_eq!(MeshFormat::from_file_name("a.b.glb"), Some(MeshFormat::Glb));
-    assert_eq!(MeshFormat::from_file_name("scene.gltf"), None);
+    assert_eq!(
+        MeshFormat::from_file_name("scene.gltf"),
+        Some(MeshFormat::Gltf)
+    );
+    assert_eq!(MeshFormat::from_file_name("scene.dae"), None);
+    assert_eq!(MeshFormat::Gltf.mime_type(), "model/gltf+json");
     assert_eq!(MeshFormat::from_file_name("obj"), None);
     assert_eq!(MeshFormat::Glb.mime_type(), "model/gltf-binary");
     assert_eq!(MeshFormat::Ply.extension(), "ply");
@@ -212,7 +217,7 @@ fn content_with_a_magic_word_wins_over_the_extension() {
 fn size_extension_and_empty_files_are_refused_before_parsing() {
     assert_eq!(
         message(b"v 0 0 0", "notes.txt"),
-        "notes.txt is not a mesh file this program reads: the name should end in .obj, .stl, .ply or .glb"
+        "notes.txt is not a mesh file this program reads: the name should end in .obj, .stl, .ply, .glb or .gltf"
     );
     assert_eq!(message(b"", "empty.ply"), "empty.ply is empty");
     let big = vec![b' '; MAX_FILE_BYTES + 1];

@@ -15,6 +15,7 @@ mod edges;
 mod exact;
 mod fuzz_replay;
 mod generated;
+mod gltf_tools;
 mod harmonic;
 mod io;
 mod io_independent;

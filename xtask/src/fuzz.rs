@@ -62,7 +62,7 @@ fn settings(target: &str) -> (usize, Option<&'static str>) {
         "obj" => (64 * 1024, Some("obj.dict")),
         "stl_ascii" | "stl_binary" => (64 * 1024, Some("stl.dict")),
         "ply_ascii" | "ply_binary_le" | "ply_binary_be" => (64 * 1024, Some("ply.dict")),
-        "glb" => (64 * 1024, Some("glb.dict")),
+        "glb" | "gltf" => (64 * 1024, Some("glb.dict")),
         // Past the link's 16 384-character limit
         // (`plate_sculpt::scene::link::MAX_LENGTH`), to see it refused.
         "link" => (16_500, Some("link.dict")),

@@ -7,6 +7,7 @@ mod bench;
 mod fuzz;
 mod lint;
 mod package;
+mod python;
 mod serve;
 mod size;
 mod stages;
@@ -54,13 +55,17 @@ enum Command {
         /// Browser suites run at the same time.
         #[arg(long, default_value_t = test::SUITES_AT_ONCE)]
         suites_at_once: usize,
+        /// Only the Python package's lane: its environments, its wheel and
+        /// pytest on tests/python.
+        #[arg(long, conflicts_with_all = ["suite", "backend"])]
+        python: bool,
     },
     /// Measure: the native benchmarks (criterion) and the same steps in
     /// headless Chromium; prints ns/vertex for both.
     Bench,
     /// Write dist/: an optimised static folder to copy to any web server,
-    /// and dist/package/, the npm package; prints every file's size, raw
-    /// and gzipped.
+    /// dist/package/, the npm package, and dist/python/, the Python
+    /// package's wheel; prints every file's size, raw and gzipped.
     Dist,
     /// Fuzz the file readers, the link parser and the scene's edits
     /// (cargo fuzz on nightly, both installed when missing).
@@ -99,13 +104,28 @@ fn main() -> ExitCode {
             suite,
             backend,
             suites_at_once,
+            python,
         } => test::run(&test::Options {
             suite,
             backend,
             at_once: suites_at_once,
+            python,
         }),
         Command::Bench => bench::run(),
-        Command::Dist => timed(wasm::dist).and_then(|dir| size::report(&dir)),
+        Command::Dist => timed(|stages| {
+            let dir = wasm::dist(stages)?;
+            // After the site: writing dist/ clears it.
+            stages.run("dist/python: the wheel (maturin, release)", || {
+                python::wheel(
+                    &root(),
+                    &dir.join("python"),
+                    python::Profile::Release,
+                    Some(&dir),
+                )
+            })?;
+            Ok(dir)
+        })
+        .and_then(|dir| size::report(&dir)),
         Command::Fuzz {
             seconds,
             parallel,

@@ -6,10 +6,12 @@
 use std::path::Path;
 
 /// What the package holds, as paths in dist/ (and in the package).
-const FILES: [&str; 19] = [
+const FILES: [&str; 21] = [
     "plate-sculpt.js",
     "element.js",
     "fetch-mesh.js",
+    "meshopt.js",
+    "meshopt-decoder.js",
     "controls.generated.js",
     "view.js",
     "loader.js",

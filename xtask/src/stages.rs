@@ -53,6 +53,8 @@ fn summary_line(line: &str) -> bool {
         || line.starts_with("ℹ skipped")
         || line.starts_with("wrote ")
         || line.contains(" executions (")
+        // pytest's last line: "18 passed in 35.10s".
+        || line.contains(" passed in ")
 }
 
 /// The lines of a log printed when its stage fails.
@@ -270,6 +272,7 @@ mod tests {
             "test result: ok. 12 passed; 0 failed; 0 ignored; 0 measured; 0 filtered out"
         ));
         assert!(summary_line("ℹ pass 24"));
+        assert!(summary_line("18 passed in 35.10s"));
         assert!(!summary_line("   Compiling naga v27.0.0"));
         assert!(!summary_line("test closes_the_ring ... ok"));
     }

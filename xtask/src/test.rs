@@ -1,14 +1,18 @@
 //! `cargo xtask test`: every check, in three lanes side by side so that the
 //! two cores are kept busy — the browser's (wasm builds, dist/, the browser
-//! suites two at a time, the budgets), the native one (clippy on the Rust
-//! test build, the Rust tests, clippy for wasm32) and the fuzz smoke — then
-//! the first frame alone; a table of every stage's time at the end.
+//! suites two at a time: Chromium's on WebGPU and WebGL2, then Firefox's and
+//! WebKit's on WebGL2 under Xvfb; the budgets), the native one (clippy on the Rust
+//! test build, the Rust tests, clippy for wasm32), the fuzz smoke and the
+//! Python package's (its environments, its wheel, pytest) — then the first
+//! frame alone; a table of every stage's time at the end.
 //!
 //! `cargo xtask test --suite NAME --backend webgpu|webgl2` is the quick
-//! loop: the modules into www/pkg and that browser suite only.
+//! loop: the modules into www/pkg and that browser suite only (NAME
+//! `firefox`, `webkit` or `engines` for the other engines);
+//! `cargo xtask test --python` the Python package's lane alone.
 
 use crate::stages::Stages;
-use crate::{fuzz, lint, tools, wasm};
+use crate::{fuzz, lint, python, tools, wasm};
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -50,6 +54,8 @@ pub struct Options {
     pub backend: Option<Backend>,
     /// Browser suites at the same time.
     pub at_once: usize,
+    /// Only the Python package's lane.
+    pub python: bool,
 }
 
 /// Runs the whole test, or the quick loop when a suite or a backend is
@@ -57,7 +63,15 @@ pub struct Options {
 pub fn run(options: &Options) -> Result<(), String> {
     let root = crate::root();
     let stages = Stages::new(root.join("target/xtask/logs"));
-    let result = if options.suite.is_some() || options.backend.is_some() {
+    let result = if options.python {
+        python_lane(&root, &stages).and_then(|()| {
+            // The widget needs dist/'s modules: written here (the wasm
+            // builds are cargo's, so cheap once built), in `full` by the
+            // browser lane.
+            let dist = wasm::dist(&stages)?;
+            widget_lane(&root, &stages, &dist)
+        })
+    } else if options.suite.is_some() || options.backend.is_some() {
         quick(&root, &stages, options)
     } else {
         full(&root, &stages, options)
@@ -73,26 +87,33 @@ pub fn run(options: &Options) -> Result<(), String> {
 }
 
 fn full(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
-    // The npm packages come first: the Rust tests read the bunny they hold.
-    let bunny = stages.run("npm packages (browser tests), the bunny as OBJ", || {
-        tools::bunny_obj(root)
-    })?;
+    // The npm packages come first: the Rust tests read the bunny they hold,
+    // and the glTF files their tools make of it.
+    let (bunny, gltf) = stages.run(
+        "npm packages (browser tests), the bunny as OBJ and glTF",
+        || Ok((tools::bunny_obj(root)?, tools::gltf_fixtures(root)?)),
+    )?;
     stages.run("lint: cargo fmt --check", || lint::fmt(root))?;
     // Once, before the lanes: two rustups adding it at once would collide.
     tools::ensure_wasm_target()?;
     let results = std::thread::scope(|scope| {
-        let native = scope.spawn(|| tools::niced(BACKGROUND_NICE, || native(root, &bunny, stages)));
+        let native =
+            scope.spawn(|| tools::niced(BACKGROUND_NICE, || native(root, &bunny, &gltf, stages)));
         let fuzz = scope.spawn(|| fuzz_smoke(root, stages));
+        let python = scope.spawn(|| tools::niced(BACKGROUND_NICE, || python_lane(root, stages)));
         let browser = browser(root, stages, options);
         vec![
             browser,
             native.join().expect("the native lane does not panic"),
             fuzz.join().expect("the fuzz lane does not panic"),
+            python.join().expect("the Python lane does not panic"),
         ]
     });
     wasm::first_error(results)?;
-    // Alone, as it measures how soon the page draws.
     let dist = root.join("dist");
+    // After the browser lane: the widget ships the dist/ it wrote.
+    widget_lane(root, stages, &dist)?;
+    // Alone, as it measures how soon the page draws.
     let chromium = tools::ensure_chromium()?;
     stages.run("first frame (dist/; printed, not asserted)", || {
         tools::step("First frame (dist/; printed, not asserted)");
@@ -102,15 +123,17 @@ fn full(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
 }
 
 /// Clippy natively on the Rust test build, the Rust tests (unit,
-/// integration, CLI, benchmarks once, the bunny, the doc tests), then
+/// integration, CLI, benchmarks once, the bunny and the tools' glTF files,
+/// the doc tests), then
 /// clippy for wasm32 (after the native builds: it shares their folder for
 /// the build scripts and macros).
-fn native(root: &Path, bunny: &Path, stages: &Stages) -> Result<(), String> {
+fn native(root: &Path, bunny: &Path, gltf: &Path, stages: &Stages) -> Result<(), String> {
     let cargo = |args: &[&str]| -> Result<Command, String> {
         let mut command = tools::cargo();
         command
             .args(args)
             .env("PLATE_SCULPT_BUNNY", bunny)
+            .env("PLATE_SCULPT_GLTF", gltf)
             .current_dir(root);
         lint::with_clippy(&mut command)?;
         Ok(command)
@@ -136,14 +159,16 @@ fn native(root: &Path, bunny: &Path, stages: &Stages) -> Result<(), String> {
             tools::run(&mut cargo(&["test", "--workspace", "--all-targets"])?)
         },
     )?;
-    // The bunny tests are ignored in a plain `cargo test`, which has no bunny.
-    stages.logged("Rust tests: the bunny", || {
+    // The bunny's tests are ignored in a plain `cargo test`, which has no
+    // bunny (nor its glTF files).
+    stages.logged("Rust tests: the bunny, its glTF files", || {
         tools::run(&mut cargo(&[
             "test",
             "--test",
             "suite",
-            "bunny",
             "--",
+            "bunny",
+            "gltf_tools",
             "--include-ignored",
         ])?)
     })?;
@@ -157,6 +182,87 @@ fn native(root: &Path, bunny: &Path, stages: &Stages) -> Result<(), String> {
         lint::wasm(root, name, features)
     })?;
     Ok(())
+}
+
+/// The Python package: its two environments (pip, while the other lanes
+/// compile), its wheel in the test build's profile (the cargo builds of
+/// the other lanes hold the same target folder's lock, so it waits for
+/// them rather than compiling beside them), the command line it is
+/// compared with, then pytest on tests/python.
+fn python_lane(root: &Path, stages: &Stages) -> Result<(), String> {
+    let environment = stages.logged("python: environments (maturin; numpy, pytest)", || {
+        python::build_environment(root)?;
+        python::test_environment(root)
+    })?;
+    let wheel = stages.logged("python: the wheel (maturin, dev profile; clippy)", || {
+        python::wheel(
+            root,
+            &root.join("target/python/wheels"),
+            python::Profile::Dev,
+            None,
+        )
+    })?;
+    // The native lane's own first build (the same command, so the same
+    // features and fingerprints): nothing to do once that lane has run it.
+    let cli = stages.logged("python: the command line to compare with", || {
+        let mut command = tools::cargo();
+        command
+            .args(["test", "--workspace", "--all-targets", "--no-run"])
+            .current_dir(root);
+        tools::run(lint::with_clippy(&mut command)?)?;
+        Ok(root.join("target/debug/plate-sculpt"))
+    })?;
+    stages.logged("python: pytest tests/python", || {
+        python::test(root, &environment, &wheel, &cli)
+    })
+}
+
+/// The notebook widget: its environment (JupyterLab, anywidget), the
+/// test build's wheel again with `dist`'s modules and scripts inside (the
+/// compile is the Python lane's, so only the packing is new), pytest on
+/// tests/widget, then the widget in JupyterLab and in marimo in Chromium
+/// (tests/browser/jupyter.mjs, marimo.mjs).
+fn widget_lane(root: &Path, stages: &Stages, dist: &Path) -> Result<(), String> {
+    let environment = stages.logged(
+        "widget: environment (jupyterlab, marimo, anywidget)",
+        || python::widget_environment(root),
+    )?;
+    let wheel = stages.logged("widget: the wheel with dist/'s modules", || {
+        python::wheel(
+            root,
+            &root.join("target/python/widget-wheels"),
+            python::Profile::Dev,
+            Some(dist),
+        )
+    })?;
+    stages.logged("widget: pytest tests/widget", || {
+        python::install(&environment, &wheel)?;
+        tools::step("Widget: pytest tests/widget");
+        tools::run(&mut python::pytest(
+            &environment,
+            &root.join("tests/widget"),
+        ))
+    })?;
+    stages.run("npm packages (browser tests)", || {
+        tools::ensure_npm_packages(&root.join("tests/browser"))
+    })?;
+    let chromium = stages.run("Chromium (installed if missing)", tools::ensure_chromium)?;
+    stages.run("widget: JupyterLab in Chromium", || {
+        tools::step("Widget: JupyterLab in Chromium (tests/browser/jupyter.mjs)");
+        tools::run(
+            node(root, &chromium, Some(dist), None)
+                .env("PLATE_SCULPT_JUPYTER", environment.join("bin/jupyter"))
+                .arg("jupyter.mjs"),
+        )
+    })?;
+    stages.run("widget: marimo in Chromium", || {
+        tools::step("Widget: marimo in Chromium (tests/browser/marimo.mjs)");
+        tools::run(
+            node(root, &chromium, Some(dist), None)
+                .env("PLATE_SCULPT_MARIMO", environment.join("bin/marimo"))
+                .arg("marimo.mjs"),
+        )
+    })
 }
 
 /// A few seconds of every fuzz target: the seeds, the regressions and what
@@ -199,8 +305,16 @@ fn fuzz_smoke(root: &Path, stages: &Stages) -> Result<(), String> {
 /// then every browser suite on both backends from dist/.
 fn browser(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
     let (modules, chromium) = std::thread::scope(|scope| {
-        let chromium = scope
-            .spawn(|| stages.logged("Chromium (installed if missing)", tools::ensure_chromium));
+        // One thread for both: two apt-gets at once would collide.
+        let chromium = scope.spawn(|| {
+            let chromium =
+                stages.logged("Chromium (installed if missing)", tools::ensure_chromium)?;
+            stages.logged(
+                "Firefox, WebKit, Xvfb (installed if missing)",
+                tools::ensure_engines,
+            )?;
+            Ok::<_, String>(chromium)
+        });
         let npm = scope.spawn(|| {
             stages.logged("npm packages (build tools)", || {
                 tools::ensure_npm_packages(&root.join("xtask"))
@@ -232,7 +346,7 @@ fn browser(root: &Path, stages: &Stages, options: &Options) -> Result<(), String
         &chromium,
         Some(&dist),
         None,
-        &all_suites(root)?,
+        &[all_suites(root)?, ENGINES.map(String::from).into()].concat(),
         options.at_once,
     )?;
     // Bytes, not times: the other lanes may still run.
@@ -246,23 +360,34 @@ fn browser(root: &Path, stages: &Stages, options: &Options) -> Result<(), String
 /// suite) and the named suite, or every suite, on the named backend, or both.
 fn quick(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
     let all = all_suites(root)?;
+    let engines: Vec<String> = ENGINES.map(String::from).into();
     let chosen = match &options.suite {
         Some(name) => {
             let name = name.trim_end_matches(".mjs").trim_end_matches(".test");
-            if !all.iter().any(|s| s == name) {
+            if name == "engines" {
+                engines
+            } else if all.iter().chain(&engines).any(|s| s == name) {
+                vec![name.to_string()]
+            } else {
                 return Err(format!(
-                    "no browser suite {name}; choose one of {}",
-                    all.join(", ")
+                    "no browser suite {name}; choose one of {}, {} or engines (both)",
+                    all.join(", "),
+                    ENGINES.join(", ")
                 ));
             }
-            vec![name.to_string()]
         }
-        None => all,
+        None => [all, engines].concat(),
     };
     stages.run("npm packages (browser tests)", || {
         tools::ensure_npm_packages(&root.join("tests/browser"))
     })?;
     let chromium = stages.run("Chromium (installed if missing)", tools::ensure_chromium)?;
+    if chosen.iter().any(|s| ENGINES.contains(&s.as_str())) {
+        stages.run(
+            "Firefox, WebKit, Xvfb (installed if missing)",
+            tools::ensure_engines,
+        )?;
+    }
     // The package suite installs dist/package/; the others serve www/.
     let dist = if chosen.iter().any(|s| s == "package") {
         Some(wasm::dist(stages)?)
@@ -281,7 +406,13 @@ fn quick(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> 
     )
 }
 
-/// The browser suites: every `tests/browser/NAME.test.mjs`, by NAME.
+/// The engines the engine suite (tests/browser/engines/engines.test.mjs)
+/// runs in, each a suite of its own by that name: on the WebGL2 module in a
+/// window under Xvfb (neither offers WebGPU here; Firefox offers WebGL2
+/// only in a window).
+pub const ENGINES: [&str; 2] = ["firefox", "webkit"];
+
+/// The Chromium suites: every `tests/browser/NAME.test.mjs`, by NAME.
 fn all_suites(root: &Path) -> Result<Vec<String>, String> {
     let dir = root.join("tests/browser");
     let mut names: Vec<String> = std::fs::read_dir(&dir)
@@ -303,7 +434,7 @@ fn times_file(root: &Path) -> PathBuf {
 /// Each suite's seconds (both backends) as measured on the 2-core machine
 /// in a full run, for a clone that has no run of its own on record: there
 /// the longrun suite, started last by name, ran alone for minutes at the end.
-const MEASURED_SECONDS: [(&str, f64); 10] = [
+const MEASURED_SECONDS: [(&str, f64); 12] = [
     ("longrun", 628.0),
     ("embed", 177.0),
     ("page", 155.0),
@@ -314,6 +445,8 @@ const MEASURED_SECONDS: [(&str, f64); 10] = [
     ("regions", 83.0),
     ("lazy", 81.0),
     ("package", 42.0),
+    ("firefox", 35.0),
+    ("webkit", 35.0),
 ];
 
 /// The suites in the order to start them: longest first by the last run's
@@ -385,13 +518,22 @@ fn suites(
                             return Ok(());
                         };
                         let started = std::time::Instant::now();
-                        stages.logged(&format!("browser: {suite} ({on})"), || {
-                            tools::run(
-                                node(root, chromium, dist, backend)
-                                    .args(["--test", "--test-reporter=spec"])
-                                    .arg(format!("{suite}.test.mjs")),
-                            )
-                        })?;
+                        if ENGINES.contains(&suite.as_str()) {
+                            if backend == Some(Backend::Webgpu) {
+                                continue;
+                            }
+                            stages.logged(&format!("browser: {suite} (WebGL2, Xvfb)"), || {
+                                tools::run(&mut engine(root, chromium, dist, &suite))
+                            })?;
+                        } else {
+                            stages.logged(&format!("browser: {suite} ({on})"), || {
+                                tools::run(
+                                    node(root, chromium, dist, backend)
+                                        .args(["--test", "--test-reporter=spec"])
+                                        .arg(format!("{suite}.test.mjs")),
+                                )
+                            })?;
+                        }
                         times
                             .lock()
                             .expect("no worker panics")
@@ -409,6 +551,25 @@ fn suites(
         write_times(root, &times.into_inner().expect("no worker panics"));
     }
     wasm::first_error(results).map(|_| ())
+}
+
+/// The engine suite in `engine` (one of [`ENGINES`]): `node --test` under
+/// `xvfb-run` (a server of its own, a screen large enough for the windows),
+/// with the harness's settings.
+fn engine(root: &Path, chromium: &Path, dist: Option<&Path>, engine: &str) -> Command {
+    let node = node(root, chromium, dist, Some(Backend::Webgl2));
+    let mut command = Command::new("xvfb-run");
+    command
+        .args(["-a", "-s", "-screen 0 1280x1024x24", "node"])
+        .args(["--test", "--test-reporter=spec", "engines/engines.test.mjs"])
+        .env("PLATE_SCULPT_ENGINE", engine)
+        .current_dir(root.join("tests/browser"));
+    for (key, value) in node.get_envs() {
+        if let Some(value) = value {
+            command.env(key, value);
+        }
+    }
+    command
 }
 
 /// `node` in tests/browser with the harness's settings: Chromium, www/,

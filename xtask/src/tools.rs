@@ -272,6 +272,21 @@ pub fn ensure_wasm_bindgen(root: &Path) -> Result<PathBuf, String> {
         })
 }
 
+/// Runs `apt-get update` and `apt-get install` of `packages`, one caller
+/// at a time: the lanes of `cargo xtask test` may each need a Debian
+/// package on a fresh machine, and two apt-gets at once fail on dpkg's lock.
+fn apt_install(packages: &[&str]) -> Result<(), String> {
+    static APT: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _one_at_a_time = APT.lock().unwrap_or_else(|e| e.into_inner());
+    run(Command::new("apt-get")
+        .arg("update")
+        .env("DEBIAN_FRONTEND", "noninteractive"))?;
+    run(Command::new("apt-get")
+        .args(["install", "-y", "--no-install-recommends"])
+        .args(packages)
+        .env("DEBIAN_FRONTEND", "noninteractive"))
+}
+
 /// Debian's Chromium, installed with apt-get when running as root and it
 /// is missing. `CHROMIUM` overrides the path.
 pub fn ensure_chromium() -> Result<PathBuf, String> {
@@ -291,13 +306,76 @@ pub fn ensure_chromium() -> Result<PathBuf, String> {
         );
     }
     step("Installing Chromium from Debian (apt-get install chromium)");
-    run(Command::new("apt-get")
-        .arg("update")
-        .env("DEBIAN_FRONTEND", "noninteractive"))?;
-    run(Command::new("apt-get")
-        .args(["install", "-y", "--no-install-recommends", "chromium"])
-        .env("DEBIAN_FRONTEND", "noninteractive"))?;
+    apt_install(&["chromium"])?;
     Ok(path)
+}
+
+/// What the engine suite (tests/browser/engines/) runs on: Debian's Firefox
+/// ESR, WebKitGTK's MiniBrowser and its WebDriver, and Xvfb for their windows.
+const ENGINE_FILES: [(&str, &str); 5] = [
+    ("/usr/bin/firefox-esr", "firefox-esr"),
+    ("/usr/bin/WebKitWebDriver", "webkit2gtk-driver"),
+    (
+        "/usr/lib/x86_64-linux-gnu/webkit2gtk-4.1/MiniBrowser",
+        "webkit2gtk-driver",
+    ),
+    ("/usr/bin/xvfb-run", "xvfb"),
+    ("/usr/bin/xauth", "xauth"),
+];
+
+/// Debian's Firefox ESR, WebKitGTK (MiniBrowser and WebKitWebDriver) and
+/// Xvfb, installed with apt-get when running as root and missing.
+pub fn ensure_engines() -> Result<(), String> {
+    let mut missing: Vec<&str> = ENGINE_FILES
+        .iter()
+        .filter(|(path, _)| !Path::new(path).exists())
+        .map(|(_, package)| *package)
+        .collect();
+    missing.dedup();
+    if missing.is_empty() {
+        return Ok(());
+    }
+    let is_root = output(Command::new("id").arg("-u")).is_some_and(|u| u.trim() == "0");
+    if !is_root {
+        return Err(format!(
+            "the Firefox and WebKit tests need Debian's {}: install them (apt-get install {})",
+            missing.join(", "),
+            missing.join(" ")
+        ));
+    }
+    step(&format!(
+        "Installing Firefox, WebKit and Xvfb from Debian (apt-get install {})",
+        missing.join(" ")
+    ));
+    apt_install(&missing)
+}
+
+/// A Python 3 that can make virtual environments: Debian's python3-venv
+/// is installed with apt-get when running as root and `python3 -m venv`
+/// would fail (Debian's python3 has no ensurepip without it). `PYTHON`
+/// overrides the interpreter.
+pub fn ensure_python() -> Result<PathBuf, String> {
+    let python = std::env::var_os("PYTHON").map_or_else(|| "python3".into(), PathBuf::from);
+    let can_venv =
+        || output(Command::new(&python).args(["-c", "import ensurepip, venv"])).is_some();
+    if can_venv() {
+        return Ok(python);
+    }
+    let is_root = output(Command::new("id").arg("-u")).is_some_and(|u| u.trim() == "0");
+    if !is_root || std::env::var_os("PYTHON").is_some() {
+        return Err(format!(
+            "{} cannot make virtual environments: install Python 3.9 or later with its venv \
+             module (Debian: apt-get install python3-venv), or set PYTHON to one",
+            python.display()
+        ));
+    }
+    step("Installing Python's venv from Debian (apt-get install python3-venv)");
+    apt_install(&["python3-venv"])?;
+    if can_venv() {
+        Ok(python)
+    } else {
+        Err("python3-venv was installed but python3 still cannot make environments".into())
+    }
 }
 
 /// `npm ci` in `dir` unless node_modules already matches package-lock.json.
@@ -340,4 +418,18 @@ pub fn bunny_obj(root: &Path) -> Result<PathBuf, String> {
         .arg(&bunny)
         .current_dir(&browser_tests))?;
     Ok(bunny)
+}
+
+/// The bunny as glTF files the way people's tools write them (obj2gltf,
+/// gltf-transform, gltfpack: tests/browser/gltf-fixtures.mjs), made once
+/// under target/test-data/gltf for the Rust and browser tests; the folder.
+pub fn gltf_fixtures(root: &Path) -> Result<PathBuf, String> {
+    let browser_tests = root.join("tests/browser");
+    ensure_npm_packages(&browser_tests)?;
+    let dir = root.join("target/test-data/gltf");
+    run(Command::new("node")
+        .arg("gltf-fixtures.mjs")
+        .arg(&dir)
+        .current_dir(&browser_tests))?;
+    Ok(dir)
 }

@@ -252,7 +252,7 @@ pub fn bindgen(
 
 /// The files of www/ that make the product (the benchmark page, the gallery
 /// and the README's screenshot stay behind).
-pub const SHIPPED: [&str; 23] = [
+pub const SHIPPED: [&str; 25] = [
     "index.html",
     "embed.html",
     "embed.js",
@@ -266,6 +266,8 @@ pub const SHIPPED: [&str; 23] = [
     "view.js",
     "element.js",
     "fetch-mesh.js",
+    "meshopt.js",
+    "meshopt-decoder.js",
     "gestures.js",
     "format.js",
     "loader.js",

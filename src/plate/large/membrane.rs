@@ -121,7 +121,7 @@ impl Element {
             gradient[a] = self.area * contract(&n, &d[a]);
         }
         if let Some(h) = hessian {
-            let cd: Vec<Sym> = d.iter().map(stress).collect();
+            let cd: [Sym; 9] = d.map(|e| stress(&e));
             for a in 0..9 {
                 for bb in 0..9 {
                     h[a][bb] = self.area * contract(&cd[a], &d[bb]);
@@ -139,6 +139,37 @@ impl Element {
             }
         }
         0.5 * self.area * contract(&n, &strain)
+    }
+
+    /// The change of the energy from `x` to `x + dx`, formed from the
+    /// strain's change `Δε = sym(∇du) + sym((g + ∇w₀) dgᵀ) + ½ dg dgᵀ` as
+    /// `A (N:Δε + ½ C Δε:Δε)`: no difference of two nearly equal energies,
+    /// so a line search can still tell a descent when the change is 10⁻¹⁵
+    /// of the energy.
+    pub(super) fn energy_change(&self, x: &[f64; 9], dx: &[f64; 9], c: f64, mu: f64) -> f64 {
+        let b = &self.b;
+        let (strain, g) = self.strain(x);
+        let big = g + self.initial_slope;
+        let mut grad_du = [[0.0; 2]; 2];
+        let mut dg = DVec2::ZERO;
+        for k in 0..3 {
+            for alpha in 0..2 {
+                grad_du[alpha][0] += dx[3 * k + alpha] * b[k].x;
+                grad_du[alpha][1] += dx[3 * k + alpha] * b[k].y;
+            }
+            dg += b[k] * dx[3 * k + 2];
+        }
+        let change = [
+            grad_du[0][0] + big.x * dg.x + 0.5 * dg.x * dg.x,
+            grad_du[1][1] + big.y * dg.y + 0.5 * dg.y * dg.y,
+            0.5 * (grad_du[0][1] + grad_du[1][0])
+                + 0.5 * (big.x * dg.y + big.y * dg.x)
+                + 0.5 * dg.x * dg.y,
+        ];
+        let contract = |n: &Sym, e: &Sym| n[0] * e[0] + n[1] * e[1] + 2.0 * n[2] * e[2];
+        let n = stress(&strain, c, mu);
+        let dn = stress(&change, c, mu);
+        self.area * (contract(&n, &change) + 0.5 * contract(&dn, &change))
     }
 }
 
@@ -183,6 +214,32 @@ mod tests {
                 assert!((h[a][bb] - h[bb][a]).abs() < 1e-12 * (1.0 + h[a][bb].abs()));
             }
         }
+    }
+
+    /// The energy's change matches the difference of two energies.
+    #[test]
+    fn energy_change_is_the_difference_of_energies() {
+        let p = [
+            DVec2::new(0.1, 0.0),
+            DVec2::new(1.0, 0.2),
+            DVec2::new(0.3, 0.9),
+        ];
+        let e = Element::new(p, [0.05, -0.1, 0.2]).unwrap();
+        let x = [0.01, -0.02, 0.3, 0.015, 0.005, -0.1, -0.01, 0.02, 0.25];
+        let dx = [
+            0.003, 0.001, -0.05, -0.002, 0.004, 0.07, 0.001, -0.003, 0.02,
+        ];
+        let (c, mu) = (1000.0, 0.3);
+        let mut g = [0.0; 9];
+        let before = e.evaluate(&x, c, mu, &mut g, None);
+        let moved: [f64; 9] = std::array::from_fn(|a| x[a] + dx[a]);
+        let after = e.evaluate(&moved, c, mu, &mut g, None);
+        let change = e.energy_change(&x, &dx, c, mu);
+        assert!(
+            (change - (after - before)).abs() < 1e-12 * before.abs().max(after.abs()),
+            "{change} vs {}",
+            after - before
+        );
     }
 
     /// A uniform stretch ε = s I of a unit-area triangle stores

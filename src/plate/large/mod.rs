@@ -7,23 +7,37 @@
 //! (`membrane.rs`, constant strain per triangle, stretched by the slope:
 //! `ε = sym ∇u + ½ ∇w ∇wᵀ`) and the linear solver's mixed bilaplacian Q
 //! (with the same edge conditions, [`crate::plate::exact::row_weights`]).
-//! Π is minimised by Newton's method with its exact, symmetric Hessian,
-//! factored by faer's sparse Cholesky (one symbolic analysis for all
-//! iterations; a diagonal shift where a pivot is not positive), a
-//! backtracking line search on Π, and load steps (the load is raised in
-//! fractions; a step whose Newton iteration stalls is halved). An
-//! iteration stops when the residual's norm is below a tolerance relative
-//! to the load vector's. See `docs/method.md`.
+//! Π is minimised by Newton's method with its exact, symmetric Hessian H
+//! (`hessian.rs`: assembled in place into one pattern). Each direction
+//! solves `H d = −∇Π` by conjugate gradients preconditioned by the latest
+//! sparse Cholesky factor (faer, one symbolic analysis for all iterations;
+//! `linear.rs`): a new factor of H is made only when the last one, of an
+//! earlier iterate's H, would take more than a factorisation's worth of
+//! iterations, with a diagonal shift where a pivot is not positive. The
+//! linear residual is held to about the nonlinear one's size (inexact
+//! Newton, still quadratic). A backtracking line search on Π, whose change
+//! along the step is summed element by element rather than taken as a
+//! difference of totals (whose rounding hid the last steps' descent). On a
+//! fine mesh the first guess is the solution on a coarser mesh of the same
+//! region, itself converged along the load fractions, interpolated
+//! (`coarse.rs`), and Newton's method starts at the full load; otherwise
+//! the load is raised in fractions (a step whose Newton iteration stalls is
+//! halved). An iteration stops when the residual's norm is below a
+//! tolerance relative to the load vector's. See `docs/method.md`.
 
+mod coarse;
+mod hessian;
+mod linear;
 mod membrane;
 
-use crate::plate::exact::solver::{Unknowns, analyse, factor_values, solve_with};
+use crate::plate::exact::solver::{Unknowns, analyse};
 use crate::plate::exact::{
     ExactError, MassKind, Ordering, PlateMesh, Support, operators, row_weights,
 };
 use crate::plate::material::Material;
-use faer::sparse::{Pair, SparseColMat, SymbolicSparseColMat};
 use glam::{DVec2, DVec3};
+use hessian::Hessian;
+use linear::{Cholesky, Krylov, Work, dot, norm, pcg};
 use membrane::Element;
 
 // Defined beside the bending edge (no faer): the scene's settings name it
@@ -72,7 +86,9 @@ impl Default for NewtonOptions {
     }
 }
 
-/// Reported after every Newton iteration.
+/// Reported after every Newton iteration: where a coarser mesh gives the
+/// first guess, its iterations (the load fractions rising from the first)
+/// come before the fine mesh's (at the full load).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NewtonProgress {
     /// The load fraction being converged.
@@ -144,11 +160,15 @@ const NONE: usize = usize::MAX;
 struct System {
     /// Per vertex, the global index of u₁, u₂ and w (or NONE).
     dof: Vec<[usize; 3]>,
-    elements: Vec<(usize, Element)>,
+    /// Each element with the global index of its nine local unknowns.
+    elements: Vec<([usize; 9], Element)>,
     /// D Q's lower triangle as (global row, global col, value).
     bending: Vec<(usize, usize, f64)>,
     /// The load per global unknown for q = 1 (the w rows' mass).
     unit_load: Vec<f64>,
+    /// A sliding edge's pins: the vertex held in both components, and the
+    /// vertex and component held against rotation.
+    sliding_pins: Option<(usize, usize, usize)>,
     c: f64,
     mu: f64,
     n: usize,
@@ -178,6 +198,15 @@ impl System {
             &unknowns,
         );
         let pinned = in_plane_pins(mesh, &ops.mass, problem.in_plane);
+        let sliding_pins = match problem.in_plane {
+            InPlane::Held => None,
+            InPlane::Sliding => {
+                let both = pinned.iter().position(|p| p[0] && p[1]);
+                let one = pinned.iter().position(|p| p[0] != p[1]);
+                both.zip(one)
+                    .map(|(a, far)| (a, far, usize::from(pinned[far][1])))
+            }
+        };
         let mut dof = vec![[NONE; 3]; nv];
         let mut n = 0;
         for v in 0..nv {
@@ -216,8 +245,11 @@ impl System {
         let elements = mesh
             .triangles
             .iter()
-            .enumerate()
-            .filter_map(|(t, tri)| Some((t, Element::new(tri.map(flat), tri.map(w0))?)))
+            .filter_map(|tri| {
+                let element = Element::new(tri.map(flat), tri.map(w0))?;
+                let dofs = std::array::from_fn(|a| dof[tri[a / 3] as usize][a % 3]);
+                Some((dofs, element))
+            })
             .collect();
         let (e, mu, h) = (
             problem.material.youngs_modulus(),
@@ -229,106 +261,119 @@ impl System {
             elements,
             bending,
             unit_load,
+            sliding_pins,
             c: e * h / (1.0 - mu * mu),
             mu,
             n,
         })
     }
 
-    fn local(&self, tri: &[u32; 3], x: &[f64]) -> [f64; 9] {
-        let mut out = [0.0; 9];
-        for k in 0..3 {
-            for a in 0..3 {
-                let g = self.dof[tri[k] as usize][a];
+    /// x from a guess per vertex. On a sliding edge the guess's rigid
+    /// motion (which costs no energy) is taken out so that its pins are at
+    /// rest, as x has them.
+    fn start_from(&self, problem: &LargeDeflection<'_>, guess: &coarse::Guess, x: &mut [f64]) {
+        let flat = |v: usize| problem.mesh.positions[v].truncate();
+        let rigid = |p: DVec2| -> DVec2 {
+            let Some((a, far, component)) = self.sliding_pins else {
+                return DVec2::ZERO;
+            };
+            let moved = guess.u[a];
+            let arm = (flat(far) - flat(a)).perp();
+            let turn = if arm[component] != 0.0 {
+                (guess.u[far] - moved)[component] / arm[component]
+            } else {
+                0.0
+            };
+            moved + turn * (p - flat(a)).perp()
+        };
+        for (v, d) in self.dof.iter().enumerate() {
+            let u = guess.u[v] - rigid(flat(v));
+            for (g, value) in [(d[0], u.x), (d[1], u.y), (d[2], guess.w[v])] {
                 if g != NONE {
-                    out[3 * k + a] = x[g];
+                    x[g] = value;
                 }
             }
         }
-        out
     }
 
-    /// Π and its gradient at x for the load q.
-    fn energy(&self, mesh: &PlateMesh, x: &[f64], q: f64, gradient: &mut [f64]) -> f64 {
-        gradient.iter_mut().for_each(|g| *g = 0.0);
-        let mut total = 0.0;
-        let mut local_grad = [0.0; 9];
-        for (t, element) in &self.elements {
-            let tri = &mesh.triangles[*t];
-            let xl = self.local(tri, x);
-            total += element.evaluate(&xl, self.c, self.mu, &mut local_grad, None);
-            self.scatter(tri, &local_grad, gradient);
+    fn local(&self, dofs: &[usize; 9], x: &[f64]) -> [f64; 9] {
+        dofs.map(|g| if g == NONE { 0.0 } else { x[g] })
+    }
+
+    fn scatter(dofs: &[usize; 9], local: &[f64; 9], global: &mut [f64]) {
+        for (&g, &value) in dofs.iter().zip(local) {
+            if g != NONE {
+                global[g] += value;
+            }
         }
+    }
+
+    /// `out = B x` for the bending matrix B = D Q.
+    fn bend(&self, x: &[f64], out: &mut [f64]) {
+        out.iter_mut().for_each(|o| *o = 0.0);
         for &(i, j, value) in &self.bending {
-            gradient[i] += value * x[j];
-            total += 0.5 * value * x[i] * x[j];
+            out[i] += value * x[j];
             if i != j {
-                gradient[j] += value * x[i];
-                total += 0.5 * value * x[i] * x[j];
-            }
-        }
-        for (k, &f) in self.unit_load.iter().enumerate() {
-            gradient[k] -= q * f;
-            total -= q * f * x[k];
-        }
-        total
-    }
-
-    fn scatter(&self, tri: &[u32; 3], local: &[f64; 9], global: &mut [f64]) {
-        for k in 0..3 {
-            for a in 0..3 {
-                let g = self.dof[tri[k] as usize][a];
-                if g != NONE {
-                    global[g] += local[3 * k + a];
-                }
+                out[j] += value * x[i];
             }
         }
     }
 
-    /// The Hessian's lower triangle as values in the fixed order of
-    /// [`System::pattern`]: membranes, bending, then a diagonal `shift`.
-    fn hessian_values(&self, mesh: &PlateMesh, x: &[f64], shift: f64, out: &mut Vec<f64>) {
-        out.clear();
-        let mut g = [0.0; 9];
-        let mut h = [[0.0; 9]; 9];
-        for (t, element) in &self.elements {
-            let tri = &mesh.triangles[*t];
-            let xl = self.local(tri, x);
-            element.evaluate(&xl, self.c, self.mu, &mut g, Some(&mut h));
-            self.for_local_lower(tri, |a, b, _, _| out.push(h[a][b]));
+    /// ∇Π at x for the load q; `bent` gets the bending part B x.
+    fn gradient(&self, x: &[f64], q: f64, gradient: &mut [f64], bent: &mut [f64]) {
+        self.bend(x, bent);
+        gradient.copy_from_slice(bent);
+        let mut local_grad = [0.0; 9];
+        for (dofs, element) in &self.elements {
+            let xl = self.local(dofs, x);
+            element.evaluate(&xl, self.c, self.mu, &mut local_grad, None);
+            Self::scatter(dofs, &local_grad, gradient);
         }
-        out.extend(self.bending.iter().map(|e| e.2));
-        out.extend(std::iter::repeat_n(shift, self.n));
-    }
-
-    /// Calls `f(a, b, row, col)` for each local pair whose global (row, col)
-    /// lies in the lower triangle.
-    fn for_local_lower(&self, tri: &[u32; 3], mut f: impl FnMut(usize, usize, usize, usize)) {
-        for a in 0..9 {
-            let ga = self.dof[tri[a / 3] as usize][a % 3];
-            if ga == NONE {
-                continue;
-            }
-            for b in 0..9 {
-                let gb = self.dof[tri[b / 3] as usize][b % 3];
-                if gb != NONE && ga >= gb {
-                    f(a, b, ga, gb);
-                }
-            }
+        for (g, &f) in gradient.iter_mut().zip(&self.unit_load) {
+            *g -= q * f;
         }
     }
 
-    /// The (row, col) pairs matching [`System::hessian_values`].
-    fn pattern(&self, mesh: &PlateMesh) -> Vec<Pair<usize, usize>> {
-        let mut pairs = Vec::new();
-        for (t, _) in &self.elements {
-            self.for_local_lower(&mesh.triangles[*t], |_, _, r, c| {
-                pairs.push(Pair::new(r, c))
-            });
+    /// `Π(x + t d) − Π(x)` for the load q, written as a sum of changes (no
+    /// difference of two nearly equal totals, whose rounding would hide the
+    /// last Newton steps' descent), with the gradient at `x + t d` into
+    /// `gradient` and its bending part into `bent_trial`; `bent` is B x.
+    #[allow(clippy::too_many_arguments)]
+    fn trial(
+        &self,
+        x: &[f64],
+        d: &[f64],
+        t: f64,
+        q: f64,
+        bent: &[f64],
+        point: &mut [f64],
+        gradient: &mut [f64],
+        bent_trial: &mut [f64],
+    ) -> f64 {
+        for ((p, a), b) in point.iter_mut().zip(x).zip(d) {
+            *p = a + t * b;
         }
-        pairs.extend(self.bending.iter().map(|e| Pair::new(e.0, e.1)));
-        pairs.extend((0..self.n).map(|k| Pair::new(k, k)));
-        pairs
+        self.bend(point, bent_trial);
+        gradient.copy_from_slice(bent_trial);
+        // Bending is quadratic: its change is t d·B(x + t d / 2).
+        let mut change = 0.0;
+        for ((&di, &b0), &b1) in d.iter().zip(bent).zip(bent_trial.iter()) {
+            change += t * di * 0.5 * (b0 + b1);
+        }
+        let mut local_grad = [0.0; 9];
+        for (dofs, element) in &self.elements {
+            let xl = self.local(dofs, x);
+            let step = self.local(dofs, d).map(|v| t * v);
+            let moved: [f64; 9] = std::array::from_fn(|a| xl[a] + step[a]);
+            change += element.energy_change(&xl, &step, self.c, self.mu);
+            element.evaluate(&moved, self.c, self.mu, &mut local_grad, None);
+            Self::scatter(dofs, &local_grad, gradient);
+        }
+        for ((g, &f), &di) in gradient.iter_mut().zip(&self.unit_load).zip(d) {
+            *g -= q * f;
+            change -= t * q * f * di;
+        }
+        change
     }
 }
 
@@ -371,6 +416,14 @@ pub fn solve_large_deflection(problem: &LargeDeflection<'_>) -> Result<LargeSolu
 
 /// The large deflection of `problem`. `progress` is called after every
 /// Newton iteration; returning false stops with [`LargeError::Cancelled`].
+///
+/// On a fine mesh the first guess is the solution on a coarser mesh of the
+/// same region (converged along `options`' load fractions there, its
+/// iterations reported to `progress` first), interpolated: Newton's method
+/// then starts at the full load, a few iterations from the answer. Without
+/// one (a small mesh, an edge that is not one loop, a coarse solve that
+/// fails), or when Newton's method does not converge from it, the load
+/// rises in `options`' fractions from 0.
 pub fn solve_large_deflection_with(
     problem: &LargeDeflection<'_>,
     options: &NewtonOptions,
@@ -378,95 +431,40 @@ pub fn solve_large_deflection_with(
 ) -> Result<LargeSolution, LargeError> {
     let mesh = problem.mesh;
     let system = System::new(problem)?;
-    let n = system.n;
-    let pairs = system.pattern(mesh);
-    let (symbolic_h, argsort) = SymbolicSparseColMat::try_new_from_indices(n, n, &pairs)
-        .map_err(|e| ExactError::Solver(format!("{e:?}")))?;
-    let points: Vec<DVec3> = {
-        let mut p = vec![DVec3::ZERO; n];
-        for (v, d) in system.dof.iter().enumerate() {
-            for &g in d.iter().filter(|&&g| g != NONE) {
-                p[g] = mesh.positions[v];
-            }
-        }
-        p
-    };
-    let mut values = Vec::with_capacity(pairs.len());
-    let assemble = |x: &[f64], shift: f64, values: &mut Vec<f64>| {
-        system.hessian_values(mesh, x, shift, values);
-        SparseColMat::new_from_argsort(symbolic_h.clone(), &argsort, values)
-            .map_err(|_| ExactError::OutOfMemory)
-    };
-    let x0 = vec![0.0; n];
-    let h0 = assemble(&x0, 0.0, &mut values)?;
-    let symbolic = analyse(&h0, Ordering::NestedDissection, &points)?;
-    let load_norm = system.unit_load.iter().map(|f| f * f).sum::<f64>().sqrt() * problem.load.abs();
-
-    let mut x = x0;
+    let mut newton = Newton::new(&system, problem, options)?;
+    let mut x = vec![0.0; system.n];
     let mut steps = Vec::new();
-    let mut targets: Vec<f64> = options.load_fractions.clone();
-    targets.reverse(); // a stack: the next target on top
+    if let Some(guess) = coarse::guess(problem, options, progress)? {
+        system.start_from(problem, &guess, &mut x);
+        let most = options.max_iterations.min(GUESSED_ITERATIONS);
+        match newton.converge(&mut x, 1.0, most, progress)? {
+            Some(step) => steps.push(step),
+            None => x.iter_mut().for_each(|v| *v = 0.0),
+        }
+    }
+    let mut targets: Vec<f64> = if steps.is_empty() {
+        options.load_fractions.iter().rev().copied().collect()
+    } else {
+        Vec::new()
+    };
     let mut done = 0.0;
     let mut halvings = 0;
-    let mut gradient = vec![0.0; n];
-    let mut trial_gradient = vec![0.0; n];
     while let Some(&fraction) = targets.last() {
-        let q = fraction * problem.load;
-        let scale = (fraction * load_norm).max(f64::MIN_POSITIVE);
         let start = x.clone();
-        let mut energy = system.energy(mesh, &x, q, &mut gradient);
-        let mut residual = norm(&gradient) / scale;
-        let mut iterations = 0;
-        let mut converged = residual <= options.tolerance;
-        while !converged && iterations < options.max_iterations {
-            iterations += 1;
-            let mut step: Vec<f64> = gradient.iter().map(|g| -g).collect();
-            newton_direction(&symbolic, &assemble, &x, &mut values, &mut step)?;
-            let slope: f64 = step.iter().zip(&gradient).map(|(d, g)| d * g).sum();
-            let mut length = 1.0;
-            let mut trial: Vec<f64>;
-            loop {
-                trial = x.iter().zip(&step).map(|(a, d)| a + length * d).collect();
-                let e = system.energy(mesh, &trial, q, &mut trial_gradient);
-                // Armijo, with room for rounding once Π barely changes.
-                if e <= energy + 1e-4 * length * slope.min(0.0) + 1e-12 * energy.abs()
-                    || length < 1e-3
-                {
-                    energy = e;
-                    break;
+        match newton.converge(&mut x, fraction, options.max_iterations, progress)? {
+            Some(step) => {
+                targets.pop();
+                done = fraction;
+                steps.push(step);
+            }
+            None => {
+                if halvings >= options.max_halvings {
+                    return Err(LargeError::Stalled(fraction));
                 }
-                length /= 2.0;
+                halvings += 1;
+                x = start;
+                targets.push((done + fraction) / 2.0);
             }
-            x = trial;
-            std::mem::swap(&mut gradient, &mut trial_gradient);
-            residual = norm(&gradient) / scale;
-            converged = residual <= options.tolerance;
-            let report = NewtonProgress {
-                load_fraction: fraction,
-                iteration: iterations,
-                residual,
-                step_length: length,
-            };
-            if !progress(&report) {
-                return Err(LargeError::Cancelled(fraction));
-            }
-        }
-        if converged {
-            targets.pop();
-            done = fraction;
-            steps.push(LoadStep {
-                load_fraction: fraction,
-                iterations,
-                residual,
-                max_deflection: max_w(&system, &x),
-            });
-        } else {
-            if halvings >= options.max_halvings {
-                return Err(LargeError::Stalled(fraction));
-            }
-            halvings += 1;
-            x = start;
-            targets.push((done + fraction) / 2.0);
         }
     }
     let mut w = vec![0.0; mesh.positions.len()];
@@ -477,6 +475,234 @@ pub fn solve_large_deflection_with(
         w[v] = read(d[2]);
     }
     Ok(LargeSolution { w, u, steps })
+}
+
+/// Newton iterations allowed from a coarse mesh's guess before the solve
+/// starts again from 0 (it takes 4 to 6).
+const GUESSED_ITERATIONS: usize = 12;
+
+/// Newton's method at one load, with its work space.
+struct Newton<'a> {
+    system: &'a System,
+    directions: Directions,
+    load: f64,
+    load_norm: f64,
+    tolerance: f64,
+    gradient: Vec<f64>,
+    bent: Vec<f64>,
+    trial: Vec<f64>,
+    trial_gradient: Vec<f64>,
+    trial_bent: Vec<f64>,
+    step: Vec<f64>,
+    rhs: Vec<f64>,
+}
+
+impl<'a> Newton<'a> {
+    fn new(
+        system: &'a System,
+        problem: &LargeDeflection<'_>,
+        options: &NewtonOptions,
+    ) -> Result<Self, LargeError> {
+        let n = system.n;
+        let mesh = problem.mesh;
+        let mut points = vec![DVec3::ZERO; n];
+        for (v, d) in system.dof.iter().enumerate() {
+            for &g in d.iter().filter(|&&g| g != NONE) {
+                points[g] = mesh.positions[v];
+            }
+        }
+        let load_norm = norm(&system.unit_load) * problem.load.abs();
+        Ok(Self {
+            system,
+            directions: Directions::new(system, &points)?,
+            load: problem.load,
+            load_norm,
+            tolerance: options.tolerance,
+            gradient: vec![0.0; n],
+            bent: vec![0.0; n],
+            trial: vec![0.0; n],
+            trial_gradient: vec![0.0; n],
+            trial_bent: vec![0.0; n],
+            step: vec![0.0; n],
+            rhs: vec![0.0; n],
+        })
+    }
+
+    /// Iterates from x at the load fraction `fraction` until the residual
+    /// is within the tolerance (Some, with x the equilibrium) or `most`
+    /// iterations have passed (None, x wherever it got to).
+    fn converge(
+        &mut self,
+        x: &mut Vec<f64>,
+        fraction: f64,
+        most: usize,
+        progress: &mut dyn FnMut(&NewtonProgress) -> bool,
+    ) -> Result<Option<LoadStep>, LargeError> {
+        let system = self.system;
+        let q = fraction * self.load;
+        let scale = (fraction * self.load_norm).max(f64::MIN_POSITIVE);
+        system.gradient(x, q, &mut self.gradient, &mut self.bent);
+        let mut residual = norm(&self.gradient) / scale;
+        let mut iterations = 0;
+        // The residuals of the last two iterations.
+        let mut before = [f64::INFINITY; 2];
+        while residual > self.tolerance && !at_rounding(residual, before, self.tolerance) {
+            if iterations == most {
+                return Ok(None);
+            }
+            iterations += 1;
+            before = [before[1], residual];
+            for (r, g) in self.rhs.iter_mut().zip(&self.gradient) {
+                *r = -g;
+            }
+            // Inexact Newton: a linear residual about the nonlinear one's
+            // size keeps the convergence quadratic, and near the end one
+            // that is half the tolerance suffices.
+            let forcing = residual
+                .max(0.5 * self.tolerance / residual)
+                .clamp(1e-12, 0.1);
+            self.directions
+                .solve(system, x, &self.rhs, forcing, &mut self.step)?;
+            let slope = dot(&self.step, &self.gradient);
+            let mut length = 1.0;
+            loop {
+                let change = system.trial(
+                    x,
+                    &self.step,
+                    length,
+                    q,
+                    &self.bent,
+                    &mut self.trial,
+                    &mut self.trial_gradient,
+                    &mut self.trial_bent,
+                );
+                // Armijo, on a change of Π formed without cancellation.
+                if change <= 1e-4 * length * slope.min(0.0) || length < 1e-3 {
+                    break;
+                }
+                length /= 2.0;
+            }
+            std::mem::swap(x, &mut self.trial);
+            std::mem::swap(&mut self.gradient, &mut self.trial_gradient);
+            std::mem::swap(&mut self.bent, &mut self.trial_bent);
+            residual = norm(&self.gradient) / scale;
+            let report = NewtonProgress {
+                load_fraction: fraction,
+                iteration: iterations,
+                residual,
+                step_length: length,
+            };
+            if !progress(&report) {
+                return Err(LargeError::Cancelled(fraction));
+            }
+        }
+        Ok(Some(LoadStep {
+            load_fraction: fraction,
+            iterations,
+            residual,
+            max_deflection: max_w(system, x),
+        }))
+    }
+}
+
+/// Whether the residual has stopped falling short of the tolerance: within
+/// `FLOOR` times it and not below half of either residual before it
+/// (`before`: two iterations in a row have not halved it). It is then the rounding of its own evaluation (on a strongly
+/// curved shell the membrane's forces cancel to 10⁻⁸ of the load), and x is
+/// the equilibrium as closely as it can be told.
+fn at_rounding(residual: f64, before: [f64; 2], tolerance: f64) -> bool {
+    residual <= FLOOR * tolerance && before.iter().all(|&b| residual > 0.5 * b)
+}
+
+/// How far above the tolerance a residual may stall and count as converged.
+const FLOOR: f64 = 100.0;
+
+/// The Newton directions: the Hessian and the latest Cholesky factor.
+struct Directions {
+    hessian: Hessian,
+    factor: Cholesky,
+    /// Whether `factor` holds a factor (of some earlier Hessian).
+    ready: bool,
+    work: Work,
+}
+
+/// Conjugate-gradient iterations allowed on an earlier Hessian's factor
+/// before a new one is made: about what a factorisation costs (at 20k
+/// vertices a factorisation takes 0.25 s, an iteration 0.03 s).
+const REUSE: usize = 8;
+
+impl Directions {
+    fn new(system: &System, points: &[DVec3]) -> Result<Self, LargeError> {
+        let hessian = Hessian::new(system);
+        let symbolic = analyse(&hessian.matrix, Ordering::NestedDissection, points)?;
+        Ok(Self {
+            hessian,
+            factor: Cholesky::new(symbolic)?,
+            ready: false,
+            work: Work::new(system.n),
+        })
+    }
+
+    /// `H(x) d = rhs` to a relative residual `forcing`: conjugate
+    /// gradients preconditioned by the last factor while they converge
+    /// fast enough, else a new factor of H(x) (shifted until its pivots
+    /// are positive, which keeps d a descent direction away from a stable
+    /// equilibrium).
+    fn solve(
+        &mut self,
+        system: &System,
+        x: &[f64],
+        rhs: &[f64],
+        forcing: f64,
+        d: &mut [f64],
+    ) -> Result<(), ExactError> {
+        self.hessian.assemble(system, x);
+        if self.ready
+            && let Krylov::Converged(_) = pcg(
+                &self.hessian,
+                &mut self.factor,
+                rhs,
+                forcing,
+                REUSE,
+                d,
+                &mut self.work,
+            )
+        {
+            return Ok(());
+        }
+        let mut shift = 0.0;
+        for _ in 0..40 {
+            if self.factor.factor(self.hessian.matrix.as_ref()) {
+                self.ready = true;
+                // On its own factor an iteration or two reach the forcing.
+                if shift == 0.0
+                    && let Krylov::Converged(_) = pcg(
+                        &self.hessian,
+                        &mut self.factor,
+                        rhs,
+                        forcing,
+                        REUSE,
+                        d,
+                        &mut self.work,
+                    )
+                {
+                    return Ok(());
+                }
+                d.copy_from_slice(rhs);
+                self.factor.solve(d);
+                return Ok(());
+            }
+            self.ready = false;
+            let next = if shift == 0.0 {
+                1e-10 * self.hessian.largest_diagonal()
+            } else {
+                shift * 9.0
+            };
+            self.hessian.add_to_diagonal(next);
+            shift += next;
+        }
+        Err(ExactError::NotPositiveDefinite)
+    }
 }
 
 /// The largest principal membrane force |N| (force per unit length) of any
@@ -523,43 +749,6 @@ pub fn membrane_max(problem: &LargeDeflection<'_>, solution: &LargeSolution) -> 
             .max((mean - radius).abs());
     }
     largest
-}
-
-/// Builds the Hessian at x with a diagonal shift, reusing a value buffer.
-type Assemble<'a> =
-    dyn Fn(&[f64], f64, &mut Vec<f64>) -> Result<SparseColMat<usize, f64>, ExactError> + 'a;
-
-/// Solves `H d = rhs` in place (rhs = −gradient), shifting H's diagonal
-/// until its Cholesky factorisation succeeds (H is positive definite at a
-/// stable equilibrium; away from one a shift keeps d a descent direction).
-fn newton_direction(
-    symbolic: &faer::sparse::linalg::cholesky::SymbolicCholesky<usize>,
-    assemble: &Assemble<'_>,
-    x: &[f64],
-    values: &mut Vec<f64>,
-    rhs: &mut [f64],
-) -> Result<(), ExactError> {
-    let mut shift = 0.0;
-    for _ in 0..40 {
-        let h = assemble(x, shift, values)?;
-        match factor_values(symbolic, &h) {
-            Ok(factor) => return solve_with(symbolic, &factor, rhs),
-            Err(ExactError::NotPositiveDefinite) => {
-                let diagonal = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                shift = if shift == 0.0 {
-                    1e-10 * diagonal
-                } else {
-                    shift * 10.0
-                };
-            }
-            Err(e) => return Err(e),
-        }
-    }
-    Err(ExactError::NotPositiveDefinite)
-}
-
-fn norm(v: &[f64]) -> f64 {
-    v.iter().map(|a| a * a).sum::<f64>().sqrt()
 }
 
 fn max_w(system: &System, x: &[f64]) -> f64 {

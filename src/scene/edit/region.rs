@@ -184,32 +184,12 @@ impl LineReader<'_> {
     /// The ρ of the part's map there; None outside (or before a harmonic
     /// map is solved).
     pub fn rho(&self, chart: DVec2) -> Option<f64> {
-        let part = self.part;
-        let rho = match part.kind {
-            MapKind::Radial => part.chart.radial.as_ref().ok()?.rho(chart),
-            MapKind::Harmonic => self
-                .strip
-                .as_ref()?
-                .interpolate_with(&part.harmonic.as_ref()?.field, self.near(chart))?
-                .length(),
-        };
-        (rho <= 1.0 + 1e-9).then_some(rho)
+        self.part.rho_in(|| self.strip.as_deref(), chart)
     }
 
     /// 64 φ there, once solved; None outside.
     pub fn exact(&self, chart: DVec2) -> Option<f64> {
-        let e = self.part.exact.as_ref()?;
-        Some(
-            64.0 * self
-                .strip
-                .as_ref()?
-                .interpolate(&e.field, self.near(chart))?,
-        )
-    }
-
-    fn near(&self, chart: DVec2) -> DVec2 {
-        let c = &self.part.chart;
-        nearest_copy(chart, c.centroid_chart, c.periods)
+        self.part.exact_in(self.strip.as_deref()?, chart)
     }
 }
 
@@ -268,22 +248,35 @@ impl RegionPart {
     /// The paper's ρ at a chart point of this region, from the map itself;
     /// None outside (or before a harmonic map is solved).
     pub fn rho_at(&self, chart: DVec2) -> Option<f64> {
+        self.rho_in(|| self.field.as_ref().map(SolvedField::locator), chart)
+    }
+
+    /// [`RegionPart::rho_at`] through `locator` (asked for only by the
+    /// harmonic map): the solve mesh's whole index, or a line's.
+    fn rho_in<'a>(
+        &'a self,
+        locator: impl FnOnce() -> Option<&'a Locator>,
+        chart: DVec2,
+    ) -> Option<f64> {
         let rho = match self.kind {
             MapKind::Radial => self.chart.radial.as_ref().ok()?.rho(chart),
-            MapKind::Harmonic => {
-                let (h, f) = (self.harmonic.as_ref()?, self.field.as_ref()?);
-                let near_chart = nearest_copy(chart, self.chart.centroid_chart, self.chart.periods);
-                f.locator().interpolate_with(&h.field, near_chart)?.length()
-            }
+            MapKind::Harmonic => locator()?
+                .interpolate_with(&self.harmonic.as_ref()?.field, self.near_copy(chart))?
+                .length(),
         };
         (rho <= 1.0 + 1e-9).then_some(rho)
+    }
+
+    /// A chart point's copy nearest the region (periodic charts).
+    fn near_copy(&self, chart: DVec2) -> DVec2 {
+        nearest_copy(chart, self.chart.centroid_chart, self.chart.periods)
     }
 
     /// Readers of ρ and of the exact plate's w along the chart's horizontal
     /// line through `at` (the profile's line), without the solve mesh's
     /// whole index.
     pub fn along_line(&self, at: DVec2) -> LineReader<'_> {
-        let near = nearest_copy(at, self.chart.centroid_chart, self.chart.periods);
+        let near = self.near_copy(at);
         LineReader {
             part: self,
             strip: self.field.as_ref().map(|f| f.along_line(near.y)),
@@ -292,17 +285,20 @@ impl RegionPart {
 
     /// 64 φ (the exact plate's w) at a chart point, once solved; None outside.
     pub fn exact_at(&self, chart: DVec2) -> Option<f64> {
-        let (e, f) = (self.exact.as_ref()?, self.field.as_ref()?);
-        let near_chart = nearest_copy(chart, self.chart.centroid_chart, self.chart.periods);
-        Some(64.0 * f.locator().interpolate(&e.field, near_chart)?)
+        self.exact_in(self.field.as_ref()?.locator(), chart)
+    }
+
+    /// [`RegionPart::exact_at`] through `locator`.
+    fn exact_in(&self, locator: &Locator, chart: DVec2) -> Option<f64> {
+        let e = self.exact.as_ref()?;
+        Some(64.0 * locator.interpolate(&e.field, self.near_copy(chart))?)
     }
 
     /// The large plate's weight (its w over the m it was solved with) at
     /// a chart point, once solved for `plan`'s support; None outside.
     pub fn large_at(&self, chart: DVec2, plan: &Plan) -> Option<f64> {
         let (l, f) = (self.large_for(plan)?, self.field.as_ref()?);
-        let near_chart = nearest_copy(chart, self.chart.centroid_chart, self.chart.periods);
-        Some(inverse_amplitude(l) * f.locator().interpolate(&l.field, near_chart)?)
+        Some(inverse_amplitude(l) * f.locator().interpolate(&l.field, self.near_copy(chart))?)
     }
 
     /// [`RegionPart::exact_at`] at the centre O, without building the
@@ -310,11 +306,7 @@ impl RegionPart {
     /// [`RegionPart::exact_centre`].
     pub fn read_exact_centre(&self) -> Option<f64> {
         let (e, f) = (self.exact.as_ref()?, self.field.as_ref()?);
-        let near_chart = nearest_copy(
-            self.centre_chart(),
-            self.chart.centroid_chart,
-            self.chart.periods,
-        );
+        let near_chart = self.near_copy(self.centre_chart());
         let phi =
             locate::interpolate_once(&f.field.chart, &f.field.triangles, &e.field, near_chart)?;
         Some(64.0 * phi)
@@ -331,6 +323,14 @@ impl RegionPart {
         self.exact
             .as_ref()
             .filter(|e| e.support.linear_holds_for(&support))
+    }
+
+    /// Whether the exact answer's moments are for `plan`'s μ: a clamped
+    /// plate's φ holds for any μ ([`RegionPart::exact_for`]), its moments
+    /// (−D (w_xx + μ w_yy), …) do not, so a μ change asks for them again.
+    pub fn exact_moments_current(&self, plan: &Plan) -> bool {
+        self.exact_for(plan)
+            .is_some_and(|e| e.support.poisson_ratio == plan.poisson_ratio)
     }
 
     /// The large answer, if it was solved for `plan`'s support (its
@@ -370,19 +370,14 @@ impl RegionPart {
     /// needs is being solved), coloured by its shading.
     pub fn entries(&self, plan: &Plan, model: Model) -> Option<Vec<Entry>> {
         let rho = self.rho.as_ref()?;
-        // Per target: the weight w (the vertex moves by w m).
-        let solved: Option<Vec<f64>> = match model {
-            Model::Exact => Some(
-                self.exact_for(plan)?
-                    .targets
-                    .iter()
-                    .map(|p| 64.0 * p)
-                    .collect(),
-            ),
+        // Per target: the solved values and what turns one into the weight
+        // w (the vertex moves by w m); read in the loop below, not copied
+        // (this runs on the page's main thread when an answer lands).
+        let solved: Option<(&[f64], f64)> = match model {
+            Model::Exact => Some((&self.exact_for(plan)?.targets, 64.0)),
             Model::Large => {
                 let l = self.large_for(plan)?;
-                let inv = inverse_amplitude(l);
-                Some(l.targets.iter().map(|w| w * inv).collect())
+                Some((&l.targets, inverse_amplitude(l)))
             }
             _ => None,
         };
@@ -410,10 +405,12 @@ impl RegionPart {
                 .enumerate()
                 .filter_map(|(k, &vertex)| {
                     let r = rho[k];
-                    let paper = plan.shape(r as f64);
-                    let (inside, weight) = match &solved {
-                        Some(w) => (w[k] != 0.0 || r < 1.0, w[k]),
-                        None => (r < 1.0, scale * paper),
+                    let (inside, weight) = match solved {
+                        Some((values, to_weight)) => {
+                            let w = values[k] * to_weight;
+                            (w != 0.0 || r < 1.0, w)
+                        }
+                        None => (r < 1.0, scale * plan.shape(r as f64)),
                     };
                     inside.then(|| Entry {
                         vertex,

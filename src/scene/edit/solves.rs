@@ -68,9 +68,10 @@ impl Scene {
         let plan = self.plan();
         let stale = self.closed.as_ref().is_some_and(|r| {
             plan.edge == Edge::SimplySupported
-                || r.parts
-                    .iter()
-                    .any(|p| p.large.is_some() && !p.large_current(&plan))
+                || r.parts.iter().any(|p| {
+                    (p.large.is_some() && !p.large_current(&plan))
+                        || (p.exact.is_some() && !p.exact_moments_current(&plan))
+                })
         });
         if stale {
             self.reweigh();
@@ -244,7 +245,9 @@ impl Scene {
             .enumerate()
             .filter_map(|(k, p)| {
                 let harmonic = p.kind == MapKind::Harmonic && p.harmonic.is_none();
-                let exact = want_exact && p.exact_for(&plan).is_none();
+                // (Solved again for new moments when only μ changed: the
+                // φ shown meanwhile still holds.)
+                let exact = want_exact && !p.exact_moments_current(&plan);
                 let large = want_large && !p.large_current(&plan);
                 if p.failure.is_some() || !(harmonic || exact || large) {
                     return None;

@@ -38,6 +38,9 @@ pub fn file(target: &str, data: &[u8]) -> Option<(Vec<u8>, &'static str)> {
         "ply_binary_le" => (ply_file("binary_little_endian", data), "fuzz.ply"),
         "ply_binary_be" => (ply_file("binary_big_endian", data), "fuzz.ply"),
         "glb" => (glb_file(data), "fuzz.glb"),
+        // A .gltf as it is: JSON whose buffers are data: URIs (or name
+        // files, which are refused: none is given).
+        "gltf" => (data.to_vec(), "fuzz.gltf"),
         _ => return None,
     })
 }

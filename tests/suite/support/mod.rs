@@ -122,3 +122,15 @@ where
     );
     serde_json::from_slice(&out.stdout).unwrap()
 }
+
+/// `n` points of a closed curve as `--boundary` takes them: `point(t)` for
+/// t = 2πk/n.
+pub fn boundary_loop(n: usize, point: impl Fn(f64) -> [f64; 3]) -> String {
+    (0..n)
+        .map(|k| {
+            let [x, y, z] = point(std::f64::consts::TAU * k as f64 / n as f64);
+            format!("{x},{y},{z}")
+        })
+        .collect::<Vec<_>>()
+        .join(";")
+}

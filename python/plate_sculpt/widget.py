@@ -1,0 +1,155 @@
+"""The notebook widget: the ``<plate-sculpt>`` view in Jupyter, marimo or any
+front end that runs anywidget.
+
+>>> from plate_sculpt import Widget          # doctest: +SKIP
+>>> w = Widget(preset="fig5c"); w           # doctest: +SKIP
+>>> w.q = -120                              # doctest: +SKIP
+
+The wasm modules and the scripts ship inside the wheel (``web/``) and reach
+the browser with the model, so the widget needs no network and no server.
+"""
+
+from __future__ import annotations
+
+import itertools
+from importlib import resources
+from pathlib import Path
+from typing import Any, Callable, Dict, List, Optional, Union
+
+import anywidget
+import traitlets
+
+# The page's scripts (the dist/ builds, minified) and the three modules.
+_SCRIPTS = (
+    "plate-sculpt.js",
+    "element.js",
+    "fetch-mesh.js",
+    "controls.generated.js",
+    "view.js",
+    "loader.js",
+    "gestures.js",
+    "format.js",
+    "solver.js",
+    "solver-worker.js",
+    "plate-sculpt.css",
+    "pkg/plate_sculpt.js",
+    "pkg/plate_sculpt_webgl2.js",
+    "pkg/plate_sculpt_solver.js",
+)
+_MODULES = {
+    "_webgpu": "pkg/plate_sculpt_bg.wasm",
+    "_webgl2": "pkg/plate_sculpt_webgl2_bg.wasm",
+    "_solver": "pkg/plate_sculpt_solver_bg.wasm",
+}
+
+_cache: Dict[str, Any] = {}
+
+
+def _web() -> Path:
+    web = Path(str(resources.files("plate_sculpt"))) / "web"
+    if not (web / "plate-sculpt.js").is_file():
+        raise RuntimeError(
+            "this plate_sculpt has no web/ folder (the widget's scripts and wasm): "
+            "it was built without dist/; build the wheel with `cargo xtask dist`"
+        )
+    return web
+
+
+def _files() -> Dict[str, str]:
+    if "files" not in _cache:
+        web = _web()
+        _cache["files"] = {name: (web / name).read_text("utf-8") for name in _SCRIPTS}
+    return _cache["files"]
+
+
+def _module(trait: str) -> bytes:
+    if trait not in _cache:
+        _cache[trait] = (_web() / _MODULES[trait]).read_bytes()
+    return _cache[trait]
+
+
+class Widget(anywidget.AnyWidget):
+    """The sculpting view as a notebook widget, its settings synced with Python.
+
+    Args:
+        preset: one of the paper's figures (``presets()``), e.g. ``"fig5c"``.
+        surface: a built-in surface (``"plane"``, ``"bunny"``, ...) where no
+            preset is given.
+        state: a link's state (the page's ``#...`` without ``#``) to open.
+        E, nu, h: the material (Young's modulus, Poisson's ratio, thickness);
+            None keeps the preset's.
+        q: the force; None keeps the preset's.
+        model: ``"paper"``, ``"size-aware"``, ``"exact"`` or ``"large"``.
+        height: the view's height in CSS pixels.
+        webgl2: draw with WebGL2 even where the browser has WebGPU.
+
+    Every setting is a synced trait: setting ``w.q`` moves the view, moving
+    the view's force slider changes ``w.q``; ``w.observe(f, "q")`` sees
+    both. ``w.value`` holds the readouts (the element's ``value``:
+    ``m``, ``D``, ``amplitude``, ``plate``, ...), ``w.state`` the scene as a
+    link's state (its boundary too) and ``w.error`` the last refusal. ``to_png`` asks the view for a
+    snapshot.
+    """
+
+    _esm = Path(__file__).with_name("widget.js")
+
+    preset = traitlets.Unicode("", help="The paper's figure shown ('' for none).").tag(sync=True)
+    surface = traitlets.Unicode("", help="The built-in surface ('' for the preset's).").tag(sync=True)
+    state = traitlets.Unicode("", help="The scene as a link's state.").tag(sync=True)
+    E = traitlets.Float(None, allow_none=True, help="Young's modulus.").tag(sync=True)
+    nu = traitlets.Float(None, allow_none=True, help="Poisson's ratio.").tag(sync=True)
+    h = traitlets.Float(None, allow_none=True, help="The plate's thickness.").tag(sync=True)
+    q = traitlets.Float(None, allow_none=True, help="The force.").tag(sync=True)
+    model = traitlets.Unicode(None, allow_none=True, help="The plate model.").tag(sync=True)
+    value = traitlets.Dict(help="The view's readouts (read only).").tag(sync=True)
+    error = traitlets.Unicode("", help="The view's last refusal, or ''.").tag(sync=True)
+    height = traitlets.Int(400).tag(sync=True)
+    webgl2 = traitlets.Bool(False).tag(sync=True)
+    png = traitlets.Bytes(b"", help="The last snapshot's PNG bytes (to_png).")
+
+    _files = traitlets.Dict().tag(sync=True)
+    # The modules as bytes (a DataView in the browser): no fetch at run time.
+    _webgpu = traitlets.Bytes().tag(sync=True)
+    _webgl2 = traitlets.Bytes().tag(sync=True)
+    _solver = traitlets.Bytes().tag(sync=True)
+
+    def __init__(self, **kwargs: Any) -> None:
+        files = {"_files": _files(), **{t: _module(t) for t in _MODULES}}
+        super().__init__(**files, **kwargs)
+        self._snapshots: Dict[int, Optional[Union[str, Path]]] = {}
+        self._ids = itertools.count(1)
+        self._png_callbacks: Dict[int, Callable[[bytes], Any]] = {}
+        self.on_msg(self._on_message)
+
+    def to_png(
+        self,
+        path: Optional[Union[str, Path]] = None,
+        callback: Optional[Callable[[bytes], Any]] = None,
+    ) -> None:
+        """Asks the view for a PNG snapshot (the element's ``toBlob()``).
+
+        The answer comes back as a message once the kernel is idle, so it is
+        not returned: it lands in ``w.png`` (observe it, or read it in a later
+        cell), in ``path`` if given and through ``callback(png_bytes)``.
+        """
+        id = next(self._ids)
+        self._snapshots[id] = path
+        if callback is not None:
+            self._png_callbacks[id] = callback
+        self.send({"type": "png", "id": id})
+
+    def _on_message(self, _widget: Any, content: Dict[str, Any], buffers: List[Any]) -> None:
+        if content.get("type") != "png":
+            return
+        id = content.get("id")
+        path = self._snapshots.pop(id, None)
+        callback = self._png_callbacks.pop(id, None)
+        if content.get("error") or not buffers:
+            self.error = f"snapshot: {content.get('error', 'no image')}"
+            return
+        png = bytes(buffers[0])
+        if path is not None:
+            Path(path).write_bytes(png)
+        self.png = png
+        if callback is not None:
+            callback(png)

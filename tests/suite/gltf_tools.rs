@@ -1,0 +1,168 @@
+//! glTF files as people's tools write them: the bunny converted by
+//! obj2gltf, then rewritten by gltf-transform (quantize, meshopt, reorder,
+//! unweld, weld, draco, copy to .gltf + .bin) and gltfpack (defaults, -cc).
+//! `cargo xtask test` makes them before running these (no copy is
+//! committed) and names their folder in PLATE_SCULPT_GLTF. Run by hand with
+//! `node tests/browser/gltf-fixtures.mjs DIR` (after `npm ci` there) and
+//! `PLATE_SCULPT_GLTF=DIR cargo test --test suite gltf_tools -- --include-ignored`.
+
+#![cfg(not(target_arch = "wasm32"))]
+
+use plate_sculpt::io::{self, ImportError, Imported};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const NEEDS: &str = "needs the glTF fixtures in PLATE_SCULPT_GLTF (cargo xtask test makes them)";
+
+fn dir() -> PathBuf {
+    PathBuf::from(std::env::var("PLATE_SCULPT_GLTF").expect(NEEDS))
+}
+
+/// The fixture `name`, its buffer files read beside it as the CLI does.
+fn import(name: &str) -> Result<Imported, ImportError> {
+    let dir = dir();
+    let path = dir.join(name);
+    let bytes =
+        std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e} ({NEEDS})", path.display()));
+    io::import_with_buffers(&bytes, name, &mut |uri| {
+        std::fs::read(dir.join(uri)).map_err(|e| e.to_string())
+    })
+}
+
+/// The files that keep the source's vertices, with the bits their
+/// positions were quantized to (gltf-transform's and gltfpack's default,
+/// 14, for the quantizing ones).
+const SAME_VERTICES: [(&str, Option<u32>); 9] = [
+    ("bunny-embedded.gltf", None),
+    ("copy.gltf", None),
+    ("reorder.glb", None),
+    ("unweld.glb", None),
+    ("weld.glb", None),
+    ("quantize.glb", Some(14)),
+    ("meshopt.glb", Some(14)),
+    ("gltfpack.glb", Some(14)),
+    ("gltfpack-cc.glb", Some(14)),
+];
+
+/// How far a quantized bound may be from the source's: a step of `bits`
+/// over the largest extent (both tools quantize all axes with one scale).
+fn step(extent: f32, bits: Option<u32>) -> f32 {
+    bits.map_or(0.0, |bits| extent / ((1u32 << (bits - 1)) - 1) as f32)
+}
+
+#[test]
+#[ignore = "needs the glTF fixtures in PLATE_SCULPT_GLTF (cargo xtask test makes them)"]
+fn every_tools_file_imports_with_the_sources_vertices_and_bounds() {
+    let source = import("bunny.glb").unwrap().mesh;
+    let (lo, hi) = source.bounds();
+    let extent = (hi - lo).max_element();
+    // The bunny of the npm package as its OBJ has it: obj2gltf keeps its
+    // vertices and triangles.
+    assert_eq!(source.vertex_count(), 1839);
+    assert_eq!(source.triangle_count(), 3674);
+    let check = |name: &str, bits: Option<u32>| {
+        let mesh = import(name).unwrap_or_else(|e| panic!("{e}")).mesh;
+        let (l, h) = mesh.bounds();
+        let tolerance = step(extent, bits) + 1e-5 * extent;
+        assert!(
+            (l - lo).abs().max_element() <= tolerance && (h - hi).abs().max_element() <= tolerance,
+            "{name}: bounds {l} {h}, the source's {lo} {hi}, allowed {tolerance}"
+        );
+        mesh
+    };
+    for (name, bits) in SAME_VERTICES {
+        let mesh = check(name, bits);
+        assert_eq!(mesh.vertex_count(), source.vertex_count(), "{name}");
+        assert_eq!(mesh.triangle_count(), source.triangle_count(), "{name}");
+    }
+    // At 8 bits the grid step is 0.04 of the bunny's 10 units, still finer
+    // than its vertices' spacing: none fall together, the bounds move more.
+    let coarse = check("quantize-8.glb", Some(8));
+    assert_eq!(coarse.vertex_count(), source.vertex_count());
+}
+
+/// The CLI's stats for a ring round the top of the bunny's back (y is up),
+/// in the file's units, on the file's own vertices.
+fn deform(path: &Path) -> serde_json::Value {
+    let ring: Vec<String> = (0..7)
+        .map(|k| {
+            let a = std::f32::consts::TAU * k as f32 / 7.0;
+            format!("{},6.1,{}", 2.0 + 1.1 * a.cos(), 1.2 + 1.1 * a.sin())
+        })
+        .collect();
+    let out = Command::new(env!("CARGO_BIN_EXE_plate-sculpt"))
+        .args(["deform", "--input"])
+        .arg(path)
+        .args([
+            "--boundary",
+            &ring.join(";"),
+            "--refine",
+            "off",
+            "--stats",
+            "-",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}: {}",
+        path.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+#[ignore = "needs the glTF fixtures in PLATE_SCULPT_GLTF (cargo xtask test makes them)"]
+fn the_cli_deforms_each_like_the_source() {
+    let source = deform(&dir().join("bunny.glb"));
+    let region = source["region_vertices"].as_u64().unwrap();
+    let max = source["max_displacement"].as_f64().unwrap();
+    assert!(region > 20 && max > 0.0, "{source}");
+    for (name, _) in SAME_VERTICES {
+        let stats = deform(&dir().join(name));
+        assert_eq!(stats["vertices"], source["vertices"], "{name}");
+        assert_eq!(stats["region_vertices"].as_u64(), Some(region), "{name}");
+        let m = stats["max_displacement"].as_f64().unwrap();
+        assert!(
+            (m - max).abs() <= 1e-3 * max,
+            "{name}: {m}, the source {max}"
+        );
+    }
+}
+
+#[test]
+#[ignore = "needs the glTF fixtures in PLATE_SCULPT_GLTF (cargo xtask test makes them)"]
+fn draco_and_a_missing_bin_are_refused_by_name() {
+    let draco = import("draco.glb").unwrap_err().to_string();
+    assert!(
+        draco.starts_with(
+            "draco.glb uses something this program does not read: the glTF extension KHR_draco_mesh_compression"
+        ),
+        "{draco}"
+    );
+    // The .gltf alone, away from its .bin.
+    let alone = std::env::temp_dir().join(format!("plate-sculpt-gltf-{}", std::process::id()));
+    std::fs::create_dir_all(&alone).unwrap();
+    let gltf = alone.join("copy.gltf");
+    std::fs::copy(dir().join("copy.gltf"), &gltf).unwrap();
+    let bytes = std::fs::read(&gltf).unwrap();
+    assert_eq!(
+        io::import(&bytes, "copy.gltf").unwrap_err().to_string(),
+        "copy.gltf keeps its arrays in copy.bin, which could not be read: \
+         only the file itself was given (give its buffer files with it)"
+    );
+    let out = Command::new(env!("CARGO_BIN_EXE_plate-sculpt"))
+        .args(["deform", "--input"])
+        .arg(&gltf)
+        .args(["--boundary", "0,0,0;1,0,0;0,1,0"])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success()
+            && stderr.contains("copy.gltf keeps its arrays in copy.bin, which could not be read: "),
+        "{stderr}"
+    );
+    std::fs::remove_dir_all(alone).ok();
+}
