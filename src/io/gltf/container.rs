@@ -91,6 +91,13 @@ pub(super) fn load_buffers<'a>(
             }
             Some(Some(uri)) => {
                 let name = percent_decoded(uri);
+                // No file is named so, and the name goes into a one-line
+                // message: a newline (or a %0A) would break it.
+                if name.chars().any(char::is_control) {
+                    return Err(invalid(format!(
+                        "buffer {b}'s uri is neither a data: URI nor a file name (it holds control characters)"
+                    )));
+                }
                 Cow::Owned(resolve(&name).map_err(|detail| Problem::MissingFile {
                     name: name.clone(),
                     detail,
@@ -258,5 +265,21 @@ mod tests {
         );
         assert_eq!(percent_decoded("my%20model.bin"), "my model.bin");
         assert_eq!(percent_decoded("100%.bin"), "100%.bin");
+    }
+
+    #[test]
+    fn a_buffer_named_with_control_characters_is_refused_in_one_line() {
+        for uri in ["a\nb.bin", "a%0Ab.bin", "tab%09.bin"] {
+            let doc = Json::parse(
+                format!(r#"{{"buffers":[{{"byteLength":4,"uri":{uri:?}}}]}}"#).as_bytes(),
+            )
+            .unwrap();
+            let err = load_buffers(&doc, None, &mut |_| Ok(vec![0; 4])).unwrap_err();
+            let Problem::Invalid(message) = err else {
+                panic!("{err:?}")
+            };
+            assert!(message.contains("control characters"), "{message}");
+            assert!(!message.contains('\n'));
+        }
     }
 }
