@@ -165,6 +165,8 @@ export class PlateSculptView extends EventTarget {
   mappingView(): MappingView;
   profile(): Profile;
   shareState(views?: string): string;
+  /** The boundary's points, `[x, y, z]` each, in the file's units (a built-in surface's are its own). */
+  boundary(): [number, number, number][];
 
   setMaterial(E: number, nu: number, h: number): void;
   setForce(q: number, direction: ForceAxis): void;
@@ -172,6 +174,8 @@ export class PlateSculptView extends EventTarget {
   loadPreset(id: string): void;
   loadState(hash: string): { warnings: string[]; views: string[] | null };
   close(): void;
+  /** Closes the region through `points` (file units, each snapped to the surface); throws and keeps the region when refused. */
+  setBoundary(points: [number, number, number][]): void;
   removeLastPoint(): boolean;
   clear(): void;
   apply(): void;

@@ -313,6 +313,14 @@ export class PlateSculptView extends EventTarget {
   mappingView() { return this.#session.mappingView(); }
   profile() { return this.#session.profile(); }
   shareState(views = '') { return this.#session.shareState(views); }
+  /**
+   * The boundary's points, `[[x, y, z], …]` in the file's units.
+   * @returns {[number, number, number][]}
+   */
+  boundary() {
+    const flat = this.#session.boundaryPoints();
+    return Array.from({ length: flat.length / 3 }, (_, i) => [flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]]);
+  }
 
   /** Sets any setting by its key (see `SETTINGS` in controls.generated.js): a number, or one of its names. */
   set(key, value) { return this.#edit((s) => s.set(key, String(value))); }
@@ -322,6 +330,8 @@ export class PlateSculptView extends EventTarget {
   loadPreset(id) { return this.#edit((s) => s.loadPreset(id)); }
   loadState(hash) { return this.#edit((s) => s.loadState(hash)); }
   close() { return this.#edit((s) => s.close()); }
+  /** Closes the region through `points` (`[[x, y, z], …]`, file units, snapped to the surface); throws and keeps the region when refused. */
+  setBoundary(points) { return this.#edit((s) => s.setBoundary(Float64Array.from(points.flat()))); }
   removeLastPoint() { return this.#edit((s) => s.removeLastPoint()); }
   clear() { return this.#edit((s) => s.clearBoundary()); }
   apply() { return this.#edit((s) => s.apply()); }

@@ -133,7 +133,7 @@ def deform(
             closed from the last to the first (k >= 3).
         vertices: (n, 3) float array-like, a mesh of your own (with ``faces``).
         faces: (m, 3) int array-like, its triangles.
-        input: a mesh file's path (OBJ, STL, PLY or GLB) instead; everything
+        input: a mesh file's path (OBJ, STL, PLY, GLB or .gltf) instead; everything
             is then in the file's own units.
         preset: one of the paper's figures (see ``presets()``): its surface,
             regions and parameters; E, nu, h and the force override its live

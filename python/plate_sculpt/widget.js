@@ -92,6 +92,7 @@ function pull(model, element) {
     const { state, ...value } = plain(element.value);
     update(model, 'value', value);
     update(model, 'state', state ?? '');
+    update(model, 'boundary', view.boundary());
   } finally {
     pulling = false;
   }
@@ -112,6 +113,9 @@ function push(model, element, key) {
       if (wanted && wanted !== view.surface) view.setSurface(wanted);
     } else if (key === 'state') {
       if (wanted && wanted !== view.shareState()) view.loadState(wanted);
+    } else if (key === 'boundary') {
+      // [] in Python: the preset's or the link's boundary stays.
+      if (wanted.length > 0 && JSON.stringify(wanted) !== JSON.stringify(view.boundary())) view.setBoundary(wanted);
     } else if (NUMBERS.includes(key)) {
       if (Number(view.plate()[key]) !== Number(wanted)) view.set(key, wanted);
     } else if (String(view.setting(key)) !== String(wanted)) {
@@ -144,7 +148,7 @@ async function render({ model, el }) {
   if (model.get('webgl2')) element.setAttribute('webgl2', '');
   if (model.get('preset')) element.setAttribute('preset', model.get('preset'));
   else if (model.get('surface')) element.setAttribute('surface', model.get('surface'));
-  const keys = ['state', ...NUMBERS, ...CHOICES];
+  const keys = ['state', 'boundary', ...NUMBERS, ...CHOICES];
   element.addEventListener('ready', () => {
     // The traits set in Python win over the preset's.
     for (const key of keys) if (key !== 'state' || model.get('state')) push(model, element, key);

@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any, Callable, Dict, List, Optional, Union
 
 import anywidget
+import numpy as np
 import traitlets
 
 # The page's scripts (the dist/ builds, minified) and the three modules.
@@ -68,6 +69,24 @@ def _module(trait: str) -> bytes:
     return _cache[trait]
 
 
+class _Points(traitlets.List):
+    """A boundary: (k, 3) points as lists, from a numpy array or nested
+    sequences. A bad shape is a ``ValueError`` in the cell that sets it,
+    rather than a refusal in the view."""
+
+    def validate(self, obj: Any, value: Any) -> Any:
+        if len(value) == 0:
+            return super().validate(obj, [])
+        array = np.asarray(value, dtype=float)
+        if array.ndim != 2 or array.shape[1] != 3:
+            raise ValueError(f"boundary: expected (k, 3) points, got shape {array.shape}")
+        if len(array) < 3:
+            raise ValueError(f"boundary: a boundary needs at least 3 points, not {len(array)}")
+        if not np.isfinite(array).all():
+            raise ValueError("boundary: the points must be finite numbers")
+        return super().validate(obj, array.tolist())
+
+
 class Widget(anywidget.AnyWidget):
     """The sculpting view as a notebook widget, its settings synced with Python.
 
@@ -76,6 +95,8 @@ class Widget(anywidget.AnyWidget):
         surface: a built-in surface (``"plane"``, ``"bunny"``, ...) where no
             preset is given.
         state: a link's state (the page's ``#...`` without ``#``) to open.
+        boundary: the region's boundary, a (k, 3) array of points (the
+            surface's units, each snapped to it), as ``deform`` takes it.
         E, nu, h: the material (Young's modulus, Poisson's ratio, thickness);
             None keeps the preset's.
         q: the force; None keeps the preset's.
@@ -86,8 +107,9 @@ class Widget(anywidget.AnyWidget):
     Every setting is a synced trait: setting ``w.q`` moves the view, moving
     the view's force slider changes ``w.q``; ``w.observe(f, "q")`` sees
     both. ``w.value`` holds the readouts (the element's ``value``:
-    ``m``, ``D``, ``amplitude``, ``plate``, ...), ``w.state`` the scene as a
-    link's state (its boundary too) and ``w.error`` the last refusal. ``to_png`` asks the view for a
+    ``m``, ``D``, ``amplitude``, ``plate``, ...), ``w.boundary`` the
+    boundary's points, ``w.state`` the scene as a link's state and
+    ``w.error`` the last refusal. ``to_png`` asks the view for a
     snapshot.
     """
 
@@ -96,6 +118,10 @@ class Widget(anywidget.AnyWidget):
     preset = traitlets.Unicode("", help="The paper's figure shown ('' for none).").tag(sync=True)
     surface = traitlets.Unicode("", help="The built-in surface ('' for the preset's).").tag(sync=True)
     state = traitlets.Unicode("", help="The scene as a link's state.").tag(sync=True)
+    boundary = _Points(
+        help="The boundary's points, [x, y, z] each in the surface's (or mesh's) units; "
+        "setting it closes that region ([] keeps the preset's)."
+    ).tag(sync=True)
     E = traitlets.Float(None, allow_none=True, help="Young's modulus.").tag(sync=True)
     nu = traitlets.Float(None, allow_none=True, help="Poisson's ratio.").tag(sync=True)
     h = traitlets.Float(None, allow_none=True, help="The plate's thickness.").tag(sync=True)
@@ -103,8 +129,8 @@ class Widget(anywidget.AnyWidget):
     model = traitlets.Unicode(None, allow_none=True, help="The plate model.").tag(sync=True)
     value = traitlets.Dict(help="The view's readouts (read only).").tag(sync=True)
     error = traitlets.Unicode("", help="The view's last refusal, or ''.").tag(sync=True)
-    height = traitlets.Int(400).tag(sync=True)
-    webgl2 = traitlets.Bool(False).tag(sync=True)
+    height = traitlets.Int(400, help="The view's height in CSS pixels.").tag(sync=True)
+    webgl2 = traitlets.Bool(False, help="Draw with WebGL2 even where the browser has WebGPU.").tag(sync=True)
     png = traitlets.Bytes(b"", help="The last snapshot's PNG bytes (to_png).")
 
     _files = traitlets.Dict().tag(sync=True)

@@ -1,5 +1,5 @@
 from pathlib import Path
-from typing import Any, Callable, Dict, Literal, Optional, Union
+from typing import Any, Callable, Dict, List, Literal, Optional, Sequence, Union
 
 import anywidget
 
@@ -9,6 +9,7 @@ class Widget(anywidget.AnyWidget):
     preset: str
     surface: str
     state: str
+    boundary: List[List[float]]
     E: Optional[float]
     nu: Optional[float]
     h: Optional[float]
@@ -25,6 +26,7 @@ class Widget(anywidget.AnyWidget):
         preset: str = "",
         surface: str = "",
         state: str = "",
+        boundary: Union[Sequence[Sequence[float]], Any] = (),
         E: Optional[float] = None,
         nu: Optional[float] = None,
         h: Optional[float] = None,

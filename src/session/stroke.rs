@@ -2,11 +2,12 @@
 //! circle (press at the centre, drag out the radius). Each closes through
 //! the same path as clicked points (maps, mirror, refinement, every model)
 //! and is refused the same way (a stroke that crosses itself); a refused
-//! stroke leaves the scene as it was.
+//! stroke leaves the scene as it was. A region can also be given whole, as
+//! points in space (the notebook widget's `boundary`), and read back so.
 
 use super::{Session, SessionError};
 use crate::geometry::pick::{self, SurfacePoint};
-use glam::{DVec2, Vec2, Vec3};
+use glam::{DVec2, DVec3, Vec2, Vec3};
 
 /// The screen samples of a stroke that are cast onto the surface: a
 /// stroke's pointer moves are thinned to this many first.
@@ -102,6 +103,44 @@ impl Session {
             })
             .collect();
         self.place_chart_loop(&points)
+    }
+
+    /// Closes the region whose boundary runs through `points`, in the
+    /// file's units (a built-in surface's are its own), each snapped to the
+    /// surface's nearest point: the command line's and the Python
+    /// package's boundary. Refused like clicked points (fewer than 3, a
+    /// loop that crosses itself, a point that is not a number), and then
+    /// the scene is as it was.
+    pub fn set_boundary(&mut self, points: &[DVec3]) -> Result<(), SessionError> {
+        if let Some(i) = points.iter().position(|p| !p.is_finite()) {
+            return Err(SessionError::Stroke(format!(
+                "boundary point {} is not three numbers",
+                i + 1
+            )));
+        }
+        if points.len() < 3 {
+            return Err(SessionError::Stroke(format!(
+                "a boundary needs at least 3 points, not {}",
+                points.len()
+            )));
+        }
+        let placement = self.scene.placement();
+        self.place_loop(|scene| {
+            points
+                .iter()
+                .try_for_each(|&p| scene.add_point_near(placement.point_to_world(p).as_vec3()))
+        })
+    }
+
+    /// The boundary's points placed so far, in the file's units (see
+    /// [`Session::set_boundary`]).
+    pub fn boundary_points(&self) -> Vec<DVec3> {
+        let placement = self.scene.placement();
+        self.scene
+            .points()
+            .iter()
+            .map(|p| placement.point_to_file(p.position.as_dvec3()))
+            .collect()
     }
 
     /// Shows a stroke being drawn: the pointer's path (CSS pixels) placed

@@ -539,3 +539,49 @@ fn the_lasso_and_the_circle_close_the_regions_drawn() {
     assert!(err.to_string().contains("crosses itself"), "{err}");
     assert_eq!(session.readouts().region_vertices as f64, circled);
 }
+
+/// A boundary given whole in space (the notebook widget's `boundary`) closes
+/// the same region as the clicked triangle, reads back as it was given,
+/// and a refused one (two points, a NaN, a loop that crosses itself)
+/// leaves the region before it.
+#[test]
+fn a_boundary_given_in_space_closes_and_reads_back() {
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    let given = [
+        DVec3::new(-2.0, -1.5, 0.0),
+        DVec3::new(2.0, -1.5, 0.0),
+        DVec3::new(0.0, 2.0, 0.0),
+    ];
+    session.set_boundary(&given).unwrap();
+    let r = session.readouts();
+    assert!(
+        (r.amplitude.z - 1.70625).abs() < 1e-9,
+        "m {}",
+        r.amplitude.z
+    );
+    let vertices = r.region_vertices;
+    let back = session.boundary_points();
+    assert_eq!(back.len(), 3);
+    for (b, g) in back.iter().zip(&given) {
+        assert!(b.distance(*g) < 1e-6, "{b} against {g}");
+    }
+    let bowtie = [
+        DVec3::new(-1.0, -1.0, 0.0),
+        DVec3::new(1.0, 1.0, 0.0),
+        DVec3::new(1.0, -1.0, 0.0),
+        DVec3::new(-1.0, 1.0, 0.0),
+    ];
+    for (bad, says) in [
+        (&given[..2], "at least 3 points"),
+        (
+            &[given[0], DVec3::NAN, given[2]][..],
+            "point 2 is not three numbers",
+        ),
+        (&bowtie[..], "crosses itself"),
+    ] {
+        let err = session.set_boundary(bad).unwrap_err().to_string();
+        assert!(err.contains(says), "{err}");
+        assert_eq!(session.readouts().region_vertices, vertices);
+        assert_eq!(session.boundary_points().len(), 3);
+    }
+}

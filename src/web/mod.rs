@@ -557,6 +557,28 @@ impl PlateSculpt {
         self.edit(|s| s.circle(glam::Vec2::new(cx, cy), glam::Vec2::new(ex, ey)))
     }
 
+    /// Closes the region whose boundary runs through `points` (x, y, z
+    /// triples in the file's units, each snapped to the surface), or
+    /// throws with the reason and keeps the region before it.
+    #[wasm_bindgen(js_name = setBoundary)]
+    pub fn set_boundary(&mut self, points: &[f64]) -> Result<(), JsError> {
+        let points: Vec<glam::DVec3> = points
+            .chunks_exact(3)
+            .map(glam::DVec3::from_slice)
+            .collect();
+        self.edit(|s| s.set_boundary(&points))
+    }
+
+    /// The boundary's points as x, y, z triples in the file's units.
+    #[wasm_bindgen(js_name = boundaryPoints)]
+    pub fn boundary_points(&self) -> Vec<f64> {
+        self.session
+            .boundary_points()
+            .iter()
+            .flat_map(|p| p.to_array())
+            .collect()
+    }
+
     /// Shows a stroke being drawn (x, y pairs in CSS pixels; empty: none).
     #[wasm_bindgen(js_name = previewStroke)]
     pub fn preview_stroke(&mut self, pixels: &[f32]) {

@@ -38,8 +38,10 @@ const PAGES = [
 const BUDGETS = {
   // The embed page's was 260 000 until wave 3's element features (the
   // stress view, the handle, the view keys, `src`, links on meshes) took
-  // its wasm from 224 to 242 KB gzipped; docs/embedding.md has the figures.
-  webgpu: { 'demo page': 300_000, 'one-element embed page': 275_000 },
+  // its wasm from 224 to 242 KB gzipped, then 275 000 until glTF as the web
+  // ships it (.gltf, quantized, sparse) and the widget's boundary took it to
+  // 250 KB; docs/embedding.md has the figures.
+  webgpu: { 'demo page': 300_000, 'one-element embed page': 280_000 },
   webgl2: { 'demo page': 900_000, 'one-element embed page': 900_000 },
 };
 

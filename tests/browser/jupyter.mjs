@@ -2,7 +2,9 @@
 // a notebook makes Widget(preset="fig5c"); the view draws (its pixels are
 // not blank) and reads m = 1.1375; a cell sets w.q = -120 and the view
 // reads m = −0.6825; the view's force slider moved, a cell prints w.q and
-// shows the slider's value; a cell asks for a PNG and one reads it back.
+// shows the slider's value; a cell asks for a PNG and one reads it back;
+// w.boundary holds the preset's points, and half of them set from Python
+// become the view's region.
 // Every step's time is printed.
 //
 // PLATE_SCULPT_JUPYTER is the jupyter command of an environment holding
@@ -26,6 +28,8 @@ const CELLS = [
   'print("q is", w.q)',
   'w.to_png("snapshot.png")',
   'import pathlib\nprint("png bytes", len(w.png), pathlib.Path("snapshot.png").read_bytes()[:8] == b"\\x89PNG\\r\\n\\x1a\\n")',
+  'b = w.boundary\nw.boundary = b[::2]\nprint("boundary", len(b), len(b[::2]), all(len(p) == 3 for p in b))',
+  'print("now", len(w.boundary))',
 ];
 
 function notebook() {
@@ -85,10 +89,10 @@ try {
   const problems = [];
   page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
   await page.goto(`${base}/lab/tree/widget.ipynb?token=${token}`);
-  await page.waitForFunction(() => {
+  await page.waitForFunction((cells) => {
     const panel = window.jupyterapp?.shell.currentWidget;
-    return panel?.sessionContext?.session?.kernel?.status === 'idle' && panel.content?.widgets?.length >= 5;
-  }, null, { timeout: 120_000 });
+    return panel?.sessionContext?.session?.kernel?.status === 'idle' && panel.content?.widgets?.length >= cells;
+  }, CELLS.length, { timeout: 120_000 });
   step('JupyterLab open, the kernel idle');
 
   /** Runs cell `i` and waits for the kernel to be idle again. */
@@ -157,6 +161,18 @@ try {
   const bytes = Number(/png bytes (\d+)/.exec(answer)?.[1] ?? 0);
   assert.ok(bytes > 1000 && / True/.test(answer), `the snapshot is a PNG (${answer.trim()})`);
   step(`cells 4-5: to_png() gave a ${bytes}-byte PNG`);
+
+  // The boundary: the preset's points reach Python, and every other one of
+  // them, set in Python, becomes the view's region.
+  await run(5);
+  const [, before, half, triples] = /boundary (\d+) (\d+) (\w+)/.exec(await output(5)) ?? [];
+  assert.ok(Number(before) >= 3 && triples === 'True', `w.boundary holds the preset's points (${before}, triples ${triples})`);
+  await page.waitForFunction((n) => document.querySelector('plate-sculpt').view.boundary().length === n, Number(half), { timeout: 30_000 })
+    .catch(async () => assert.fail(`the view's boundary has ${await page.evaluate(() => document.querySelector('plate-sculpt').view.boundary().length)} points, not ${half}`));
+  await new Promise((resolve) => setTimeout(resolve, 500));
+  await run(6);
+  assert.match(await output(6), new RegExp(`now ${half}\\b`), 'Python reads the boundary it set');
+  step(`w.boundary: ${before} points read, ${half} set and drawn`);
   assert.deepEqual(problems, [], 'no page errors');
   console.log(`JupyterLab widget test passed in ${((Date.now() - started) / 1000).toFixed(1)} s`);
 } catch (error) {

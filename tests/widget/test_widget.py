@@ -67,6 +67,25 @@ def test_a_failed_snapshot_says_why():
     assert "no GPU" in w.error and w.png == b""
 
 
+def test_the_boundary_takes_an_array_and_refuses_a_bad_one_with_its_reason():
+    import numpy as np
+
+    triangle = np.array([[-2.0, -1.5, 0.0], [2.0, -1.5, 0.0], [0.0, 2.0, 0.0]])
+    w = Widget(surface="plane", boundary=triangle)
+    assert w.boundary == triangle.tolist()
+    assert "boundary" in w.keys
+    for bad, says in (
+        (triangle[:2], "at least 3 points"),
+        (triangle[:, :2], r"\(k, 3\) points"),
+        ([[0, 0, float("nan")]] * 3, "finite"),
+    ):
+        with pytest.raises(ValueError, match=says):
+            w.boundary = bad
+        assert w.boundary == triangle.tolist()
+    w.boundary = []
+    assert w.boundary == []
+
+
 def test_an_unknown_trait_value_is_refused_in_python():
     with pytest.raises(Exception):
         Widget(q="a lot")
