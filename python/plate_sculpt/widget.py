@@ -20,23 +20,9 @@ import anywidget
 import numpy as np
 import traitlets
 
-# The page's scripts (the dist/ builds, minified) and the three modules.
-_SCRIPTS = (
-    "plate-sculpt.js",
-    "element.js",
-    "fetch-mesh.js",
-    "controls.generated.js",
-    "view.js",
-    "loader.js",
-    "gestures.js",
-    "format.js",
-    "solver.js",
-    "solver-worker.js",
-    "plate-sculpt.css",
-    "pkg/plate_sculpt.js",
-    "pkg/plate_sculpt_webgl2.js",
-    "pkg/plate_sculpt_solver.js",
-)
+# The three modules, sent as bytes; every other file of web/ (the dist/
+# builds of the element's scripts and style, minified, as `cargo xtask
+# dist` put them there) is sent as text.
 _MODULES = {
     "_webgpu": "pkg/plate_sculpt_bg.wasm",
     "_webgl2": "pkg/plate_sculpt_webgl2_bg.wasm",
@@ -59,7 +45,11 @@ def _web() -> Path:
 def _files() -> Dict[str, str]:
     if "files" not in _cache:
         web = _web()
-        _cache["files"] = {name: (web / name).read_text("utf-8") for name in _SCRIPTS}
+        _cache["files"] = {
+            path.relative_to(web).as_posix(): path.read_text("utf-8")
+            for path in sorted(web.rglob("*"))
+            if path.is_file() and path.suffix != ".wasm"
+        }
     return _cache["files"]
 
 

@@ -273,6 +273,22 @@ export async function drawnShare(page) {
   return other / (png.width * png.height);
 }
 
+/**
+ * How a screenshot (PNG bytes) is shaded: `colours`, the distinct colours
+ * at 5 bits a channel, and `share`, the fraction of pixels unlike the
+ * commonest colour (the background). A blank view has one colour and
+ * share 0.
+ */
+export function shading(bytes) {
+  const png = PNG.sync.read(bytes);
+  const counts = new Map();
+  for (let i = 0; i < png.data.length; i += 4) {
+    const key = (png.data[i] >> 3) * 1024 + (png.data[i + 1] >> 3) * 32 + (png.data[i + 2] >> 3);
+    counts.set(key, (counts.get(key) ?? 0) + 1);
+  }
+  return { colours: counts.size, share: 1 - Math.max(...counts.values()) / (png.width * png.height) };
+}
+
 /** Largest per-channel difference between two images over a box of (2r+1)² pixels centred at (x, y). */
 export function difference(a, b, x, y, r = 0) {
   let most = 0;

@@ -16,8 +16,7 @@ import { spawn } from 'node:child_process';
 import fs from 'node:fs/promises';
 import os from 'node:os';
 import path from 'node:path';
-import { PNG } from 'pngjs';
-import { WEBGPU, freePort, launch, stepTimer } from './harness.mjs';
+import { WEBGPU, freePort, launch, shading, stepTimer } from './harness.mjs';
 
 const JUPYTER = process.env.PLATE_SCULPT_JUPYTER;
 if (!JUPYTER) throw new Error('PLATE_SCULPT_JUPYTER: the jupyter command of an environment with the wheel');
@@ -123,15 +122,9 @@ try {
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
   step('cell 1: Widget(preset="fig5c") made and drawn');
   assert.equal(await m(), '1.1375', 'the view reads fig5c\'s m');
-  const png = PNG.sync.read(await element.locator('canvas').screenshot());
   // Not blank: the commonest colour (the background) is not all of it, and it has shading.
-  const counts = new Map();
-  for (let i = 0; i < png.data.length; i += 4) {
-    const key = (png.data[i] >> 3) * 1024 + (png.data[i + 1] >> 3) * 32 + (png.data[i + 2] >> 3);
-    counts.set(key, (counts.get(key) ?? 0) + 1);
-  }
-  const share = 1 - Math.max(...counts.values()) / (png.width * png.height);
-  assert.ok(counts.size >= 16, `the view is shaded (${counts.size} colours)`);
+  const { colours, share } = shading(await element.locator('canvas').screenshot());
+  assert.ok(colours >= 16, `the view is shaded (${colours} colours)`);
   assert.ok(share > 0.05, `the view shows a surface (${(share * 100).toFixed(1)} % of its pixels unlike the commonest colour)`);
   const backend = await page.evaluate(() => document.querySelector('plate-sculpt').value.backend);
   step(`pixels checked (${(share * 100).toFixed(1)} % drawn, ${backend})`);

@@ -22,6 +22,8 @@ def test_the_wheel_ships_the_three_modules_and_the_scripts():
         assert len(module) > 100_000, trait
     files = w._files
     assert "customElements.define" in files["plate-sculpt.js"]
+    # The meshopt decoder the view imports for a compressed glTF file.
+    assert "meshopt.js" in files and "meshopt-decoder.js" in files
     for glue in ("pkg/plate_sculpt.js", "pkg/plate_sculpt_webgl2.js", "pkg/plate_sculpt_solver.js"):
         # The reference widget.js rewrites to a Blob URL.
         assert glue.split("/")[1].replace(".js", "_bg.wasm") in files[glue], glue

@@ -5,8 +5,10 @@
 
 use std::path::Path;
 
-/// What the package holds, as paths in dist/ (and in the package).
-const FILES: [&str; 21] = [
+/// What the package holds, as paths in dist/ (and in the package); the
+/// Python widget ships the same files but the declarations
+/// ([`crate::python`]).
+pub const FILES: [&str; 21] = [
     "plate-sculpt.js",
     "element.js",
     "fetch-mesh.js",

@@ -20,27 +20,13 @@ const TEST_PACKAGES: &[&str] = &["numpy", "pytest"];
 const WIDGET_PACKAGES: &[&str] = &["numpy", "pytest", "jupyterlab", "marimo", "anywidget>=0.9"];
 
 /// The files of dist/ the widget ships in the wheel (`plate_sculpt/web/`):
-/// the element's scripts and style, the three modules and their glue
-/// (plate_sculpt/widget.py lists the same).
-pub const WIDGET_FILES: [&str; 17] = [
-    "plate-sculpt.js",
-    "element.js",
-    "fetch-mesh.js",
-    "controls.generated.js",
-    "view.js",
-    "loader.js",
-    "gestures.js",
-    "format.js",
-    "solver.js",
-    "solver-worker.js",
-    "plate-sculpt.css",
-    "pkg/plate_sculpt.js",
-    "pkg/plate_sculpt_bg.wasm",
-    "pkg/plate_sculpt_webgl2.js",
-    "pkg/plate_sculpt_webgl2_bg.wasm",
-    "pkg/plate_sculpt_solver.js",
-    "pkg/plate_sculpt_solver_bg.wasm",
-];
+/// the npm package's scripts, style and modules, without its TypeScript
+/// declarations (plate_sculpt/widget.py sends whatever web/ holds).
+fn widget_files_of_dist() -> impl Iterator<Item = &'static str> {
+    crate::package::FILES
+        .into_iter()
+        .filter(|file| !file.ends_with(".d.ts"))
+}
 
 /// How the wheel is compiled.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -148,7 +134,7 @@ fn widget_files(root: &Path, dist: Option<&Path>) -> Result<(), String> {
     let Some(dist) = dist else { return Ok(()) };
     std::fs::create_dir_all(web.join("pkg"))
         .map_err(|e| format!("cannot create {}: {e}", web.display()))?;
-    for file in WIDGET_FILES {
+    for file in widget_files_of_dist() {
         std::fs::copy(dist.join(file), web.join(file)).map_err(|e| {
             format!("cannot copy dist/{file} for the widget (is dist/ written?): {e}")
         })?;

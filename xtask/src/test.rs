@@ -555,13 +555,17 @@ fn suites(
 
 /// The engine suite in `engine` (one of [`ENGINES`]): `node --test` under
 /// `xvfb-run` (a server of its own, a screen large enough for the windows),
-/// with the harness's settings.
+/// with the harness's settings and a timeout per test.
 fn engine(root: &Path, chromium: &Path, dist: Option<&Path>, engine: &str) -> Command {
     let node = node(root, chromium, dist, Some(Backend::Webgl2));
     let mut command = Command::new("xvfb-run");
     command
         .args(["-a", "-s", "-screen 0 1280x1024x24", "node"])
-        .args(["--test", "--test-reporter=spec", "engines/engines.test.mjs"])
+        // A test of its own fails after 3 minutes: once, a WebKit page's
+        // WebDriver call never answered, and the suite waited 20 minutes
+        // (each test takes 5–10 s).
+        .args(["--test", "--test-reporter=spec", "--test-timeout=180000"])
+        .arg("engines/engines.test.mjs")
         .env("PLATE_SCULPT_ENGINE", engine)
         .current_dir(root.join("tests/browser"));
     for (key, value) in node.get_envs() {

@@ -177,17 +177,22 @@ impl Element {
 mod tests {
     use super::*;
 
-    /// The gradient and Hessian agree with central differences of the
-    /// energy and of the gradient.
-    #[test]
-    fn derivatives_match_finite_differences() {
+    /// A tilted triangle with an initial shape, and a state of it.
+    fn sample() -> (Element, [f64; 9]) {
         let p = [
             DVec2::new(0.1, 0.0),
             DVec2::new(1.0, 0.2),
             DVec2::new(0.3, 0.9),
         ];
         let e = Element::new(p, [0.05, -0.1, 0.2]).unwrap();
-        let x = [0.01, -0.02, 0.3, 0.015, 0.005, -0.1, -0.01, 0.02, 0.25];
+        (e, [0.01, -0.02, 0.3, 0.015, 0.005, -0.1, -0.01, 0.02, 0.25])
+    }
+
+    /// The gradient and Hessian agree with central differences of the
+    /// energy and of the gradient.
+    #[test]
+    fn derivatives_match_finite_differences() {
+        let (e, x) = sample();
         let (c, mu) = (1000.0, 0.3);
         let mut g = [0.0; 9];
         let mut h = [[0.0; 9]; 9];
@@ -219,13 +224,7 @@ mod tests {
     /// The energy's change matches the difference of two energies.
     #[test]
     fn energy_change_is_the_difference_of_energies() {
-        let p = [
-            DVec2::new(0.1, 0.0),
-            DVec2::new(1.0, 0.2),
-            DVec2::new(0.3, 0.9),
-        ];
-        let e = Element::new(p, [0.05, -0.1, 0.2]).unwrap();
-        let x = [0.01, -0.02, 0.3, 0.015, 0.005, -0.1, -0.01, 0.02, 0.25];
+        let (e, x) = sample();
         let dx = [
             0.003, 0.001, -0.05, -0.002, 0.004, 0.07, 0.001, -0.003, 0.02,
         ];

@@ -657,17 +657,7 @@ impl Directions {
         d: &mut [f64],
     ) -> Result<(), ExactError> {
         self.hessian.assemble(system, x);
-        if self.ready
-            && let Krylov::Converged(_) = pcg(
-                &self.hessian,
-                &mut self.factor,
-                rhs,
-                forcing,
-                REUSE,
-                d,
-                &mut self.work,
-            )
-        {
+        if self.ready && self.on_factor(rhs, forcing, d) {
             return Ok(());
         }
         let mut shift = 0.0;
@@ -675,17 +665,7 @@ impl Directions {
             if self.factor.factor(self.hessian.matrix.as_ref()) {
                 self.ready = true;
                 // On its own factor an iteration or two reach the forcing.
-                if shift == 0.0
-                    && let Krylov::Converged(_) = pcg(
-                        &self.hessian,
-                        &mut self.factor,
-                        rhs,
-                        forcing,
-                        REUSE,
-                        d,
-                        &mut self.work,
-                    )
-                {
+                if shift == 0.0 && self.on_factor(rhs, forcing, d) {
                     return Ok(());
                 }
                 d.copy_from_slice(rhs);
@@ -702,6 +682,23 @@ impl Directions {
             shift += next;
         }
         Err(ExactError::NotPositiveDefinite)
+    }
+
+    /// Conjugate gradients on the Hessian, preconditioned by the factor
+    /// held: whether they reached `forcing` within [`REUSE`] iterations.
+    fn on_factor(&mut self, rhs: &[f64], forcing: f64, d: &mut [f64]) -> bool {
+        matches!(
+            pcg(
+                &self.hessian,
+                &mut self.factor,
+                rhs,
+                forcing,
+                REUSE,
+                d,
+                &mut self.work,
+            ),
+            Krylov::Converged(_)
+        )
     }
 }
 
