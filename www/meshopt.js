@@ -70,12 +70,17 @@ export async function decodeMeshopt(bytes, buffers) {
   return { bytes: glb ? glbOf(text, bin) : text, buffers: files };
 }
 
-function isGlb(bytes) {
+/** Whether `bytes` are a GLB (by its magic word). */
+export function isGlb(bytes) {
   return bytes.length >= 12 && bytes[0] === 0x67 && bytes[1] === 0x6c && bytes[2] === 0x54 && bytes[3] === 0x46;
 }
 
-/** A GLB's JSON and BIN chunks (the reader checks the rest). */
-function glbChunks(bytes) {
+/**
+ * A GLB's JSON and BIN chunks (the reader checks the rest).
+ * @param {Uint8Array} bytes
+ * @returns {{ json?: Uint8Array, bin?: Uint8Array }}
+ */
+export function glbChunks(bytes) {
   const data = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const chunks = {};
   for (let at = 12; at + 8 <= bytes.length;) {
@@ -89,8 +94,12 @@ function glbChunks(bytes) {
   return chunks;
 }
 
-/** A GLB of `json` (padded with spaces) and `bin`. */
-function glbOf(json, bin) {
+/**
+ * A GLB of `json` (padded with spaces) and `bin`.
+ * @param {Uint8Array} json
+ * @param {Uint8Array | undefined} bin
+ */
+export function glbOf(json, bin) {
   const pad = (n) => Math.ceil(n / 4) * 4;
   const jsonLength = pad(json.length);
   const binLength = bin ? pad(bin.length) : 0;

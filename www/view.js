@@ -378,8 +378,9 @@ export class PlateSculptView extends EventTarget {
     let files = buffers instanceof Map ? buffers : buffers && new Map(await Promise.all(
       [...buffers].map(async (f) => /** @type {[string, Uint8Array]} */ ([f.name, new Uint8Array(await f.arrayBuffer())]))));
     let read = bytes;
-    // The meshopt decoder is fetched only for a file that needs it.
-    if (usesMeshopt(bytes, name)) ({ bytes: read, buffers: files } = await (await import('./meshopt.js')).decodeMeshopt(bytes, files));
+    // The meshopt and Draco decoders are fetched only for a file that needs them.
+    if (names(bytes, name, 'meshopt_compression"')) ({ bytes: read, buffers: files } = await (await import('./meshopt.js')).decodeMeshopt(bytes, files));
+    if (names(read, name, 'KHR_draco_mesh_compression"')) ({ bytes: read, buffers: files } = await (await import('./draco.js')).decodeDraco(read, files));
     return this.#edit((s) => s.importMesh(read, name, files));
   }
 
@@ -603,10 +604,10 @@ export class PlateSculptView extends EventTarget {
   }
 }
 
-/** Whether a glTF file (GLB, or a .gltf by its name) names meshopt compression in its JSON. */
-function usesMeshopt(bytes, name) {
+/** Whether a glTF file (GLB, or a .gltf by its name) has `text` in its JSON (an extension's name). */
+function names(bytes, name, text) {
   const glb = bytes.length >= 20 && bytes[0] === 0x67 && bytes[1] === 0x6c && bytes[2] === 0x54 && bytes[3] === 0x46;
   if (!glb && !/\.gltf$/i.test(name ?? '')) return false;
   const json = glb ? bytes.subarray(20, 20 + new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength).getUint32(12, true)) : bytes;
-  return new TextDecoder().decode(json).includes('meshopt_compression"');
+  return new TextDecoder().decode(json).includes(text);
 }

@@ -4,7 +4,8 @@
 // Why Blob URLs: in a notebook `import.meta.url` is not the address of the
 // package's scripts, and the kernel may have no network, so the scripts
 // (`_files`, text) and the three wasm modules (`_webgpu`, `_webgl2`,
-// `_solver`, bytes: a DataView each) arrive with the model. Each file
+// `_solver`, bytes: a DataView each) and Draco's decoder (`_draco`, for
+// draco.js) arrive with the model. Each file
 // becomes a Blob URL, its references to the others ('./view.js',
 // './pkg/plate_sculpt.js', 'plate_sculpt_bg.wasm', './solver-worker.js',
 // './plate-sculpt.css') rewritten to their Blob URLs first. The page's
@@ -62,6 +63,7 @@ function filesOf(model) {
       'pkg/plate_sculpt_bg.wasm': model.get('_webgpu'),
       'pkg/plate_sculpt_webgl2_bg.wasm': model.get('_webgl2'),
       'pkg/plate_sculpt_solver_bg.wasm': model.get('_solver'),
+      'draco-decoder.wasm': model.get('_draco'),
     };
     for (const [name, bytes] of Object.entries(binaries)) if (!bytes || bytes.byteLength === 0) delete binaries[name];
     urls = blobUrls(model.get('_files'), binaries);

@@ -20,13 +20,15 @@ import anywidget
 import numpy as np
 import traitlets
 
-# The three modules, sent as bytes; every other file of web/ (the dist/
-# builds of the element's scripts and style, minified, as `cargo xtask
-# dist` put them there) is sent as text.
+# The three modules and Draco's decoder (draco.js's, for a Draco-compressed
+# glTF file), sent as bytes; every other file of web/ (the dist/ builds of
+# the element's scripts and style, minified, as `cargo xtask dist` put them
+# there) is sent as text.
 _MODULES = {
     "_webgpu": "pkg/plate_sculpt_bg.wasm",
     "_webgl2": "pkg/plate_sculpt_webgl2_bg.wasm",
     "_solver": "pkg/plate_sculpt_solver_bg.wasm",
+    "_draco": "draco-decoder.wasm",
 }
 
 _cache: Dict[str, Any] = {}
@@ -128,6 +130,7 @@ class Widget(anywidget.AnyWidget):
     _webgpu = traitlets.Bytes().tag(sync=True)
     _webgl2 = traitlets.Bytes().tag(sync=True)
     _solver = traitlets.Bytes().tag(sync=True)
+    _draco = traitlets.Bytes().tag(sync=True)
 
     def __init__(self, **kwargs: Any) -> None:
         files = {"_files": _files(), **{t: _module(t) for t in _MODULES}}

@@ -138,13 +138,13 @@ impl Mesh {
                 vertices,
             });
         }
-        if let Some(chart) = &chart {
-            if chart.len() != vertices {
-                return Err(MeshError::ChartLength {
-                    vertices,
-                    chart: chart.len(),
-                });
-            }
+        if let Some(chart) = &chart
+            && chart.len() != vertices
+        {
+            return Err(MeshError::ChartLength {
+                vertices,
+                chart: chart.len(),
+            });
         }
         let adjacency = VertexTriangles::new(positions.len(), &triangles);
         let (normals, vertex_areas) = normals_and_areas(&positions, &triangles, &adjacency, &seams);

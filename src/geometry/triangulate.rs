@@ -532,11 +532,11 @@ fn inside_triangles(cdt: &ConstrainedDelaunayTriangulation<Point2<f64>>) -> Vec<
             if cdt.is_constraint_edge(edge.as_undirected().fix()) {
                 continue;
             }
-            if let Some(next) = edge.rev().face().as_inner() {
-                if !outside[next.fix().index()] {
-                    outside[next.fix().index()] = true;
-                    stack.push(next.fix());
-                }
+            if let Some(next) = edge.rev().face().as_inner()
+                && !outside[next.fix().index()]
+            {
+                outside[next.fix().index()] = true;
+                stack.push(next.fix());
             }
         }
     }

@@ -160,7 +160,7 @@ impl ImportError {
 fn mib(bytes: usize) -> String {
     const MIB: u64 = 1024 * 1024;
     let tenths = (bytes as u64 * 10).div_ceil(MIB);
-    if tenths % 10 == 0 {
+    if tenths.is_multiple_of(10) {
         format!("{}", tenths / 10)
     } else {
         format!("{}.{}", tenths / 10, tenths % 10)

@@ -180,6 +180,10 @@ pub struct Imported {
     /// position and were merged into it (for an STL file, the corners shared
     /// between triangles).
     pub welded_vertices: usize,
+    /// The glTF node transform that places every mesh of the file, where
+    /// one does ([`file_frame`]); an export writes it back
+    /// ([`export_in_frame`]). None for the other formats.
+    pub frame: Option<glam::Mat4>,
 }
 
 /// Reads the file a glTF buffer's URI names (percent-escapes decoded, as
@@ -245,10 +249,15 @@ fn read(
     };
     let welded = weld::weld(raw)?;
     let mesh = Mesh::new(welded.positions, welded.triangles, None).map_err(Problem::from)?;
+    let frame = match format {
+        MeshFormat::Glb | MeshFormat::Gltf => gltf::frame(bytes),
+        MeshFormat::Obj | MeshFormat::Stl | MeshFormat::Ply => None,
+    };
     Ok(Imported {
         mesh,
         format,
         welded_vertices: welded.merged,
+        frame,
     })
 }
 
@@ -257,6 +266,29 @@ fn read(
 /// others), binary little-endian PLY, GLB, or a .gltf with its buffer
 /// embedded.
 pub fn export(mesh: &Mesh, format: MeshFormat) -> Vec<u8> {
+    export_in_frame(mesh, format, None)
+}
+
+/// The transform a glTF file's nodes place its mesh by (the world
+/// transform all the meshes it places share, when that is not the
+/// identity), read from its JSON alone; `None` for the other formats and
+/// for a glTF file whose meshes are placed by different transforms. Import
+/// applies it (the mesh is in the file's world units); [`export_in_frame`]
+/// writes it back.
+pub fn file_frame(bytes: &[u8], file_name: &str) -> Option<glam::Mat4> {
+    let format = MeshFormat::sniff(bytes).or_else(|| MeshFormat::from_file_name(file_name))?;
+    match format {
+        MeshFormat::Glb | MeshFormat::Gltf => gltf::frame(bytes),
+        MeshFormat::Obj | MeshFormat::Stl | MeshFormat::Ply => None,
+    }
+}
+
+/// [`export`], the glTF formats written in the frame of a node placed by
+/// `frame` (what [`file_frame`] found in the imported file): the node
+/// carries it as its matrix and the positions are its inverse applied to
+/// `mesh`'s, so that a reader places them where `mesh` has them. The other
+/// formats have no nodes and write `mesh`'s positions as they are.
+pub fn export_in_frame(mesh: &Mesh, format: MeshFormat, frame: Option<glam::Mat4>) -> Vec<u8> {
     match format {
         MeshFormat::Obj => {
             let mut bytes = Vec::new();
@@ -265,7 +297,7 @@ pub fn export(mesh: &Mesh, format: MeshFormat) -> Vec<u8> {
         }
         MeshFormat::Stl => stl::write(mesh),
         MeshFormat::Ply => ply::write(mesh),
-        MeshFormat::Glb => gltf::write_glb(mesh),
-        MeshFormat::Gltf => gltf::write_gltf(mesh),
+        MeshFormat::Glb => gltf::write_glb(mesh, frame),
+        MeshFormat::Gltf => gltf::write_gltf(mesh, frame),
     }
 }

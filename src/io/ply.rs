@@ -451,12 +451,12 @@ fn read_data(header: &Header, mut values: impl Values) -> Result<RawMesh, Proble
                     "its face element has no vertex_indices list".into(),
                 ));
             };
-            if let Kind::List { item, .. } = element.properties[list].kind {
-                if !item.is_integer() {
-                    return Err(Problem::Invalid(
-                        "its vertex indices are not of an integer type".into(),
-                    ));
-                }
+            if let Kind::List { item, .. } = element.properties[list].kind
+                && !item.is_integer()
+            {
+                return Err(Problem::Invalid(
+                    "its vertex indices are not of an integer type".into(),
+                ));
             }
             mesh.triangles.reserve(element.count.min(MAX_TRIANGLES));
             for i in 0..element.count {

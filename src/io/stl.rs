@@ -18,10 +18,10 @@ const TRIANGLE: usize = 50;
 pub(crate) fn read(bytes: &[u8]) -> Result<RawMesh, Problem> {
     // In u64: 50 times a u32 count overflows wasm32's usize.
     let announced = |count: usize| HEADER as u64 + TRIANGLE as u64 * count as u64;
-    if let Some(count) = binary_count(bytes) {
-        if announced(count) == bytes.len() as u64 {
-            return read_binary(bytes, count);
-        }
+    if let Some(count) = binary_count(bytes)
+        && announced(count) == bytes.len() as u64
+    {
+        return read_binary(bytes, count);
     }
     // A binary file whose size is off still has binary bytes in its first
     // triangles, even if its header starts with "solid".

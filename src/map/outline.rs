@@ -187,10 +187,8 @@ impl Outline {
                 for path in &self.paths {
                     line.extend(path.iter().map(|&v| mesh.positions()[v as usize]));
                 }
-                if closed {
-                    if let Ok(back) = self.closing_path(mesh) {
-                        line.extend(back.iter().map(|&v| mesh.positions()[v as usize]));
-                    }
+                if closed && let Ok(back) = self.closing_path(mesh) {
+                    line.extend(back.iter().map(|&v| mesh.positions()[v as usize]));
                 }
                 line
             }

@@ -51,10 +51,10 @@ impl Gpu {
             })
             .await
             .map_err(|e| GpuError::NoAdapter(e.to_string()))?;
-        if let Some(surface) = surface {
-            if surface.get_capabilities(&adapter).formats.is_empty() {
-                return Err(GpuError::SurfaceUnsupported);
-            }
+        if let Some(surface) = surface
+            && surface.get_capabilities(&adapter).formats.is_empty()
+        {
+            return Err(GpuError::SurfaceUnsupported);
         }
         let supported = adapter.limits();
         // WebGL2's limits everywhere, but buffers as large as the adapter

@@ -284,11 +284,11 @@ impl Renderer {
     /// Uploads the weights of a region (one sample per vertex of the current
     /// mesh); called once per closed boundary, never per slider move.
     pub fn set_weights(&mut self, samples: &[WeightSample]) {
-        if let Some(mesh) = &self.mesh {
-            if samples.len() == mesh.vertex_count {
-                self.queue
-                    .write_buffer(&mesh.weights, 0, bytemuck::cast_slice(samples));
-            }
+        if let Some(mesh) = &self.mesh
+            && samples.len() == mesh.vertex_count
+        {
+            self.queue
+                .write_buffer(&mesh.weights, 0, bytemuck::cast_slice(samples));
         }
     }
 

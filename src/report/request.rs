@@ -199,6 +199,7 @@ fn read(input: &MeshInput) -> Result<(Imported, String), String> {
                 mesh,
                 format: MeshFormat::Obj,
                 welded_vertices: 0,
+                frame: None,
             };
             Ok((imported, "mesh".to_owned()))
         }

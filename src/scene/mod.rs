@@ -73,6 +73,9 @@ pub enum Source {
         name: String,
         /// File units ↔ world.
         placement: Placement,
+        /// The glTF node transform that placed the file's meshes, which an
+        /// export writes back (see [`crate::io::export_in_frame`]).
+        frame: Option<glam::Mat4>,
     },
 }
 
@@ -130,6 +133,7 @@ impl Scene {
             Source::Imported {
                 name: name.into(),
                 placement,
+                frame: imported.frame,
             },
             mesh,
         )
@@ -175,6 +179,15 @@ impl Scene {
         match &self.source {
             Source::Imported { placement, .. } => *placement,
             Source::Builtin(_) => Placement::IDENTITY,
+        }
+    }
+
+    /// The glTF node transform that placed the mesh file's meshes, if it
+    /// was one file with one: an export writes the mesh in that node's frame.
+    pub fn file_frame(&self) -> Option<glam::Mat4> {
+        match &self.source {
+            Source::Imported { frame, .. } => *frame,
+            Source::Builtin(_) => None,
         }
     }
 

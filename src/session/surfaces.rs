@@ -42,7 +42,12 @@ impl Session {
     /// "stl", "ply", "glb" or "gltf"), in the units it was loaded in.
     pub fn export_mesh(&self, format: &str) -> Result<Vec<u8>, SessionError> {
         let format: MeshFormat = format.parse()?;
-        Ok(crate::io::export(&self.scene.export_mesh()?, format))
+        // A glTF file's node transform is written back with the mesh.
+        Ok(crate::io::export_in_frame(
+            &self.scene.export_mesh()?,
+            format,
+            self.scene.file_frame(),
+        ))
     }
 
     /// The mesh file's name, or "" on a built-in surface.

@@ -562,7 +562,7 @@ impl PlateSculpt {
     /// throws with the reason and keeps the region before it.
     #[wasm_bindgen(js_name = setBoundary)]
     pub fn set_boundary(&mut self, points: &[f64]) -> Result<(), JsError> {
-        if points.len() % 3 != 0 {
+        if !points.len().is_multiple_of(3) {
             return Err(JsError::new("boundary points come as x, y, z triples"));
         }
         let points: Vec<glam::DVec3> = points

@@ -3,7 +3,8 @@
 // and by drag-and-drop; a region, apply, undo, redo (buttons and keys);
 // export as a download that parses; broken files refused with the old mesh
 // kept; the force along the surface normal; and glTF as the tools write it
-// (quantized, meshopt-compressed, a .gltf with its .bin), made at setup.
+// (quantized, meshopt- and Draco-compressed, a .gltf with its .bin), made
+// at setup.
 import { describe, it, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs/promises';
@@ -194,11 +195,14 @@ for (const backend of BACKENDS) {
       };
       const source = await sculpt(['bunny.glb'], 'bunny.glb');
       assert.ok(source.region > 20 && source.max > 0, `region of ${source.region} vertices`);
-      // meshoptimizer's decoder is fetched once a file needs it, and only then.
-      const decoders = () => suite.server.log.filter((e) => e.path === 'meshopt-decoder.js').length;
-      for (const [files, decoder] of [[['quantize.glb'], 0], [['gltfpack-cc.glb'], 1], [['meshopt.glb'], 1], [['copy.gltf', 'copy.bin'], 1]]) {
+      // meshoptimizer's decoder and Draco's are each fetched once a file needs it, and only then.
+      const fetched = (name) => suite.server.log.filter((e) => e.path === name).length;
+      for (const [files, meshopt, draco] of [[['quantize.glb'], 0, 0], [['gltfpack-cc.glb'], 1, 0], [['meshopt.glb'], 1, 0], [['copy.gltf', 'copy.bin'], 1, 0], [['draco.glb'], 1, 1]]) {
         const r = await sculpt(files, files[0]);
-        assert.equal(decoders(), decoder, `${files[0]}: meshopt-decoder.js fetched ${decoders()} times`);
+        assert.equal(fetched('meshopt-decoder.js'), meshopt, `${files[0]}: meshopt-decoder.js fetched ${fetched('meshopt-decoder.js')} times`);
+        for (const decoder of ['draco-decoder.js', 'draco-decoder.wasm']) {
+          assert.equal(fetched(decoder), draco, `${files[0]}: ${decoder} fetched ${fetched(decoder)} times`);
+        }
         assert.equal(r.region, source.region, `${files[0]}: the region's vertices`);
         assert.ok(Math.abs(r.max - source.max) <= 1e-3 * source.max, `${files[0]}: largest displacement ${r.max}, the source's ${source.max}`);
       }

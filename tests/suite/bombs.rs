@@ -82,7 +82,7 @@ fn ply_triangle(mut bytes: Vec<u8>, index: u32) -> Vec<u8> {
 /// A GLB of `json` (padded) and `bin`.
 fn glb(json: &str, bin: &[u8]) -> Vec<u8> {
     let mut json = json.as_bytes().to_vec();
-    while json.len() % 4 != 0 {
+    while !json.len().is_multiple_of(4) {
         json.push(b' ');
     }
     let total = 12 + 8 + json.len() + 8 + bin.len();

@@ -59,16 +59,16 @@ fn every_seed_passes_its_targets_checks_and_every_file_seed_is_read() {
         for (name, bytes) in &seeds {
             oracle::run(target, bytes);
             // The file seeds are all good files: each is read.
-            if let Some((file, as_name)) = oracle::file(target, bytes) {
-                if let Err(e) = plate_sculpt::io::import(&file, as_name) {
-                    panic!("the {target} seed {name} is refused: {e}");
-                }
+            if let Some((file, as_name)) = oracle::file(target, bytes)
+                && let Err(e) = plate_sculpt::io::import(&file, as_name)
+            {
+                panic!("the {target} seed {name} is refused: {e}");
             }
         }
         counts.push((target.clone(), seeds.len()));
     }
     let expected = [
-        ("glb", 18),
+        ("glb", 19),
         ("gltf", 2),
         ("link", 11),
         ("obj", 9),

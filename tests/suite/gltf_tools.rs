@@ -1,6 +1,7 @@
 //! glTF files as people's tools write them: the bunny converted by
 //! obj2gltf, then rewritten by gltf-transform (quantize, meshopt, reorder,
-//! unweld, weld, draco, copy to .gltf + .bin) and gltfpack (defaults, -cc).
+//! unweld, weld, draco, copy to .gltf + .bin) and gltfpack (defaults, -cc);
+//! and the CLI's export of them, in the frame of the file's node.
 //! `cargo xtask test` makes them before running these (no copy is
 //! committed) and names their folder in PLATE_SCULPT_GLTF. Run by hand with
 //! `node tests/browser/gltf-fixtures.mjs DIR` (after `npm ci` there) and
@@ -31,8 +32,8 @@ fn import(name: &str) -> Result<Imported, ImportError> {
 
 /// The files that keep the source's vertices, with the bits their
 /// positions were quantized to (gltf-transform's and gltfpack's default,
-/// 14, for the quantizing ones).
-const SAME_VERTICES: [(&str, Option<u32>); 9] = [
+/// 14, for the quantizing ones; Draco's too, inside its stream).
+const SAME_VERTICES: [(&str, Option<u32>); 10] = [
     ("bunny-embedded.gltf", None),
     ("copy.gltf", None),
     ("reorder.glb", None),
@@ -42,6 +43,7 @@ const SAME_VERTICES: [(&str, Option<u32>); 9] = [
     ("meshopt.glb", Some(14)),
     ("gltfpack.glb", Some(14)),
     ("gltfpack-cc.glb", Some(14)),
+    ("draco.glb", Some(14)),
 ];
 
 /// How far a quantized bound may be from the source's: a step of `bits`
@@ -84,25 +86,30 @@ fn every_tools_file_imports_with_the_sources_vertices_and_bounds() {
 /// The CLI's stats for a ring round the top of the bunny's back (y is up),
 /// in the file's units, on the file's own vertices.
 fn deform(path: &Path) -> serde_json::Value {
+    deform_to(path, None)
+}
+
+/// [`deform`], the deformed mesh also written to `out`.
+fn deform_to(path: &Path, out: Option<&Path>) -> serde_json::Value {
     let ring: Vec<String> = (0..7)
         .map(|k| {
             let a = std::f32::consts::TAU * k as f32 / 7.0;
             format!("{},6.1,{}", 2.0 + 1.1 * a.cos(), 1.2 + 1.1 * a.sin())
         })
         .collect();
-    let out = Command::new(env!("CARGO_BIN_EXE_plate-sculpt"))
-        .args(["deform", "--input"])
-        .arg(path)
-        .args([
-            "--boundary",
-            &ring.join(";"),
-            "--refine",
-            "off",
-            "--stats",
-            "-",
-        ])
-        .output()
-        .unwrap();
+    let mut command = Command::new(env!("CARGO_BIN_EXE_plate-sculpt"));
+    command.args(["deform", "--input"]).arg(path).args([
+        "--boundary",
+        &ring.join(";"),
+        "--refine",
+        "off",
+        "--stats",
+        "-",
+    ]);
+    if let Some(out) = out {
+        command.arg("--out").arg(out);
+    }
+    let out = command.output().unwrap();
     assert!(
         out.status.success(),
         "{}: {}",
@@ -131,15 +138,51 @@ fn the_cli_deforms_each_like_the_source() {
     }
 }
 
+/// A GLB of `json` and `bin` (the JSON padded with spaces).
+fn glb(json: &str, bin: &[u8]) -> Vec<u8> {
+    let mut json = json.as_bytes().to_vec();
+    while !json.len().is_multiple_of(4) {
+        json.push(b' ');
+    }
+    let total = 12 + 8 + json.len() + 8 + bin.len();
+    let mut out = b"glTF".to_vec();
+    for word in [2, total, json.len(), 0x4e4f_534a] {
+        out.extend_from_slice(&(word as u32).to_le_bytes());
+    }
+    out.extend_from_slice(&json);
+    for word in [bin.len(), 0x004e_4942] {
+        out.extend_from_slice(&(word as u32).to_le_bytes());
+    }
+    out.extend_from_slice(bin);
+    out
+}
+
+/// A GLB's JSON chunk and BIN chunk (each file here has both, in that order).
+fn chunks(bytes: &[u8]) -> (String, Vec<u8>) {
+    let word = |at: usize| u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap()) as usize;
+    let json = 20 + word(12);
+    let json_text = String::from_utf8(bytes[20..json].to_vec()).unwrap();
+    (json_text, bytes[json + 8..json + 8 + word(json)].to_vec())
+}
+
 #[test]
 #[ignore = "needs the glTF fixtures in PLATE_SCULPT_GLTF (cargo xtask test makes them)"]
-fn draco_and_a_missing_bin_are_refused_by_name() {
-    let draco = import("draco.glb").unwrap_err().to_string();
+fn an_unknown_extension_and_a_missing_bin_are_refused_by_name() {
+    // Draco is read; an extension this program does not know beside it is
+    // refused by name.
+    let bytes = std::fs::read(dir().join("draco.glb")).expect(NEEDS);
+    let (json, bin) = chunks(&bytes);
+    let required = r#""extensionsRequired":["KHR_draco_mesh_compression""#;
+    assert!(json.contains(required), "{json}");
+    let unknown = json.replace(required, &format!("{required},\"EXT_mesh_gpu_instancing\""));
+    let refused = io::import(&glb(&unknown, &bin), "instanced.glb")
+        .unwrap_err()
+        .to_string();
     assert!(
-        draco.starts_with(
-            "draco.glb uses something this program does not read: the glTF extension KHR_draco_mesh_compression"
+        refused.starts_with(
+            "instanced.glb uses something this program does not read: the glTF extension EXT_mesh_gpu_instancing"
         ),
-        "{draco}"
+        "{refused}"
     );
     // The .gltf alone, away from its .bin.
     let alone = std::env::temp_dir().join(format!("plate-sculpt-gltf-{}", std::process::id()));
@@ -165,4 +208,56 @@ fn draco_and_a_missing_bin_are_refused_by_name() {
         "{stderr}"
     );
     std::fs::remove_dir_all(alone).ok();
+}
+
+#[test]
+#[ignore = "needs the glTF fixtures in PLATE_SCULPT_GLTF (cargo xtask test makes them)"]
+fn the_cli_and_the_page_export_glb_in_the_frame_of_the_files_node() {
+    let out = std::env::temp_dir().join(format!("plate-sculpt-frame-{}", std::process::id()));
+    std::fs::create_dir_all(&out).unwrap();
+    let read = |path: &Path| std::fs::read(path).unwrap();
+    // gltf-transform's quantize puts its dequantizing scale and offset on
+    // the node; obj2gltf's bunny has none.
+    let quantized = dir().join("quantize.glb");
+    let frame = io::file_frame(&read(&quantized), "quantize.glb");
+    assert!(frame.is_some());
+    assert_eq!(
+        io::file_frame(&read(&dir().join("bunny.glb")), "bunny.glb"),
+        None
+    );
+    let (from_source, from_quantized) = (out.join("source.glb"), out.join("quantized.glb"));
+    deform_to(&dir().join("bunny.glb"), Some(&from_source));
+    deform_to(&quantized, Some(&from_quantized));
+    assert_eq!(io::file_frame(&read(&from_source), "source.glb"), None);
+    assert_eq!(
+        io::file_frame(&read(&from_quantized), "quantized.glb"),
+        frame
+    );
+    // Placed by it, the deformed vertices are where the source's are.
+    let source = io::import(&read(&from_source), "source.glb").unwrap().mesh;
+    let mesh = io::import(&read(&from_quantized), "quantized.glb")
+        .unwrap()
+        .mesh;
+    let (lo, hi) = source.bounds();
+    let extent = (hi - lo).max_element();
+    assert_eq!(mesh.vertex_count(), source.vertex_count());
+    let (l, h) = mesh.bounds();
+    let tolerance = step(extent, Some(14)) + 1e-5 * extent;
+    assert!(
+        (l - lo).abs().max_element() <= tolerance && (h - hi).abs().max_element() <= tolerance,
+        "bounds {l} {h}, the source's {lo} {hi}"
+    );
+    // The page's export (the session's) keeps it too: the scene holds the
+    // frame the file was read with.
+    let mut session = plate_sculpt::session::Session::new(
+        plate_sculpt::geometry::surfaces::BuiltinSurface::Plane,
+        plate_sculpt::session::view::Viewport::new(400.0, 300.0, 1.0),
+    );
+    session
+        .import_mesh(&read(&quantized), "quantize.glb")
+        .unwrap();
+    assert_eq!(session.scene().file_frame(), frame);
+    let exported = session.export_mesh("glb").unwrap();
+    assert_eq!(io::file_frame(&exported, "page.glb"), frame);
+    std::fs::remove_dir_all(out).ok();
 }

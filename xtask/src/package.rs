@@ -8,12 +8,15 @@ use std::path::Path;
 /// What the package holds, as paths in dist/ (and in the package); the
 /// Python widget ships the same files but the declarations
 /// ([`crate::python`]).
-pub const FILES: [&str; 21] = [
+pub const FILES: [&str; 24] = [
     "plate-sculpt.js",
     "element.js",
     "fetch-mesh.js",
     "meshopt.js",
     "meshopt-decoder.js",
+    "draco.js",
+    "draco-decoder.js",
+    "draco-decoder.wasm",
     "controls.generated.js",
     "view.js",
     "loader.js",

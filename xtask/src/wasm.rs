@@ -252,7 +252,7 @@ pub fn bindgen(
 
 /// The files of www/ that make the product (the benchmark page, the gallery
 /// and the README's screenshot stay behind).
-pub const SHIPPED: [&str; 25] = [
+pub const SHIPPED: [&str; 28] = [
     "index.html",
     "embed.html",
     "embed.js",
@@ -268,6 +268,9 @@ pub const SHIPPED: [&str; 25] = [
     "fetch-mesh.js",
     "meshopt.js",
     "meshopt-decoder.js",
+    "draco.js",
+    "draco-decoder.js",
+    "draco-decoder.wasm",
     "gestures.js",
     "format.js",
     "loader.js",

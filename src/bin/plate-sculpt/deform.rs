@@ -124,7 +124,10 @@ fn request(args: &DeformArgs) -> Result<DeformRequest, String> {
     })
 }
 
-/// Writes the deformed mesh in the format its extension names.
+/// Writes the deformed mesh in the format its extension names; as glTF,
+/// in the frame of the node that placed the input file's mesh, if it was a
+/// glTF file with one (a quantized file's dequantizing transform stays the
+/// node's).
 fn write_mesh(scene: &Scene, path: &Path) -> Result<(), String> {
     let name = path.display().to_string();
     let format = MeshFormat::from_file_name(&name).ok_or_else(|| {
@@ -138,5 +141,6 @@ fn write_mesh(scene: &Scene, path: &Path) -> Result<(), String> {
         )
     })?;
     let mesh = scene.export_mesh().map_err(|e| e.to_string())?;
-    std::fs::write(path, io::export(&mesh, format)).map_err(|e| format!("cannot write {name}: {e}"))
+    std::fs::write(path, io::export_in_frame(&mesh, format, scene.file_frame()))
+        .map_err(|e| format!("cannot write {name}: {e}"))
 }

@@ -15,6 +15,10 @@ pub(super) const BIN_CHUNK: u32 = 0x004e_4942;
 /// gltf-transform write; KHR_ is its ratified successor, the same JSON.
 pub(super) const MESHOPT: [&str; 2] = ["EXT_meshopt_compression", "KHR_meshopt_compression"];
 
+/// The extension name of Draco compression, on a primitive and in
+/// `extensionsRequired`.
+pub(super) const DRACO: &str = "KHR_draco_mesh_compression";
+
 pub(super) fn u32_at(bytes: &[u8], at: usize) -> Option<u32> {
     Some(u32::from_le_bytes(bytes.get(at..at + 4)?.try_into().ok()?))
 }

@@ -156,7 +156,7 @@ fn decode_vertex_buffer(
     size: usize,
     data: &[u8],
 ) -> Result<(), String> {
-    if size == 0 || size > 256 || size % 4 != 0 {
+    if size == 0 || size > 256 || !size.is_multiple_of(4) {
         return Err(format!(
             "has a vertex size of {size} bytes (meshopt's are 4 to 256, in fours)"
         ));
@@ -316,7 +316,7 @@ fn decode_index_buffer(
     size: usize,
     data: &[u8],
 ) -> Result<(), String> {
-    if count % 3 != 0 || (size != 2 && size != 4) {
+    if !count.is_multiple_of(3) || (size != 2 && size != 4) {
         return Err(format!(
             "has {count} triangle corners of {size} bytes (meshopt's are 2 or 4, in threes)"
         ));

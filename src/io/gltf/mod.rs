@@ -9,10 +9,11 @@
 //! Positions may be floats or KHR_mesh_quantization's bytes and shorts
 //! (the node's scale and translation bring them back to the file's units),
 //! sparse, and compressed by EXT_meshopt_compression (decoded by `meshopt`
-//! natively, by www/meshopt.js before the page's module reads it). Skins
-//! and morph targets are ignored: a skinned or morphed mesh is read in its
-//! bind pose. What is not read (Draco, an unknown required extension,
-//! primitives of points or lines only) is refused by name.
+//! natively, by www/meshopt.js before the page's module reads it) or by
+//! KHR_draco_mesh_compression (decoded by `draco` natively, by www/draco.js
+//! in the page). Skins and morph targets are ignored: a skinned or morphed
+//! mesh is read in its bind pose. What is not read (an unknown required
+//! extension, primitives of points or lines only) is refused by name.
 
 mod accessors;
 mod container;
@@ -23,6 +24,10 @@ mod export;
 // JavaScript decoder is fetched only by a page that opens such a file).
 #[cfg(not(target_arch = "wasm32"))]
 mod meshopt;
+// Natively only, for the same reason: the page decodes Draco with Google's
+// draco3d (www/draco.js) before the file reaches the reader.
+#[cfg(not(target_arch = "wasm32"))]
+mod draco;
 
 use super::BufferResolver;
 use super::MAX_TRIANGLES;
@@ -50,10 +55,11 @@ const HARMLESS_PREFIXES: [&str; 4] = [
     "EXT_texture_",
     "KHR_lights_",
 ];
-const IMPLEMENTED: [&str; 3] = [
+const IMPLEMENTED: [&str; 4] = [
     "KHR_mesh_quantization",
     container::MESHOPT[0],
     container::MESHOPT[1],
+    container::DRACO,
 ];
 
 /// Reads the triangles of a GLB file; `resolve` reads the files its
@@ -76,6 +82,23 @@ pub(crate) fn read_gltf(
     read_document(&doc, None, resolve)
 }
 
+/// The world transform that every mesh a glTF file (GLB or JSON) places
+/// shares, when it is not the identity: a quantized file's dequantizing
+/// scale and offset, a model's scale or rotation. What export writes back
+/// as the node's matrix (`None` where the meshes are placed differently,
+/// and for a file this reader refuses).
+pub(crate) fn frame(bytes: &[u8]) -> Option<Mat4> {
+    let json = match container::split_glb(bytes) {
+        Ok((json, _)) => json,
+        Err(_) => bytes.strip_prefix(b"\xef\xbb\xbf").unwrap_or(bytes),
+    };
+    let doc = Json::parse(json).ok()?;
+    let file = Gltf::new(&doc, &[], &[]);
+    let placed = file.placed_meshes().ok()?;
+    let (_, first) = *placed.first()?;
+    (first != Mat4::IDENTITY && placed.iter().all(|&(_, t)| t == first)).then_some(first)
+}
+
 fn read_document(
     doc: &Json,
     bin: Option<&[u8]>,
@@ -91,15 +114,7 @@ fn read_document(
         if IMPLEMENTED.contains(&name) || HARMLESS_PREFIXES.iter().any(|p| name.starts_with(p)) {
             continue;
         }
-        return Err(Problem::Unsupported(
-            if name == "KHR_draco_mesh_compression" {
-                "the glTF extension KHR_draco_mesh_compression (Draco: `gltf-transform copy` \
-             rewrites the file uncompressed, `gltf-transform meshopt` with meshopt, which is read)"
-                    .to_owned()
-            } else {
-                format!("the glTF extension {name}")
-            },
-        ));
+        return Err(Problem::Unsupported(format!("the glTF extension {name}")));
     }
     let buffers = container::load_buffers(doc, bin, resolve)?;
     #[cfg(not(target_arch = "wasm32"))]
@@ -160,6 +175,20 @@ struct Primitive {
     mode: usize,
     position: usize,
     indices: Option<usize>,
+    /// Where its positions and indices are when Draco-compressed.
+    draco: Option<Draco>,
+}
+
+/// A primitive's KHR_draco_mesh_compression: the buffer view of its Draco
+/// stream and the Draco attribute (by unique id) of its positions.
+#[derive(Debug, Clone, Copy)]
+struct Draco {
+    mesh: usize,
+    primitive: usize,
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
+    view: usize,
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
+    position: u32,
 }
 
 /// A buffer view's bytes and stride.
@@ -213,10 +242,12 @@ impl<'a> Gltf<'a> {
             return Ok(known.clone());
         }
         let mut found = Vec::new();
-        for primitive in self
+        for (p, primitive) in self
             .index("meshes", m)?
             .get("primitives")
             .map_or(&[][..], Json::items)
+            .iter()
+            .enumerate()
         {
             let mode = primitive.get("mode").and_then(Json::as_usize).unwrap_or(4);
             if !(4..=6).contains(&mode) {
@@ -235,10 +266,40 @@ impl<'a> Gltf<'a> {
                 ),
                 None => None,
             };
+            let draco = match primitive
+                .get("extensions")
+                .and_then(|e| e.get(container::DRACO))
+            {
+                Some(ext) => {
+                    let bad = |what: &str| {
+                        invalid(format!(
+                            "mesh {m}'s primitive {p} has Draco data with {what}"
+                        ))
+                    };
+                    let view = ext
+                        .get("bufferView")
+                        .and_then(Json::as_usize)
+                        .ok_or_else(|| bad("no buffer view"))?;
+                    let position = ext
+                        .get("attributes")
+                        .and_then(|a| a.get("POSITION"))
+                        .and_then(Json::as_usize)
+                        .and_then(|id| u32::try_from(id).ok())
+                        .ok_or_else(|| bad("no POSITION attribute"))?;
+                    Some(Draco {
+                        mesh: m,
+                        primitive: p,
+                        view,
+                        position,
+                    })
+                }
+                None => None,
+            };
             found.push(Primitive {
                 mode,
                 position,
                 indices,
+                draco,
             });
         }
         let found: Rc<[Primitive]> = found.into();
@@ -302,9 +363,19 @@ impl<'a> Gltf<'a> {
             mode,
             position,
             indices,
+            draco,
         } = primitive;
         let base = mesh.positions.len();
-        let positions = self.positions(position, base)?;
+        let (positions, decoded) = match draco {
+            Some(draco) => {
+                let left = MAX_TRIANGLES.saturating_sub(mesh.triangles.len());
+                let (positions, corners) = self.draco(draco, base, left)?;
+                (positions, Some(corners))
+            }
+            None => (self.positions(position, base)?, None),
+        };
+        // Draco decodes to a list of triangles, whatever the mode says.
+        let mode = if decoded.is_some() { 4 } else { mode };
         let identity = transform == Mat4::IDENTITY;
         for (i, p) in positions.into_iter().enumerate() {
             check_finite(p, "vertex", base + i + 1)?;
@@ -318,15 +389,16 @@ impl<'a> Gltf<'a> {
             mesh.positions.push(p);
         }
         let count = mesh.positions.len() - base;
-        let indices = match indices {
-            Some(a) => {
+        let indices = match (decoded, indices) {
+            (Some(corners), _) => corners,
+            (None, Some(a)) => {
                 // No more indices than the triangles left make: a strip of
                 // byte indices would otherwise list 3 × 256 million corners.
                 let left = MAX_TRIANGLES.saturating_sub(mesh.triangles.len());
                 let most = if mode == 4 { 3 * left + 2 } else { left + 2 };
                 self.indices(a, most)?
             }
-            None => (0..count as u32).collect(),
+            (None, None) => (0..count as u32).collect(),
         };
         let corners: Vec<[u32; 3]> = match mode {
             4 => indices
@@ -539,6 +611,39 @@ impl<'a> Gltf<'a> {
         Ok(positions)
     }
 
+    /// The positions and triangle corners of a Draco-compressed primitive,
+    /// refused if they would take the vertices listed past
+    /// [`MAX_LISTED_VERTICES`](super::MAX_LISTED_VERTICES) or it has more
+    /// than `most_triangles`.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn draco(
+        &self,
+        d: Draco,
+        listed: usize,
+        most_triangles: usize,
+    ) -> Result<(Vec<Vec3>, Vec<u32>), Problem> {
+        let bytes = self.buffer_view(d.view)?.data;
+        let name = format!("mesh {}'s primitive {}", d.mesh, d.primitive);
+        let (positions, corners) = draco::decode(bytes, d.position, most_triangles, &name)?;
+        check_listed(listed, positions.len())?;
+        Ok((positions, corners))
+    }
+
+    /// Refused: in the page's module the page decodes Draco before the
+    /// reader sees the file.
+    #[cfg(target_arch = "wasm32")]
+    fn draco(
+        &self,
+        d: Draco,
+        _listed: usize,
+        _most_triangles: usize,
+    ) -> Result<(Vec<Vec3>, Vec<u32>), Problem> {
+        Err(Problem::Unsupported(format!(
+            "mesh {}'s primitive {} compressed with Draco, which the module alone does not decode (the page's loadMesh decodes it first with Google's draco3d decoder)",
+            d.mesh, d.primitive
+        )))
+    }
+
     /// The indices of accessor `a`, refused if there are more than `most`.
     fn indices(&self, a: usize, most: usize) -> Result<Vec<u32>, Problem> {
         let accessor = self.accessor_members(a)?;
@@ -601,7 +706,7 @@ mod tests {
     /// A GLB of `json` and `bin`, chunks padded as the spec asks.
     fn glb(json: &str, bin: &[u8]) -> Vec<u8> {
         let mut json = json.as_bytes().to_vec();
-        while json.len() % 4 != 0 {
+        while !json.len().is_multiple_of(4) {
             json.push(b' ');
         }
         let mut out = Vec::new();
@@ -659,18 +764,6 @@ mod tests {
                 name: "a.bin".into(),
                 detail: "not given".into()
             }
-        );
-        let draco = TRIANGLE.replace(
-            "NODES",
-            r#","extensionsRequired":["KHR_draco_mesh_compression"]"#,
-        );
-        assert_eq!(
-            read(&glb(&draco, &triangle_bin())).unwrap_err(),
-            Problem::Unsupported(
-                "the glTF extension KHR_draco_mesh_compression (Draco: `gltf-transform copy` \
-                 rewrites the file uncompressed, `gltf-transform meshopt` with meshopt, which is read)"
-                    .into()
-            )
         );
         let unknown = TRIANGLE.replace(
             "NODES",
@@ -730,10 +823,116 @@ mod tests {
         );
     }
 
+    /// This program's deformed plane (the fuzz seed plate-sculpt-plane.glb)
+    /// rewritten by `gltf-transform draco` (positions
+    /// quantized to 14 bits inside the Draco stream), a fuzz seed.
+    #[cfg(not(target_arch = "wasm32"))]
+    const DRACO_PLANE: &[u8] =
+        include_bytes!("../../../tests/fuzz/seeds/glb/gltf-transform-draco-plane.glb");
+
+    /// The JSON and the BIN chunk of a GLB, and where the Draco stream of
+    /// its first buffer view sits in the BIN chunk.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn draco_parts(bytes: &[u8]) -> (String, Vec<u8>, std::ops::Range<usize>) {
+        let (json, bin) = container::split_glb(bytes).unwrap();
+        let doc = Json::parse(json).unwrap();
+        let primitive = &doc.get("meshes").unwrap().items()[0]
+            .get("primitives")
+            .unwrap()
+            .items()[0];
+        let v = primitive
+            .get("extensions")
+            .and_then(|e| e.get(container::DRACO))
+            .and_then(|d| d.get("bufferView"))
+            .and_then(Json::as_usize)
+            .unwrap();
+        let view = &doc.get("bufferViews").unwrap().items()[v];
+        let number = |key| view.get(key).and_then(Json::as_usize).unwrap_or(0);
+        let start = number("byteOffset");
+        let json = String::from_utf8(json.to_vec()).unwrap();
+        (
+            json,
+            bin.unwrap().to_vec(),
+            start..start + number("byteLength"),
+        )
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    #[test]
+    fn reads_draco_like_its_source() {
+        let source = read(include_bytes!(
+            "../../../tests/fuzz/seeds/glb/plate-sculpt-plane.glb"
+        ))
+        .unwrap();
+        let mesh = read(DRACO_PLANE).unwrap();
+        assert_eq!(mesh.positions.len(), 16);
+        assert_eq!(mesh.triangles.len(), 18);
+        // Every vertex of the source within a 14-bit step of the plane's
+        // 6 units, and back: the same vertices, reordered by the encoder.
+        let step = 6.0 / ((1 << 13) - 1) as f32;
+        let near = |a: &[Vec3], b: &[Vec3]| {
+            a.iter()
+                .all(|p| b.iter().any(|q| (*p - *q).abs().max_element() <= step))
+        };
+        assert!(near(&mesh.positions, &source.positions));
+        assert!(near(&source.positions, &mesh.positions));
+    }
+
+    /// A cut or corrupted Draco stream is a one-line error, never a panic;
+    /// so is a POSITION naming an attribute the stream has not.
+    #[cfg(not(target_arch = "wasm32"))]
+    #[test]
+    fn refuses_cut_and_corrupted_draco_streams_in_one_line() {
+        let (json, bin, stream) = draco_parts(DRACO_PLANE);
+        let cut = |at: usize| {
+            let mut bin = bin.clone();
+            bin[stream.start + at..stream.end].fill(0);
+            bin
+        };
+        let message = |result: Result<RawMesh, Problem>| match result {
+            Ok(_) => None,
+            Err(Problem::Invalid(m) | Problem::Unsupported(m) | Problem::Truncated(m)) => {
+                assert!(!m.contains('\n'), "{m}");
+                Some(m)
+            }
+            Err(other) => Some(format!("{other:?}")),
+        };
+        let truncated = message(read(&glb(&json, &cut(stream.len() / 2)))).unwrap();
+        assert!(
+            truncated.starts_with("mesh 0's primitive 0's Draco data cannot be decoded: "),
+            "{truncated}"
+        );
+        // Cut at every length, and every byte of the stream flipped: each
+        // decodes or is refused, and none panics.
+        for at in 0..stream.len() {
+            message(read(&glb(&json, &cut(at))));
+            for flip in [0x01, 0x80, 0xff] {
+                let mut bin = bin.clone();
+                bin[stream.start + at] ^= flip;
+                message(read(&glb(&json, &bin)));
+            }
+        }
+        // A stream of more triangles than are left is refused before its
+        // arrays are made.
+        assert_eq!(
+            draco::decode(&bin[stream.clone()], 0, 10, "it"),
+            Err(Problem::TooManyTriangles)
+        );
+        let renamed = json.replace(r#""POSITION":0,"NORMAL":1}"#, r#""POSITION":7,"NORMAL":1}"#);
+        assert_ne!(renamed, json);
+        assert_eq!(
+            read(&glb(&renamed, &bin)).unwrap_err(),
+            Problem::Invalid(
+                "mesh 0's primitive 0's Draco data has no attribute 7, which its POSITION names"
+                    .into()
+            )
+        );
+    }
+
     #[test]
     fn writes_aligned_chunks_and_position_bounds() {
         let mesh = crate::geometry::surfaces::BuiltinSurface::Plane.tessellate(1);
-        let bytes = write_glb(&mesh);
+        let bytes = write_glb(&mesh, None);
         assert_eq!(u32_at(&bytes, 8), Some(bytes.len() as u32));
         let json_len = u32_at(&bytes, 12).unwrap() as usize;
         assert_eq!(json_len % 4, 0);
@@ -926,14 +1125,84 @@ mod tests {
         );
     }
 
+    /// A quantized file (shorts, the dequantizing scale and offset on its
+    /// node) under a rotated, moved parent: export keeps the nodes' world
+    /// transform as the node's matrix and writes the positions in its frame.
+    #[test]
+    fn export_keeps_the_files_node_transform() {
+        let mut bin = Vec::new();
+        for p in [
+            [0u16, 0, 0],
+            [16383, 0, 0],
+            [0, 16383, 8000],
+            [9000, 9000, 300],
+        ] {
+            for c in p {
+                bin.extend_from_slice(&c.to_le_bytes());
+            }
+            bin.extend_from_slice(&[0, 0]);
+        }
+        for i in [0u16, 1, 2, 1, 3, 2] {
+            bin.extend_from_slice(&i.to_le_bytes());
+        }
+        let json = r#"{"asset":{"version":"2.0"},"extensionsRequired":["KHR_mesh_quantization"],
+            "buffers":[{"byteLength":44}],
+            "bufferViews":[{"buffer":0,"byteLength":32,"byteStride":8},{"buffer":0,"byteOffset":32,"byteLength":12}],
+            "accessors":[{"bufferView":0,"componentType":5123,"count":4,"type":"VEC3"},
+                         {"bufferView":1,"componentType":5123,"count":6,"type":"SCALAR"}],
+            "meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],
+            "scenes":[{"nodes":[0]}],"nodes":[
+              {"rotation":[0,0,0.38268343,0.9238795],"translation":[1,2,3],"children":[1]},
+              {"mesh":0,"translation":[-1,0,5],"scale":[0.00061,0.00122,0.00061]}]}"#;
+        let file = glb(json, &bin);
+        let imported = crate::io::import(&file, "q.glb").unwrap().mesh;
+        let frame = crate::io::file_frame(&file, "q.glb").unwrap();
+        let parent = Mat4::from_rotation_translation(
+            Quat::from_xyzw(0.0, 0.0, 0.38268343, 0.9238795).normalize(),
+            Vec3::new(1.0, 2.0, 3.0),
+        );
+        let child = Mat4::from_scale_rotation_translation(
+            Vec3::new(0.00061, 0.00122, 0.00061),
+            Quat::IDENTITY,
+            Vec3::new(-1.0, 0.0, 5.0),
+        );
+        assert_eq!(frame, parent * child);
+        for format in [crate::io::MeshFormat::Glb, crate::io::MeshFormat::Gltf] {
+            let name = format!("out.{}", format.extension());
+            let out = crate::io::export_in_frame(&imported, format, Some(frame));
+            // The exported node carries the transform, exactly.
+            assert_eq!(crate::io::file_frame(&out, &name), Some(frame));
+            let back = crate::io::import(&out, &name).unwrap().mesh;
+            let (lo, hi) = imported.bounds();
+            let extent = (hi - lo).max_element();
+            for (a, b) in imported.positions().iter().zip(back.positions()) {
+                assert!((*a - *b).abs().max_element() <= 1e-6 * extent, "{a} {b}");
+            }
+            assert_eq!(back.triangles(), imported.triangles());
+            // In the node's frame the positions are the file's shorts again.
+            if format == crate::io::MeshFormat::Glb {
+                let bin = container::split_glb(&out).unwrap().1.unwrap();
+                let second: Vec<f32> = bin[12..24]
+                    .chunks_exact(4)
+                    .map(|c| f32::from_le_bytes(c.try_into().unwrap()))
+                    .collect();
+                let error = (Vec3::from_slice(&second) - Vec3::new(16383.0, 0.0, 0.0)).length();
+                assert!(error < 0.01, "{second:?}");
+            }
+        }
+        // Without a frame (or with the identity) the node has none.
+        let plain = crate::io::export_in_frame(&imported, crate::io::MeshFormat::Glb, None);
+        assert_eq!(crate::io::file_frame(&plain, "out.glb"), None);
+    }
+
     #[test]
     fn exports_gltf_with_an_embedded_buffer_that_reads_back() {
         let mesh = crate::geometry::surfaces::BuiltinSurface::Plane.tessellate(1);
-        let text = write_gltf(&mesh);
+        let text = write_gltf(&mesh, None);
         assert!(text.starts_with(b"{\"asset\""));
         let back = read_gltf(&text, &mut |_| Err("none".into())).unwrap();
         assert_eq!(back.positions, mesh.positions());
-        let glb = read(&write_glb(&mesh)).unwrap();
+        let glb = read(&write_glb(&mesh, None)).unwrap();
         assert_eq!(glb.triangles, back.triangles);
     }
 }

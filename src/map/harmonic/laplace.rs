@@ -222,10 +222,8 @@ pub(super) fn factor_and_solve(
     rhs: &Mat<f64>,
     symmetric: bool,
 ) -> Result<Mat<f64>, HarmonicError> {
-    if symmetric {
-        if let Ok(llt) = matrix.sp_cholesky(faer::Side::Lower) {
-            return Ok(llt.solve(rhs));
-        }
+    if symmetric && let Ok(llt) = matrix.sp_cholesky(faer::Side::Lower) {
+        return Ok(llt.solve(rhs));
     }
     let lu = matrix
         .sp_lu()

@@ -126,14 +126,14 @@ pub fn curvatures(mesh: &PlateMesh, w: &[f64], edge: Edge) -> Vec<Curvature> {
             let shift = (laplacian - kv.xx - kv.yy) / 2.0;
             kv.xx += shift;
             kv.yy += shift;
-        } else if edge == Edge::Clamped {
-            if let Some(normal) = boundary_normal(mesh, &adjacency, &geometry, v) {
-                *kv = Curvature {
-                    xx: laplacian * normal.x * normal.x,
-                    yy: laplacian * normal.y * normal.y,
-                    xy: laplacian * normal.x * normal.y,
-                };
-            }
+        } else if edge == Edge::Clamped
+            && let Some(normal) = boundary_normal(mesh, &adjacency, &geometry, v)
+        {
+            *kv = Curvature {
+                xx: laplacian * normal.x * normal.x,
+                yy: laplacian * normal.y * normal.y,
+                xy: laplacian * normal.x * normal.y,
+            };
         }
     }
     k

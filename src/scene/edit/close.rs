@@ -232,12 +232,12 @@ impl Scene {
             .or(self.mesh.chart())
             .unwrap_or_default();
         let mut dense = None;
-        if let (MapKind::Radial, Ok(map)) = (kind, &chart.radial) {
-            if !mirrored {
-                let mut weights = buffers.take().unwrap_or_else(|| Weights::none(0));
-                weights.recompute(&self.mesh, vertex_chart, map);
-                dense = Some(weights);
-            }
+        if let (MapKind::Radial, Ok(map)) = (kind, &chart.radial)
+            && !mirrored
+        {
+            let mut weights = buffers.take().unwrap_or_else(|| Weights::none(0));
+            weights.recompute(&self.mesh, vertex_chart, map);
+            dense = Some(weights);
         }
         let (targets, target_chart, rho) = match (&chart.faces, kind, &chart.radial) {
             // A mesh region covers its own triangles' vertices.

@@ -94,7 +94,7 @@ pub fn glb_file(data: &[u8]) -> Vec<u8> {
 /// A GLB holding `json` (padded with spaces) and, unless empty, `bin`.
 pub fn glb(json: &[u8], bin: &[u8]) -> Vec<u8> {
     let mut json = json.to_vec();
-    while json.len() % 4 != 0 {
+    while !json.len().is_multiple_of(4) {
         json.push(b' ');
     }
     let bin_chunk = if bin.is_empty() { 0 } else { 8 + bin.len() };
