@@ -1,7 +1,11 @@
 //! The exact plate solver: triangulating a disk, then assembling,
 //! analysing, factoring and solving its clamped bilaplacian at about 16k,
 //! 65k and 250k unknowns (per-stage medians printed after each size), and
-//! carrying φ to a display mesh with the point locator (ns per point).
+//! carrying φ to a display mesh with the point locator (ns per point);
+//! and a worker's job on the disk at 20k and 65k solve vertices, first
+//! (meshing, factoring, solving, moments, reading at 7 800 display points)
+//! and again with only its painted load changed (the kept factor: two
+//! triangular solves, the moments and the reading).
 //! Run with `cargo bench --bench exact`. In a debug build (`cargo test
 //! --all-targets` runs each benchmark once) only the smallest size runs.
 
@@ -113,5 +117,72 @@ fn locate(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, triangulate, solve, locate);
+/// A worker's job on the unit disk of the plane: the exact plate at
+/// `vertices` solve vertices, read at a grid of display points.
+fn disk_job(vertices: u32) -> plate_sculpt::solve::RegionJob {
+    use plate_sculpt::geometry::sculpted::SculptedSurface;
+    use plate_sculpt::geometry::surfaces::BuiltinSurface;
+    use plate_sculpt::solve::job::Domain;
+    let polygon: Vec<DVec2> = (0..128)
+        .map(|k| DVec2::from_angle(std::f64::consts::TAU * k as f64 / 128.0))
+        .collect();
+    let targets = (0..100)
+        .flat_map(|i| (0..100).map(move |j| DVec2::new(i as f64, j as f64) / 50.0 - 1.0))
+        .filter(|p| p.length() < 0.999)
+        .collect();
+    plate_sculpt::solve::RegionJob {
+        generation: 1,
+        part: 0,
+        harmonic: false,
+        exact: true,
+        domain: Domain::Chart {
+            polygon,
+            surface: SculptedSurface::new(BuiltinSurface::Plane, 8),
+        },
+        targets,
+        solve_vertices: vertices,
+        support: Default::default(),
+        large: None,
+        paint: Default::default(),
+    }
+}
+
+fn repaint(c: &mut Criterion) {
+    use plate_sculpt::plate::{Dab, PaintedLoad};
+    use plate_sculpt::solve::run::{Runner, run};
+    let mut group = c.benchmark_group("exact-job");
+    group.sample_size(10);
+    let sizes: &[(u32, &str)] = if cfg!(debug_assertions) {
+        &[(2_000, "2k")]
+    } else {
+        &[(20_000, "20k"), (65_500, "65k")]
+    };
+    for &(vertices, label) in sizes {
+        let job = disk_job(vertices);
+        group.bench_function(BenchmarkId::new("first", label), |b| {
+            b.iter(|| run(black_box(&job), None, &mut |_| true).unwrap())
+        });
+        let mut runner = Runner::default();
+        runner.run(&job, None, &mut |_| true).unwrap();
+        let mut strokes = 0u32;
+        group.bench_function(BenchmarkId::new("repaint", label), |b| {
+            b.iter(|| {
+                strokes += 1;
+                let mut painted = job.clone();
+                painted.paint = PaintedLoad::new(vec![Dab {
+                    at: glam::DVec3::ZERO,
+                    radius: 0.3,
+                    amount: 0.25 * strokes as f64,
+                }])
+                .unwrap();
+                runner
+                    .run(black_box(&painted), None, &mut |_| true)
+                    .unwrap()
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, triangulate, solve, locate, repaint);
 criterion_main!(benches);

@@ -43,6 +43,7 @@ fn way(c: &mut Criterion) {
         in_plane: InPlane::Held,
         material: Material::new(10_000.0, 0.3, 0.1).unwrap(),
         load: 10.0,
+        load_shape: None,
         initial_height: None,
     };
     let mut group = c.benchmark_group("large-deflection");

@@ -1,6 +1,6 @@
 //! Names that pick one of a fixed list (surfaces, force directions, file
 //! formats, figures): the one error every shell shows when a name is not
-//! on its list, with the list.
+//! on its list, with the list; and numbers as those words show them.
 
 /// A name that is none of the choices, said the same way everywhere:
 /// `unknown surface "teapot"; choose one of plane, dome, …`.
@@ -45,6 +45,25 @@ pub fn lookup<T: Copy>(
         .copied()
         .find(|&item| name_of(item) == name)
         .ok_or_else(|| UnknownName::new(what, name, all.iter().map(|&item| name_of(item))))
+}
+
+/// A number in at most 7 significant digits, without exponent or trailing zeros.
+pub fn short_number(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return "0".into();
+    }
+    let digits = (6 - v.abs().log10().floor() as i32).clamp(0, 12) as usize;
+    let text = format!("{v:.digits$}");
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        &text
+    };
+    if text == "-0" {
+        "0".into()
+    } else {
+        text.to_string()
+    }
 }
 
 #[cfg(test)]

@@ -3,12 +3,20 @@
 //! a region first needs a solve (the exact plate, a harmonic map), and runs
 //! in a Web Worker so that the page stays responsive. It takes a job's
 //! bytes and gives back the answer's ([`crate::solve::job`]); all the rules
-//! are [`crate::solve::run`]'s, tested natively.
+//! are [`crate::solve::run`]'s, tested natively. It keeps one
+//! [`Runner`] for its lifetime, so that a job for the region it last
+//! solved that differs only in its load reuses that solve's factor.
 
 use crate::solve::RegionJob;
-use crate::solve::run::{Progress, run};
+use crate::solve::run::{Progress, Runner};
 use js_sys::{Function, Reflect};
+use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
+
+thread_local! {
+    /// What the last job built (a worker runs one job at a time).
+    static RUNNER: RefCell<Runner> = RefCell::new(Runner::default());
+}
 
 /// Runs the job in `job` (the bytes `PlateSculpt.jobs()` gave) and returns
 /// the answer's bytes for `PlateSculpt.finishSolve`. `progress(fraction,
@@ -25,7 +33,8 @@ pub fn solve(job: &[u8], progress: &Function) -> Result<Vec<u8>, JsError> {
         );
         true
     };
-    run(&job, Some(now), &mut report)
+    RUNNER
+        .with(|runner| runner.borrow_mut().run(&job, Some(now), &mut report))
         .map(|solution| solution.encode())
         .map_err(|failure| JsError::new(&failure.message))
 }

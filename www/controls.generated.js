@@ -20,7 +20,8 @@ export const SETTINGS = Object.freeze([
   { key: "inplane", label: "In-plane edge", kind: "choice", min: null, max: null, step: null, default: "held", choices: ["held", "sliding"], group: null, link: "inplane", attribute: "inplane", flag: "inplane", empty: null },
   { key: "map", label: "disk map", kind: "choice", min: null, max: null, step: null, default: "auto", choices: ["auto", "radial", "harmonic"], group: null, link: "map", attribute: "map", flag: "map", empty: null },
   { key: "mirror", label: "mirror plane", kind: "choice", min: null, max: null, step: null, default: "off", choices: ["off", "x", "y", "z"], group: null, link: "mirror", attribute: "mirror", flag: "mirror", empty: "the surface's own plane" },
-  { key: "tool", label: "Tool", kind: "choice", min: null, max: null, step: null, default: "points", choices: ["points", "lasso", "circle"], group: null, link: "tool", attribute: "tool", flag: null, empty: null },
+  { key: "tool", label: "Tool", kind: "choice", min: null, max: null, step: null, default: "points", choices: ["points", "lasso", "circle", "load"], group: null, link: "tool", attribute: "tool", flag: null, empty: null },
+  { key: "brush", label: "Brush radius", kind: "number", min: 0.05, max: 2, step: 0.05, default: "0.4", choices: [], group: null, link: "brush", attribute: "brush-radius", flag: null, empty: null },
   { key: "refine", label: "refinement", kind: "choice-or-count", min: null, max: null, step: null, default: "auto", choices: ["auto", "off"], group: null, link: null, attribute: null, flag: "refine", empty: null },
 ]);
 
@@ -32,6 +33,7 @@ export const SETTING_ATTRIBUTES = Object.freeze({
   "map": "map",
   "mirror": "mirror",
   "tool": "tool",
+  "brush-radius": "brush",
 });
 
 /** The setting called `key`. */
@@ -73,4 +75,5 @@ export const READOUTS = Object.freeze([
   "stress",
   "membrane",
   "validity",
+  "load",
 ]);

@@ -108,6 +108,7 @@ export function bindControls(view, { attempt, showAlert }) {
     close: ['Cannot close the boundary', () => view.close()],
     'undo-point': ['Cannot remove the point', () => view.removeLastPoint()],
     clear: ['Cannot clear', () => view.clear()],
+    'reset-load': ['Cannot reset the load', () => view.resetLoad()],
   };
   for (const [id, [what, action]] of Object.entries(buttons)) $(id).addEventListener('click', () => attempt(what, action));
 
@@ -147,6 +148,7 @@ export function enableButtons(r) {
   $('undo').disabled = r.undo === 0;
   $('redo').disabled = r.redo === 0;
   $('reset').disabled = r.undo === 0;
+  $('reset-load').disabled = !r.closed;
 }
 
 /** The page's controls of the setting `key` (of every setting without one). */

@@ -6,6 +6,8 @@
 export const DRAG_THRESHOLD = 4;
 /** A press held this long without moving closes the boundary (touch has no Enter). */
 export const LONG_PRESS_MS = 600;
+/** CSS pixels of a brush stroke's travel between two dabs of the load. */
+export const BRUSH_SPACING = 8;
 /** Camera steps for the keyboard. */
 const KEY_ORBIT_PX = 12;
 const KEY_ZOOM = 1.15;
@@ -42,8 +44,10 @@ export function keyAction(event) {
  * (true when a press takes the handle; its moves then go to `pull(x, y)`
  * and its release to `release()`), `hover(x, y)` for moves without a
  * press, and the strokes of the tool `tool()` names: `preview(points)`
- * while drawing, then `lasso(points)` or `circle(centre, edge)`. `listen(target, type, handler,
- * options)` adds a listener that the caller removes later.
+ * while drawing, then `lasso(points)` or `circle(centre, edge)`; the load
+ * tool's `paint(x, y, remove)` at the press and every few pixels of its
+ * drag (false ends the stroke). `listen(target, type, handler, options)`
+ * adds a listener that the caller removes later.
  */
 export class Gestures {
   #canvas;
@@ -91,6 +95,14 @@ export class Gestures {
       // The lasso and the circle draw with a plain press; Alt (or a second
       // button) still orbits.
       const tool = this.#handlers.tool();
+      // The load brush paints with a plain press and takes away with Alt;
+      // Ctrl or a second button orbits.
+      if (tool === 'load' && event.button === 0 && !event.ctrlKey && !event.metaKey) {
+        press.brush = { remove: event.altKey, last: at };
+        if (!this.#handlers.paint(...at, event.altKey)) press.brush = null;
+        press.moved = true; // a brush stroke is never a click
+        return;
+      }
       if ((tool === 'lasso' || tool === 'circle') && event.button === 0 && !event.altKey && !event.ctrlKey && !event.metaKey) {
         press.stroke = [at];
         press.tool = tool;
@@ -122,6 +134,18 @@ export class Gestures {
       const [px, py] = this.#press.pulled;
       this.#press.pulled = [px + rate * (event.clientX - last.x), py + rate * (event.clientY - last.y)];
       this.#handlers.pull(...this.#press.pulled);
+      this.#pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
+      return;
+    }
+    if (this.#press?.brush !== undefined) {
+      const brush = this.#press.brush;
+      const at = [event.clientX - box.left, event.clientY - box.top];
+      // A dab every few pixels of travel: overlapping dabs build the load
+      // up evenly along the stroke.
+      if (brush && Math.hypot(at[0] - brush.last[0], at[1] - brush.last[1]) >= BRUSH_SPACING) {
+        brush.last = at;
+        if (!this.#handlers.paint(...at, brush.remove)) this.#press.brush = null;
+      }
       this.#pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
       return;
     }

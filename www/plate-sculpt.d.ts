@@ -8,9 +8,9 @@ export type { Readouts, Plate, MappingView, Profile };
 
 // generated from src/scene/controls.rs: settings (regenerate: PLATE_SCULPT_REGENERATE=1 cargo test --test suite generated)
 /** A setting's key (`SETTINGS` in controls.generated.js). */
-export type SettingKey = 'E' | 'nu' | 'h' | 'q' | 'dir' | 'model' | 'edge' | 'inplane' | 'map' | 'mirror' | 'tool' | 'refine';
+export type SettingKey = 'E' | 'nu' | 'h' | 'q' | 'dir' | 'model' | 'edge' | 'inplane' | 'map' | 'mirror' | 'tool' | 'brush' | 'refine';
 /** The element's attributes that set a setting. */
-export type SettingAttribute = 'model' | 'edge' | 'inplane' | 'map' | 'mirror' | 'tool';
+export type SettingAttribute = 'model' | 'edge' | 'inplane' | 'map' | 'mirror' | 'tool' | 'brush-radius';
 /** The values each setting takes, as `set(key, value)` takes them. */
 export interface SettingValues {
   /** Young's modulus E (> 0). Default 10000. */
@@ -33,8 +33,10 @@ export interface SettingValues {
   map: 'auto' | 'radial' | 'harmonic';
   /** Deforms the boundary's mirror image too, across the plane x = 0, y = 0 or z = 0 through the surface's (or the mesh's) centre. Default off. */
   mirror: 'off' | 'x' | 'y' | 'z' | '';
-  /** How the pointer draws a boundary: points (a click each), lasso (press and draw round the region in one stroke, closed on release) or circle (press at the centre, drag out the radius; built-in surfaces). Default points. */
-  tool: 'points' | 'lasso' | 'circle';
+  /** How the pointer draws a boundary: points (a click each), lasso (press and draw round the region in one stroke, closed on release) or circle (press at the centre, drag out the radius; built-in surfaces); or load: brush over the closed region to paint pressure on it (Alt takes it away), which the exact and large-deflection plates answer. Default points. */
+  tool: 'points' | 'lasso' | 'circle' | 'load';
+  /** The load brush's radius, in the surface's units (built-in surfaces are 6 units across; a mesh file is placed to fit the view). Default 0.4. */
+  brush: number | string;
   /** How a small region on a mesh file is refined before it deforms: to 1500 vertices where it has fewer, not at all, or to this many vertices. Default auto. */
   refine: 'auto' | 'off' | number | `${number}`;
 }
@@ -178,6 +180,14 @@ export class PlateSculptView extends EventTarget {
   setBoundary(points: [number, number, number][]): void;
   removeLastPoint(): boolean;
   clear(): void;
+  /** Paints one dab of the load brush at (x, y) (CSS pixels), or with `remove` takes one away; false when it misses the surface. Throws without a closed region or under a model of a uniform load. */
+  paintLoad(x: number, y: number, remove?: boolean): boolean;
+  /** Goes back to the uniform load q. */
+  resetLoad(): void;
+  /** Dabs of the painted load (0: uniform). */
+  readonly loadDabs: number;
+  /** Main-thread milliseconds each of the last brush dabs took (at most 256), newest last. */
+  readonly paintTimes: number[];
   apply(): void;
   undo(): boolean;
   redo(): boolean;

@@ -38,6 +38,10 @@ export class PlateSculptView extends EventTarget {
   #destroyed = false;
   #holding = false;
   #released = false;
+  /** Whether the load brush's outline is shown. */
+  #brushShown = false;
+  /** Main-thread milliseconds of each of the last brush dabs (the load tool). */
+  #paintMs = [];
   /** On WebGL2, while released: the extension that lost the context, and the event's arrival. */
   #lostContext = null;
   #alt = '';
@@ -105,6 +109,7 @@ export class PlateSculptView extends EventTarget {
       release: () => this.#grab(false),
       hover: (x, y) => {
         if (this.#grabbed) return;
+        this.#brush(x, y);
         const on = this.#session.onHandle(x, y);
         if (on === this.#hovered) return;
         this.#hovered = on;
@@ -120,6 +125,15 @@ export class PlateSculptView extends EventTarget {
       },
       lasso: (points) => this.#input('Cannot close the lasso', (s) => s.lasso(Float32Array.from(points.flat()))),
       circle: ([cx, cy], [ex, ey]) => this.#input('Cannot close the circle', (s) => s.circle(cx, cy, ex, ey)),
+      // The load brush: a dab where the pointer is; a refusal ends the stroke.
+      paint: (x, y, remove) => {
+        this.#brush(x, y);
+        const started = performance.now();
+        const painted = this.#input('Cannot paint the load', (s) => s.paintLoad(x, y, remove));
+        this.#paintMs.push(performance.now() - started);
+        if (this.#paintMs.length > 256) this.#paintMs.shift();
+        return painted !== undefined;
+      },
       // A long press closes the boundary, where there is no Enter key.
       longPress: () => {
         if (this.readouts().points < 3) return false;
@@ -334,6 +348,19 @@ export class PlateSculptView extends EventTarget {
   setBoundary(points) { return this.#edit((s) => s.setBoundary(Float64Array.from(points.flat()))); }
   removeLastPoint() { return this.#edit((s) => s.removeLastPoint()); }
   clear() { return this.#edit((s) => s.clearBoundary()); }
+  /**
+   * Paints one dab of the load brush where (x, y) (CSS pixels) meets the
+   * surface, or with `remove` takes one away; false when it misses. Throws
+   * without a closed region or under a model of a uniform load.
+   * @returns {boolean}
+   */
+  paintLoad(x, y, remove = false) { return this.#edit((s) => s.paintLoad(x, y, remove)); }
+  /** Goes back to the uniform load q. */
+  resetLoad() { return this.#edit((s) => s.resetLoad()); }
+  /** Dabs of the painted load (0: uniform). */
+  get loadDabs() { return this.#session.loadDabs; }
+  /** Main-thread milliseconds each of the last brush dabs took (at most 256), newest last. */
+  get paintTimes() { return [...this.#paintMs]; }
   apply() { return this.#edit((s) => s.apply()); }
   undo() { return this.#edit((s) => s.undo()); }
   redo() { return this.#edit((s) => s.redo()); }
@@ -522,6 +549,15 @@ export class PlateSculptView extends EventTarget {
       this.#fail(error, doing);
       return undefined;
     }
+  }
+
+  /** The load brush's outline under the pointer, with the tool load (hidden otherwise). */
+  #brush(x, y) {
+    const on = this.#session.setting('tool') === 'load';
+    if (!on && !this.#brushShown) return;
+    this.#brushShown = on && this.#session.previewBrush(x, y);
+    if (!on) this.#session.previewStroke(new Float32Array());
+    this.requestRender();
   }
 
   /** Takes (or lets go of) the handle O: drawn larger meanwhile. */

@@ -21,6 +21,7 @@ library's settings table; ``settings()`` lists them.
 
 from __future__ import annotations
 
+import json
 import os
 from typing import Any, Dict, List, Optional, Tuple
 
@@ -122,6 +123,7 @@ def deform(
     compare: bool = False,
     exact: bool = False,
     query: Any = None,
+    load: Any = None,
     **settings: Any,
 ) -> Deformation:
     """Deform the region inside a boundary, as ``plate-sculpt deform`` does.
@@ -151,6 +153,11 @@ def deform(
             implies ``compare``.
         query: (j, 3) array-like of surface points: the stats gain ``query``,
             the displacement there from the disk map itself (as ``--query``).
+        load: a painted load, as ``--load`` reads it: a list of brush dabs
+            ``{"at": [x, y, z], "radius": r, "amount": a}`` (or ``{"dabs":
+            [...]}``), each adding ``a`` times q under the bump (1 - d²/r²)²
+            round its point; the exact and large models answer it, and the
+            stats' ``load`` gives its total and largest pressure.
         **settings: the settings table's ({settings_names}):
 
 {settings_doc}
@@ -177,11 +184,21 @@ def deform(
         compare=compare,
         exact=exact,
         query=None if query is None else np.asarray(query, dtype=np.float64),
+        load=None if load is None else json.dumps(load, default=_plain),
         **_mesh_arguments(vertices, faces, input),
         # A setting left at None is not given (the table's default holds).
         **{k: v for k, v in settings.items() if v is not None},
     )
     return Deformation(native)
+
+
+def _plain(value: Any) -> Any:
+    """numpy arrays and scalars in a load, as JSON takes them."""
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    raise TypeError(f"load: {type(value).__name__} is not a number or a list")
 
 
 def solve_exact(

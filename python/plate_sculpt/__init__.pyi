@@ -1,7 +1,7 @@
 """Type hints of plate_sculpt (the settings keywords: tests/python checks them against settings())."""
 
 import os
-from typing import Any, Dict, List, Literal, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Literal, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -51,6 +51,7 @@ def deform(
     compare: bool = False,
     exact: bool = False,
     query: Optional[_Points] = None,
+    load: Optional[Union[Sequence[Mapping[str, Any]], Mapping[str, Any]]] = None,
     E: Optional[float] = None,
     nu: Optional[float] = None,
     h: Optional[float] = None,

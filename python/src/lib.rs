@@ -157,6 +157,8 @@ fn request(
         settings: given,
         compare,
         solve_vertices,
+        // `deform` sets the painted load from its own argument.
+        load: Vec::new(),
     })
 }
 
@@ -228,7 +230,7 @@ fn rows<'py, T: numpy::Element + Copy>(
 #[pyo3(signature = (
     surface=None, boundary=None, *, vertices=None, faces=None, input=None, preset=None,
     resolution=None, force=None, q=None, normal_force=None, solve_vertices=None,
-    compare=false, exact=false, query=None, **settings
+    compare=false, exact=false, query=None, load=None, **settings
 ))]
 #[allow(clippy::too_many_arguments)]
 fn deform<'py>(
@@ -247,6 +249,7 @@ fn deform<'py>(
     compare: bool,
     exact: bool,
     query: Option<&Bound<'py, PyAny>>,
+    load: Option<String>,
     settings: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let queries = query.map(|q| points("query", q)).transpose()?;
@@ -269,6 +272,12 @@ fn deform<'py>(
     // The exact plate's field needs its solve: compare solves it beside
     // any model, and the stats then say so as `--compare` does.
     request.compare |= exact;
+    // The painted load comes as the JSON `--load` reads (the Python side
+    // writes it from lists and dicts), checked by the same rules.
+    if let Some(text) = load {
+        request.load = plate_sculpt::report::request::load_from_json(&text)
+            .map_err(|e| PyValueError::new_err(format!("load: {e}")))?;
+    }
     let built = build(py, request, preset, input_name, queries)?;
     let out = PyDict::new(py);
     out.set_item("vertices", rows(py, &built.deformed.vertices))?;

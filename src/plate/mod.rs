@@ -10,6 +10,7 @@
 //! - [`edge`]: clamped or simply supported, and the simply supported
 //!   disk's closed form;
 //! - [`estimate`]: a size-aware amplitude m R⁴ without a solve;
+//! - [`paint`]: a painted load, q (1 + s(x)) from brush dabs;
 //! - `exact` (with the `solver` feature): the exact clamped plate on any
 //!   triangle mesh, Δ²φ = 1, by the mixed bi-Laplacian and sparse Cholesky.
 
@@ -22,8 +23,10 @@ pub mod exact;
 pub mod large;
 pub mod load;
 pub mod material;
+pub mod paint;
 
 pub use disk::{weight, weight_slope};
 pub use edge::{Edge, InPlane};
 pub use load::{Amplitude, ForceDirection, Load, MAX_AMPLITUDE};
 pub use material::{Material, PlateError, PlateWarning};
+pub use paint::{Dab, PaintError, PaintedLoad};

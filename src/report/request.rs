@@ -4,7 +4,7 @@
 
 use crate::geometry::mesh::Mesh;
 use crate::io::{self, Imported, MeshFormat};
-use crate::plate::ForceDirection;
+use crate::plate::{Dab, ForceDirection};
 use crate::scene::controls::{PlatePart, Rule, Setting, SettingError};
 use crate::scene::spec::{ForceSpec, SpecBoundary, SpecError};
 use crate::scene::{Scene, SceneSpec, Settings};
@@ -55,6 +55,58 @@ pub struct DeformRequest {
     pub compare: bool,
     /// Vertices of the solve mesh on a built-in surface.
     pub solve_vertices: Option<u32>,
+    /// A painted load's dabs, in the units of the surface or the mesh file
+    /// (empty: uniform); see [`load_from_json`].
+    pub load: Vec<Dab>,
+}
+
+/// The most bytes of a `--load` file read: [`crate::plate::paint::MAX_DABS`]
+/// dabs at about a hundred characters each, with room to spare.
+pub const MAX_LOAD_BYTES: usize = 1 << 20;
+
+/// A painted load's dabs from JSON: `{"dabs": [{"at": [x, y, z], "radius":
+/// r, "amount": a}, …]}` or the list alone; each dab adds `a` times q
+/// under a bump of radius r round its point. The message names the dab
+/// that is wrong.
+pub fn load_from_json(text: &str) -> Result<Vec<Dab>, String> {
+    #[derive(serde::Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct DabJson {
+        at: [f64; 3],
+        radius: f64,
+        amount: f64,
+    }
+    #[derive(serde::Deserialize)]
+    #[serde(untagged)]
+    enum LoadJson {
+        Wrapped { dabs: Vec<DabJson> },
+        List(Vec<DabJson>),
+    }
+    if text.len() > MAX_LOAD_BYTES {
+        return Err(format!(
+            "the file has {} bytes, more than the {MAX_LOAD_BYTES} a load may take",
+            text.len()
+        ));
+    }
+    let parsed: LoadJson = serde_json::from_str(text).map_err(|e| {
+        format!(
+            "not a load ({e}); expected {{\"dabs\": [{{\"at\": [x, y, z], \"radius\": r, \"amount\": a}}, …]}}"
+        )
+    })?;
+    let dabs = match parsed {
+        LoadJson::Wrapped { dabs } | LoadJson::List(dabs) => dabs,
+    };
+    let dabs: Vec<Dab> = dabs
+        .into_iter()
+        .map(|d| Dab {
+            at: DVec3::from_array(d.at),
+            radius: d.radius,
+            amount: d.amount,
+        })
+        .collect();
+    // The same checks as the scene's, before any is built.
+    crate::plate::PaintedLoad::new(dabs.clone()).map_err(|e| e.to_string())?;
+    Ok(dabs)
 }
 
 impl DeformRequest {
@@ -120,6 +172,7 @@ impl DeformRequest {
             camera: None,
             views: None,
             settings,
+            load: self.load.clone(),
         };
         let built = match &self.input {
             Some(input) => {
@@ -133,6 +186,7 @@ impl DeformRequest {
             SpecError::Point { index, error } => format!("--boundary point {index}: {error}"),
             SpecError::Close(e) => format!("cannot deform: {e}"),
             SpecError::Setting(e) => format!("cannot deform: {e}"),
+            SpecError::Load(e) => format!("--load: {e}"),
             e => e.to_string(),
         })
     }

@@ -85,6 +85,9 @@ pub struct Stats {
     pub w_over_h: f64,
     /// Why the shown model is outside its theory, if it is.
     pub validity: Option<String>,
+    /// The load on the region, once the linear plate is solved (null
+    /// before, and for the paper's and the size-aware models alone).
+    pub load: Option<LoadStats>,
     /// The queries' answers, where queries were asked.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub query: Option<Vec<QueryResult>>,
@@ -115,6 +118,17 @@ pub struct ExactStats {
     pub moment_at: [f64; 3],
     /// The largest bending stress, 6 |M| / h².
     pub stress_max: f64,
+}
+
+/// The load on the region: uniform q, or painted q (1 + s).
+#[derive(Debug, Clone, Serialize)]
+pub struct LoadStats {
+    /// `∫ q (1 + s) dA` over the region (q times its area when uniform).
+    pub total: f64,
+    /// The largest pressure `q (1 + s)`.
+    pub max: f64,
+    /// Brush dabs painted (0: uniform).
+    pub dabs: usize,
 }
 
 /// The large-deflection plate's numbers.
@@ -248,6 +262,14 @@ impl Stats {
             },
             w_over_h: readouts.w_over_h,
             validity: readouts.validity.clone(),
+            load: readouts
+                .load
+                .zip(readouts.load_max)
+                .map(|(total, max)| LoadStats {
+                    total,
+                    max,
+                    dabs: scene.painted_load().dabs().len(),
+                }),
             size_aware: compare.then(|| SizeAwareStats {
                 max: readouts.estimate.unwrap_or(0.0) * sign,
                 warning: readouts.estimate_warning.clone(),

@@ -124,6 +124,16 @@ pub enum SettingError {
         /// The value given (clipped).
         value: String,
     },
+    /// A number outside what the setting takes.
+    #[error("the {label} {value} is out of range: it must be {range}")]
+    Range {
+        /// The setting's label.
+        label: &'static str,
+        /// The value given (clipped).
+        value: String,
+        /// What it must be, in words.
+        range: &'static str,
+    },
     /// An empty value where the setting has no meaning for one.
     #[error("the {0} needs a value")]
     Empty(&'static str),
@@ -142,7 +152,7 @@ const MAPS: &[&str] = &["auto", "radial", "harmonic"];
 const MIRRORS: &[&str] = &["off", "x", "y", "z"];
 const DIRECTIONS: &[&str] = &["z", "x", "y", "normal"];
 const REFINEMENTS: &[&str] = &["auto", "off"];
-const TOOLS: &[&str] = &["points", "lasso", "circle"];
+const TOOLS: &[&str] = &["points", "lasso", "circle", "load"];
 
 /// Every setting a visitor can change, in the order the docs list them
 /// (and a link writes the scene's own, after the plate's).
@@ -340,13 +350,47 @@ pub const SETTINGS: &[Setting] = &[
         empty: None,
         doc: "How the pointer draws a boundary: points (a click each), lasso (press and draw \
               round the region in one stroke, closed on release) or circle (press at the centre, \
-              drag out the radius; built-in surfaces).",
+              drag out the radius; built-in surfaces); or load: brush over the closed region to \
+              paint pressure on it (Alt takes it away), which the exact and large-deflection \
+              plates answer.",
         rule: Rule::Scene {
             apply: |settings, value| {
                 settings.tool = value.parse()?;
                 Ok(())
             },
             current: |settings| settings.tool.name().into(),
+            on_empty: None,
+        },
+    },
+    Setting {
+        key: "brush",
+        label: "Brush radius",
+        kind: Kind::Number {
+            min: 0.05,
+            max: 2.0,
+            step: 0.05,
+        },
+        default: "0.4",
+        link: Some("brush"),
+        attribute: Some("brush-radius"),
+        flag: None,
+        empty: None,
+        doc: "The load brush's radius, in the surface's units (built-in surfaces are 6 units \
+              across; a mesh file is placed to fit the view).",
+        rule: Rule::Scene {
+            apply: |settings, value| {
+                let radius: f64 = value.trim().parse().unwrap_or(f64::NAN);
+                if !(radius.is_finite() && radius > 0.0 && radius <= 100.0) {
+                    return Err(SettingError::Range {
+                        label: "Brush radius",
+                        value: value.chars().take(24).collect(),
+                        range: "above 0 and at most 100",
+                    });
+                }
+                settings.brush_radius = radius;
+                Ok(())
+            },
+            current: |settings| crate::names::short_number(settings.brush_radius),
             on_empty: None,
         },
     },
@@ -751,6 +795,16 @@ pub const READOUTS: &[Readout] = &[
          paper's formula and the linear plate), with what the large-deflection plate gives; \
          null within it.",
     ),
+    // Not a stats key of its own: the stats' "load" object has the total
+    // and the largest pressure.
+    readout(
+        "load",
+        None,
+        "number | null",
+        Unit::None,
+        "The total load ∫ q (1 + s) dA on the region (force), painted or uniform (q times \
+         the area), once the linear plate is solved.",
+    ),
 ];
 
 #[cfg(test)]
@@ -856,7 +910,7 @@ mod tests {
         assert!(setting("map").unwrap().check("").is_err());
         assert_eq!(
             setting("colour").unwrap_err().to_string(),
-            "unknown setting \"colour\"; choose one of E, nu, h, q, dir, model, edge, inplane, map, mirror, tool, refine"
+            "unknown setting \"colour\"; choose one of E, nu, h, q, dir, model, edge, inplane, map, mirror, tool, brush, refine"
         );
     }
 }

@@ -47,6 +47,10 @@ pub enum SceneError {
     /// A solve failed.
     #[error("{0}")]
     Solve(String),
+    /// The load cannot be painted (no region, a model of a uniform load, a
+    /// bad dab).
+    #[error("{0}")]
+    Paint(String),
 }
 
 /// A number as a message shows it: plainly where it is of a usual size,

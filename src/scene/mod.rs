@@ -58,9 +58,14 @@ use crate::io::Imported;
 use crate::map::mesh_region::Plane;
 use crate::map::outline::{Outline, RegionChart};
 use crate::map::weights::Weights;
-use crate::plate::{Amplitude, Load, Material};
+use crate::plate::{Amplitude, Load, Material, PaintedLoad};
 use edit::history::History;
 use glam::{DVec2, DVec3, Vec3};
+
+/// The most painted-load dabs a link carries (at most about 80 characters
+/// each, so that the longest link stays within its limit); a scene with
+/// more is linked without its load, and its readouts warn of it.
+pub const LINK_DABS: usize = 64;
 
 /// Where the surface came from.
 #[derive(Debug, Clone)]
@@ -100,6 +105,8 @@ pub struct Scene {
     mesh_generation: u64,
     material: Material,
     load: Load,
+    /// The load's shape over the closed region: uniform, or painted.
+    paint: PaintedLoad,
     amplitude: Amplitude,
     /// Weights of a region no longer shown, recycled by the next close.
     spare: Option<Weights>,
@@ -156,6 +163,7 @@ impl Scene {
                 .unwrap_or(Amplitude::Fixed(DVec3::ZERO)),
             material,
             load,
+            paint: PaintedLoad::UNIFORM,
             spare: None,
             history: History::default(),
             changed: None,
@@ -228,6 +236,12 @@ impl Scene {
     /// The load.
     pub fn load(&self) -> Load {
         self.load
+    }
+
+    /// The load's shape: uniform, or painted on the region
+    /// ([`Scene::paint_load`]).
+    pub fn painted_load(&self) -> &PaintedLoad {
+        &self.paint
     }
 
     /// The amplitude m = q / (64 D).

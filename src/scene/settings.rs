@@ -13,7 +13,7 @@ use crate::solve::job::DEFAULT_SOLVE_VERTICES;
 /// The settings of a scene, all together. Every scene starts with
 /// [`Settings::default`]: a built-in surface, a mesh file and every figure
 /// of the paper alike.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
     /// The model shown and applied.
     pub model: Model,
@@ -35,10 +35,17 @@ pub struct Settings {
     /// How the edge holds the plate in its own plane (the large-deflection
     /// model's membrane; the others have none).
     pub in_plane: InPlane,
-    /// How the pointer draws a boundary (the shells' input; the scene
-    /// itself does not use it).
+    /// How the pointer draws a boundary or paints the load (the shells'
+    /// input; the scene itself does not use it).
     pub tool: Tool,
+    /// The load brush's radius, in the scene's units (a dab's size:
+    /// [`crate::scene::Scene::paint_load`]).
+    pub brush_radius: f64,
 }
+
+/// The load brush's radius when nobody says: a fifth of a unit-sized
+/// region's width, about what a finger covers on the built-in surfaces.
+pub const DEFAULT_BRUSH_RADIUS: f64 = 0.4;
 
 impl Default for Settings {
     fn default() -> Self {
@@ -53,11 +60,12 @@ impl Default for Settings {
             edge: Edge::default(),
             in_plane: InPlane::default(),
             tool: Tool::default(),
+            brush_radius: DEFAULT_BRUSH_RADIUS,
         }
     }
 }
 
-/// How the pointer draws a boundary.
+/// How the pointer draws a boundary, or paints the load.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Tool {
     /// A click places a point.
@@ -67,18 +75,22 @@ pub enum Tool {
     Lasso,
     /// Press at the centre and drag out the radius (built-in surfaces).
     Circle,
+    /// Brush over a closed region to add pressure (with Alt, take it
+    /// away): the exact and the large-deflection plates answer it.
+    Load,
 }
 
 impl Tool {
     /// Every tool, in menu order.
-    pub const ALL: [Tool; 3] = [Tool::Points, Tool::Lasso, Tool::Circle];
+    pub const ALL: [Tool; 4] = [Tool::Points, Tool::Lasso, Tool::Circle, Tool::Load];
 
-    /// "points", "lasso" or "circle".
+    /// "points", "lasso", "circle" or "load".
     pub fn name(self) -> &'static str {
         match self {
             Tool::Points => "points",
             Tool::Lasso => "lasso",
             Tool::Circle => "circle",
+            Tool::Load => "load",
         }
     }
 }

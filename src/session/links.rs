@@ -127,6 +127,19 @@ impl Session {
             // The link writes those of the table's settings that have a
             // link key and are not the defaults (so that links stay short).
             settings: self.scene.settings(),
+            load: {
+                let placement = self.scene.placement();
+                self.scene
+                    .painted_load()
+                    .dabs()
+                    .iter()
+                    .map(|d| crate::plate::Dab {
+                        at: placement.point_to_file(d.at),
+                        radius: d.radius / placement.scale,
+                        amount: d.amount,
+                    })
+                    .collect()
+            },
         }
         .to_link()
     }

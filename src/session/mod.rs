@@ -14,6 +14,7 @@
 //!
 //! - [`links`]: a figure or a link's hash as the session's scene, and the
 //!   session as a link;
+//! - [`paint`]: the load painted with the pointer;
 //! - [`surfaces`]: a built-in surface or a mesh file in place of the
 //!   scene's, and the mesh written out;
 //! - `settings`: any setting of the table ([`crate::scene::controls`]) by
@@ -32,6 +33,7 @@ pub mod draw;
 pub mod figure;
 pub mod handle;
 pub mod links;
+pub mod paint;
 mod settings;
 pub mod solves;
 pub mod stroke;

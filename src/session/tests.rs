@@ -585,3 +585,51 @@ fn a_boundary_given_in_space_closes_and_reads_back() {
         assert_eq!(session.boundary_points().len(), 3);
     }
 }
+
+#[test]
+fn the_brush_paints_where_the_pointer_is_and_its_outline_is_the_radius() {
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    session.set_setting("model", "exact").unwrap();
+    session.set_setting("brush", "0.5").unwrap();
+    // Without a region the brush is refused, and nothing is painted.
+    let centre = pixel(&session, 0.0, 0.0);
+    assert!(matches!(
+        session.paint_load(centre, false),
+        Err(SessionError::Scene(crate::scene::SceneError::Paint(_)))
+    ));
+    triangle(&mut session);
+    session.close().unwrap();
+    assert_eq!(session.paint_load(centre, false), Ok(true));
+    assert_eq!(session.paint_load(Vec2::new(1.0, 1.0), false), Ok(false));
+    assert_eq!(
+        session.paint_load(Vec2::NAN, false),
+        Err(SessionError::BadPixel)
+    );
+    let dabs = session.scene().painted_load().dabs().to_vec();
+    assert_eq!(dabs.len(), 1);
+    assert!(dabs[0].at.length() < 1e-3 && dabs[0].radius == 0.5);
+    // The outline: a closed ring round the pointer, where the circle of
+    // the brush's radius on the plane round the painted point is drawn.
+    assert!(session.preview_brush(Some(centre)));
+    let ring = session.stroke_preview().to_vec();
+    assert!(ring.len() > 30 && ring[0].distance(*ring.last().unwrap()) < 1e-4);
+    let at = dabs[0].at.as_vec3();
+    let circle: Vec<Vec2> = (0..720)
+        .map(|k| {
+            let t = std::f32::consts::TAU * k as f32 / 720.0;
+            pixel(&session, at.x + 0.5 * t.cos(), at.y + 0.5 * t.sin())
+        })
+        .collect();
+    for p in &ring {
+        let on_screen = session.project(*p).unwrap();
+        let off = circle
+            .iter()
+            .map(|c| c.distance(on_screen))
+            .fold(f32::MAX, f32::min);
+        assert!(off < 0.5, "{on_screen} is {off} px off the circle");
+    }
+    assert!(!session.preview_brush(Some(Vec2::new(1.0, 1.0))));
+    assert!(session.stroke_preview().is_empty());
+    session.reset_load();
+    assert!(session.scene().painted_load().is_uniform());
+}

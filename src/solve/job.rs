@@ -13,7 +13,7 @@ use super::wire::{Reader, WireError, Writer};
 use crate::geometry::locate::Locator;
 use crate::geometry::sculpted::SculptedSurface;
 use crate::geometry::surfaces::BuiltinSurface;
-use crate::plate::{Edge, InPlane};
+use crate::plate::{Dab, Edge, InPlane, PaintedLoad};
 use glam::{DVec2, DVec3};
 
 /// Solve vertices of a chart domain when nobody says: the exact plate's
@@ -71,6 +71,9 @@ pub struct RegionJob {
     pub support: SupportSpec,
     /// Solve the large-deflection plate too, with these parameters.
     pub large: Option<LargeSpec>,
+    /// The load's shape (uniform, or painted), for the exact plate and
+    /// the large one alike.
+    pub paint: PaintedLoad,
 }
 
 /// How a solve holds the plate: what the linear plate's φ depends on
@@ -125,6 +128,9 @@ pub struct LargeSpec {
     pub axis: DVec3,
     /// How the edge holds the plate in its plane.
     pub in_plane: InPlane,
+    /// The painted load's [`PaintedLoad::key`] (its dabs are the job's):
+    /// the large plate is not linear in the load's shape either.
+    pub paint: u64,
 }
 
 /// The solve mesh in its chart, with which the scene reads the answer at
@@ -190,6 +196,14 @@ pub struct ExactAnswer {
     /// The principal moment of largest magnitude at every target, for a
     /// unit load (signed; the stress view's colours).
     pub moment_targets: Vec<f64>,
+    /// The [`PaintedLoad::key`] of the load shape it was solved for (0:
+    /// uniform); φ is then the shaped load's over q.
+    pub paint: u64,
+    /// `∫ (1 + s) dA` over the solve mesh: the total load over q (the
+    /// region's area for a uniform load).
+    pub load_total: f64,
+    /// The largest load factor `1 + s` at a solve vertex (1 when uniform).
+    pub load_max: f64,
 }
 
 /// The large-deflection plate's answer: the deflection itself (it is not
@@ -256,8 +270,9 @@ pub struct SolveFailure {
 // Version 2: the support and the large-deflection plate; version 3 of
 // the solution: the moments at the targets (a page and its worker come
 // from one build, so no older version is read).
-const JOB_MAGIC: &[u8; 4] = b"PSJ2";
-const SOLUTION_MAGIC: &[u8; 4] = b"PSS3";
+// Version 3 of the job and 4 of the solution: the painted load.
+const JOB_MAGIC: &[u8; 4] = b"PSJ3";
+const SOLUTION_MAGIC: &[u8; 4] = b"PSS4";
 
 fn write_support(w: &mut Writer, s: &SupportSpec) {
     w.u8(Edge::ALL.iter().position(|e| *e == s.edge).unwrap_or(0) as u8);
@@ -290,6 +305,32 @@ fn write_large_spec(w: &mut Writer, s: &LargeSpec) {
         .iter()
         .position(|e| *e == s.in_plane)
         .unwrap_or(0) as u8);
+    w.u64(s.paint);
+}
+
+fn write_paint(w: &mut Writer, paint: &PaintedLoad) {
+    let values: Vec<f64> = paint
+        .dabs()
+        .iter()
+        .flat_map(|d| [d.at.x, d.at.y, d.at.z, d.radius, d.amount])
+        .collect();
+    w.f64s(&values);
+}
+
+fn read_paint(r: &mut Reader<'_>) -> Result<PaintedLoad, WireError> {
+    let values = r.f64s()?;
+    if values.len() % 5 != 0 {
+        return Err(WireError::Unknown("painted load"));
+    }
+    let dabs = values
+        .chunks_exact(5)
+        .map(|d| Dab {
+            at: DVec3::new(d[0], d[1], d[2]),
+            radius: d[3],
+            amount: d[4],
+        })
+        .collect();
+    PaintedLoad::new(dabs).map_err(|_| WireError::Unknown("painted load"))
 }
 
 fn read_large_spec(r: &mut Reader<'_>) -> Result<LargeSpec, WireError> {
@@ -301,6 +342,7 @@ fn read_large_spec(r: &mut Reader<'_>) -> Result<LargeSpec, WireError> {
         in_plane: *InPlane::ALL
             .get(r.u8()? as usize)
             .ok_or(WireError::Unknown("in-plane edge"))?,
+        paint: r.u64()?,
     })
 }
 
@@ -355,6 +397,7 @@ impl RegionJob {
             }
             None => w.u8(0),
         }
+        write_paint(&mut w, &self.paint);
         w.finish()
     }
 
@@ -400,6 +443,7 @@ impl RegionJob {
             1 => Some(read_large_spec(&mut r)?),
             _ => return Err(WireError::Unknown("large")),
         };
+        let paint = read_paint(&mut r)?;
         r.end()?;
         Ok(RegionJob {
             generation,
@@ -411,6 +455,7 @@ impl RegionJob {
             solve_vertices,
             support,
             large,
+            paint,
         })
     }
 }
@@ -461,6 +506,9 @@ impl RegionSolution {
                 w.f64(e.moment_max);
                 w.dvec3(e.moment_at);
                 w.f64s(&e.moment_targets);
+                w.u64(e.paint);
+                w.f64(e.load_total);
+                w.f64(e.load_max);
             }
             None => w.u8(0),
         }
@@ -535,6 +583,9 @@ impl RegionSolution {
                 moment_max: r.f64()?,
                 moment_at: r.dvec3()?,
                 moment_targets: r.f64s()?,
+                paint: r.u64()?,
+                load_total: r.f64()?,
+                load_max: r.f64()?,
             }),
             _ => return Err(WireError::Unknown("exact")),
         };
@@ -600,13 +651,21 @@ mod tests {
                 load: -10.0,
                 axis: DVec3::Z,
                 in_plane: InPlane::Sliding,
+                paint: 7,
             }),
+            paint: PaintedLoad::new(vec![Dab {
+                at: DVec3::X,
+                radius: 0.5,
+                amount: -0.25,
+            }])
+            .unwrap(),
         };
         let back = RegionJob::decode(&job.encode()).unwrap();
         assert_eq!(back.encode(), job.encode());
         assert!(back.harmonic && !back.exact);
         assert_eq!(back.support, job.support);
         assert_eq!(back.large, job.large);
+        assert_eq!(back.paint, job.paint);
         let Domain::Chart { surface, .. } = &back.domain else {
             panic!("a chart domain")
         };
@@ -639,6 +698,9 @@ mod tests {
                 moment_max: -0.05,
                 moment_at: DVec3::X,
                 moment_targets: vec![-0.04],
+                paint: 7,
+                load_total: 3.5,
+                load_max: 1.25,
             }),
             large: Some(LargeAnswer {
                 targets: vec![0.1],
@@ -658,6 +720,7 @@ mod tests {
                     load: 10.0,
                     axis: DVec3::Z,
                     in_plane: InPlane::Held,
+                    paint: 0,
                 },
             }),
         };

@@ -7,12 +7,14 @@ use super::job::{
     Domain, ExactAnswer, Field, HarmonicAnswer, LargeAnswer, MAX_SOLVE_VERTICES, RegionJob,
     RegionSolution, SolveFailure, SupportSpec,
 };
+use crate::geometry::locate::Locator;
 use crate::geometry::surfaces::Parametrization;
 use crate::geometry::triangulate::ChartMesh;
 use crate::map::harmonic::{HarmonicMap, Weighting, chart_turning};
-use crate::plate::exact::moments::{moments, peak_moment};
+use crate::plate::Edge;
+use crate::plate::exact::moments::{CurvatureRecovery, peak_moment};
 use crate::plate::exact::{
-    BoundaryShape, PlateMesh, SolveOptions, Stage, Support, supported_solution_with,
+    BoundaryShape, FactoredPlate, PlateMesh, SolveOptions, Stage, Support, factor_supported,
 };
 use crate::plate::large::{
     LargeDeflection, NewtonOptions, membrane_max, solve_large_deflection_with,
@@ -73,6 +75,7 @@ impl Progress {
 }
 
 /// The solve mesh of a job: positions, triangles, boundary loop and chart.
+#[derive(Clone)]
 struct SolveMesh {
     positions: Vec<DVec3>,
     triangles: Vec<[u32; 3]>,
@@ -89,6 +92,75 @@ pub fn run(
     clock: Option<fn() -> f64>,
     progress: &mut dyn FnMut(Progress) -> bool,
 ) -> Result<RegionSolution, SolveFailure> {
+    Runner::default().run(job, clock, progress)
+}
+
+/// Runs jobs and keeps what the last region's solve built — its mesh, its
+/// map, its factored plate — so that the next job for the same region that
+/// differs only in its load (a painted stroke, a new q for the large plate)
+/// skips the meshing and the factorisation: the exact plate is then two
+/// triangular solves. The browser's worker holds one for its lifetime.
+#[derive(Default)]
+pub struct Runner {
+    kept: Option<Kept>,
+}
+
+/// What a [`Runner`] keeps of a region.
+struct Kept {
+    /// The job's bytes with what may change between its solves cleared.
+    key: Vec<u8>,
+    mesh: SolveMesh,
+    locator: Locator,
+    harmonic: Option<HarmonicAnswer>,
+    /// The factored plate, with the support it holds.
+    factored: Option<(Support, FactoredPlate)>,
+    /// The moments' recovery on the flattened mesh, with the edge and the
+    /// load's axis (which sets the plane) it was built for.
+    recovery: Option<(Edge, DVec3, CurvatureRecovery)>,
+}
+
+/// What makes two jobs the same region: all but the load, the parameters
+/// and what is asked.
+fn region_key(job: &RegionJob) -> Vec<u8> {
+    RegionJob {
+        harmonic: false,
+        exact: false,
+        large: None,
+        support: SupportSpec::default(),
+        paint: crate::plate::PaintedLoad::UNIFORM,
+        ..job.clone()
+    }
+    .encode()
+}
+
+impl Runner {
+    /// Runs `job` as [`run`] does, reusing what this runner kept where the
+    /// job is for the same region.
+    pub fn run(
+        &mut self,
+        job: &RegionJob,
+        clock: Option<fn() -> f64>,
+        progress: &mut dyn FnMut(Progress) -> bool,
+    ) -> Result<RegionSolution, SolveFailure> {
+        let key = region_key(job);
+        if self.kept.as_ref().is_some_and(|k| k.key != key) {
+            self.kept = None; // another region: free its factor first.
+        }
+        let result = run_kept(job, key, &mut self.kept, clock, progress);
+        if result.is_err() {
+            self.kept = None;
+        }
+        result
+    }
+}
+
+fn run_kept(
+    job: &RegionJob,
+    key: Vec<u8>,
+    kept: &mut Option<Kept>,
+    clock: Option<fn() -> f64>,
+    progress: &mut dyn FnMut(Progress) -> bool,
+) -> Result<RegionSolution, SolveFailure> {
     let fail = |message: String| SolveFailure {
         generation: job.generation,
         part: job.part,
@@ -100,15 +172,32 @@ pub fn run(
     if !progress(Progress::Mesh) {
         return Err(cancelled());
     }
-    let mesh = solve_mesh(job).map_err(&fail)?;
-    let locator = Field {
-        chart: mesh.chart.clone(),
-        triangles: mesh.triangles.clone(),
+    if kept.is_none() {
+        let mesh = solve_mesh(job).map_err(&fail)?;
+        let locator = Field {
+            chart: mesh.chart.clone(),
+            triangles: mesh.triangles.clone(),
+        }
+        .locator();
+        *kept = Some(Kept {
+            key,
+            mesh,
+            locator,
+            harmonic: None,
+            factored: None,
+            recovery: None,
+        });
     }
-    .locator();
+    let Some(kept) = kept.as_mut() else {
+        return Err(fail("the solve mesh was not kept".into()));
+    };
+    let mesh = &kept.mesh;
+    let locator = &kept.locator;
     let mesh_targets = matches!(job.domain, Domain::Mesh { .. });
     let mut harmonic = None;
-    if job.harmonic {
+    if job.harmonic && kept.harmonic.is_some() {
+        harmonic = kept.harmonic.clone();
+    } else if job.harmonic {
         if !progress(Progress::Harmonic) {
             return Err(cancelled());
         }
@@ -154,6 +243,7 @@ pub fn run(
             rings,
             rays,
         });
+        kept.harmonic = harmonic.clone();
     }
     let fixed = fixed_mask(mesh.positions.len(), &mesh.boundary);
     let plate = PlateMesh {
@@ -167,6 +257,19 @@ pub fn run(
     let axis = job.large.map_or(DVec3::Z, |l| l.axis);
     let plane = Plane::of(&plate, axis);
     let flat = plane.flatten(&plate);
+    let wants_moments = job.exact || job.large.is_some();
+    if wants_moments
+        && !kept
+            .recovery
+            .as_ref()
+            .is_some_and(|(edge, at, _)| *edge == job.support.edge && *at == axis)
+    {
+        kept.recovery = Some((
+            job.support.edge,
+            axis,
+            CurvatureRecovery::new(&flat.mesh, job.support.edge),
+        ));
+    }
     let read = |values: &[f64]| -> Vec<f64> {
         if mesh_targets {
             values.to_vec()
@@ -177,16 +280,40 @@ pub fn run(
                 .collect()
         }
     };
+    // The load's factor at each solve vertex (None: uniform).
+    let shape = job.paint.factors(&mesh.positions);
     let mut exact = None;
     if job.exact {
         let options = SolveOptions {
             clock,
             ..SolveOptions::default()
         };
-        let solution = supported_solution_with(&plate, &support, &options, &mut |stage| {
-            progress(Progress::Exact(stage))
-        })
-        .map_err(|e| fail(format!("the exact plate: {e}")))?;
+        let reuse = kept
+            .factored
+            .as_ref()
+            .is_some_and(|(held, _)| *held == support);
+        if !reuse {
+            kept.factored = None; // its memory before the next factor's.
+            let factored = factor_supported(&plate, &support, &options, &mut |stage| {
+                progress(Progress::Exact(stage))
+            })
+            .map_err(|e| fail(format!("the exact plate: {e}")))?;
+            kept.factored = Some((support.clone(), factored));
+        }
+        let Some((_, factored)) = kept.factored.as_ref() else {
+            return Err(fail("the exact plate's factor was not kept".into()));
+        };
+        if !progress(Progress::Exact(Stage::Solve)) {
+            return Err(cancelled());
+        }
+        let phi = factored
+            .phi(shape.as_deref())
+            .map_err(|e| fail(format!("the exact plate: {e}")))?;
+        let solution = crate::plate::exact::ExactSolution {
+            phi,
+            timings: factored.timings,
+            stats: factored.stats,
+        };
         if !progress(Progress::Evaluate) {
             return Err(cancelled());
         }
@@ -199,13 +326,10 @@ pub fn run(
             mesh.chart[peak.vertex as usize]
         };
         // w = (q / D) φ, so φ with D = 1 gives the moments of a unit load.
-        let unit = moments(
-            &flat.mesh,
-            &solution.phi,
-            job.support.edge,
-            1.0,
-            job.support.poisson_ratio,
-        );
+        let Some((_, _, recovery)) = kept.recovery.as_ref() else {
+            return Err(fail("the moments' recovery was not kept".into()));
+        };
+        let unit = recovery.moments(&solution.phi, 1.0, job.support.poisson_ratio);
         let unit = along_boundary_mean(&unit, &mesh.boundary);
         let moment = peak_moment(&flat.mesh, &unit);
         exact = Some(ExactAnswer {
@@ -220,6 +344,11 @@ pub fn run(
             support: job.support,
             moment_max: moment.map_or(0.0, |m| m.moment),
             moment_at: moment.map_or(DVec3::ZERO, |m| mesh.positions[m.vertex as usize]),
+            paint: job.paint.key(),
+            load_total: factored.load_integral(shape.as_deref()),
+            load_max: shape
+                .as_deref()
+                .map_or(1.0, |s| s.iter().copied().fold(0.0, f64::max)),
         });
     }
     let mut large = None;
@@ -237,6 +366,7 @@ pub fn run(
             in_plane: spec.in_plane,
             material,
             load: spec.load * plane.along,
+            load_shape: shape.as_deref(),
             initial_height: flat.height.as_deref(),
         };
         let solution =
@@ -254,13 +384,10 @@ pub fn run(
             .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
             .ok_or_else(|| fail("the large-deflection plate has no vertex".into()))?;
         // The large plate's own moments: D and μ are the solve's, w its answer.
-        let bending = moments(
-            &flat.mesh,
-            &solution.w,
-            job.support.edge,
-            material.rigidity(),
-            job.support.poisson_ratio,
-        );
+        let Some((_, _, recovery)) = kept.recovery.as_ref() else {
+            return Err(fail("the moments' recovery was not kept".into()));
+        };
+        let bending = recovery.moments(&solution.w, material.rigidity(), job.support.poisson_ratio);
         let bending = along_boundary_mean(&bending, &mesh.boundary);
         let moment = peak_moment(&flat.mesh, &bending);
         large = Some(LargeAnswer {
@@ -282,8 +409,8 @@ pub fn run(
         generation: job.generation,
         part: job.part,
         field: Field {
-            chart: mesh.chart,
-            triangles: mesh.triangles,
+            chart: mesh.chart.clone(),
+            triangles: mesh.triangles.clone(),
         },
         harmonic,
         exact,
@@ -487,6 +614,7 @@ mod tests {
             solve_vertices: 4000,
             support: SupportSpec::default(),
             large: None,
+            paint: crate::plate::PaintedLoad::UNIFORM,
         }
     }
 

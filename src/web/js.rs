@@ -81,6 +81,8 @@ export interface Readouts {
   membrane: number | null;
   /** Why the shown model is outside its theory here (w/h beyond about 0.3 for the paper's formula and the linear plate), with what the large-deflection plate gives; null within it. */
   validity: string | null;
+  /** The total load ∫ q (1 + s) dA on the region (force), painted or uniform (q times the area), once the linear plate is solved. */
+  load: number | null;
 }
 // end of generated readouts
 /** The plate parameters as the sliders show them. */

@@ -544,6 +544,28 @@ impl PlateSculpt {
         self.session.zoom(factor);
     }
 
+    /// Paints one dab of the load brush (the "Brush radius" setting) where
+    /// (x, y) meets the surface, or with `remove` takes one away; false
+    /// when (x, y) misses the surface. Throws without a closed region or
+    /// under a model of a uniform load (the paper's, the size-aware).
+    #[wasm_bindgen(js_name = paintLoad)]
+    pub fn paint_load(&mut self, x: f32, y: f32, remove: bool) -> Result<bool, JsError> {
+        self.edit(|s| s.paint_load(glam::Vec2::new(x, y), remove))
+    }
+
+    /// Goes back to the uniform load q.
+    #[wasm_bindgen(js_name = resetLoad)]
+    pub fn reset_load(&mut self) {
+        self.session.reset_load();
+        self.sync();
+    }
+
+    /// Dabs of the painted load (0: uniform).
+    #[wasm_bindgen(getter, js_name = loadDabs)]
+    pub fn load_dabs(&self) -> usize {
+        self.session.scene().painted_load().dabs().len()
+    }
+
     /// Closes the region a lasso stroke outlines: the pointer's positions
     /// as x, y pairs (CSS pixels).
     pub fn lasso(&mut self, pixels: &[f32]) -> Result<(), JsError> {
@@ -586,6 +608,13 @@ impl PlateSculpt {
     #[wasm_bindgen(js_name = previewStroke)]
     pub fn preview_stroke(&mut self, pixels: &[f32]) {
         self.session.preview_stroke(&pixel_pairs(pixels));
+    }
+
+    /// Shows the load brush's outline where (x, y) (CSS pixels) meets the
+    /// surface; false (and hidden) where it misses.
+    #[wasm_bindgen(js_name = previewBrush)]
+    pub fn preview_brush(&mut self, x: f32, y: f32) -> bool {
+        self.session.preview_brush(Some(glam::Vec2::new(x, y)))
     }
 
     /// Whether the canvas point (CSS pixels) is on the region's handle O.

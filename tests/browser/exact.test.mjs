@@ -7,6 +7,7 @@
 // Figure 3 as the large-deflection plate: w/h and the note that the paper's
 // formula is outside its theory, the large plate solved in the worker while
 // the page answers clicks and drawn lower, and the simply supported edge.
+// The load brush: painted pressure the worker answers with its kept factor.
 import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
@@ -307,6 +308,69 @@ for (const backend of BACKENDS) {
       // Stiffer as it stretches: half the load moves it more than half as far.
       assert.ok(half.large > 0.55 * ss.large && half.large < ss.large, `half the load: ${half.large} against ${ss.large}`);
       console.log(`  ${backend.name}: simply supported large plate ${ss.large} (σ max ${ss.stress}, N max ${ss.membrane}); at half the load ${half.large}`);
+    });
+
+    it('the load brush paints pressure the exact plate answers: the load readout is q (π + n a π r²/3), Alt takes it away, Reset load goes back', async () => {
+      // The unit disk, exact, with the brush.
+      const circle = Array.from({ length: 64 }, (_, k) => {
+        const t = 2 * Math.PI * k / 64;
+        return `${Math.cos(t).toFixed(6)},${Math.sin(t).toFixed(6)}`;
+      }).join(';');
+      const page = await suite.open(`index.html#surface=plane&res=96&pts=${circle}&closed=1&model=exact&tool=load&brush=0.3`, { modules: [backend.wasm, SOLVER] });
+      const view = () => page.evaluate(() => {
+        const v = window.plateSculptView;
+        const r = v.readouts();
+        return { exact: r.exact, load: r.load, solving: r.solving, dabs: v.loadDabs, seconds: r.exactSeconds };
+      });
+      const settled = async () => {
+        await page.waitForFunction(() => {
+          const r = window.plateSculptView.readouts();
+          return r.exact !== null && !r.solving && !document.querySelector('[data-solving]');
+        }, null, { timeout: 120_000 });
+        return view();
+      };
+      const uniform = await settled();
+      assert.ok(Math.abs(uniform.load / (100 * Math.PI) - 1) < 3e-3, `uniform total load ${uniform.load} against 100 π`);
+      assert.equal(uniform.dabs, 0);
+      const box = await page.locator('#canvas').boundingBox();
+      const px = (x, y) => page.evaluate(([x, y]) => window.plateSculpt.project(x, y, 0), [x, y]);
+      const brush = async (points, alt = false) => {
+        if (alt) await page.keyboard.down('Alt');
+        await page.mouse.move(box.x + points[0][0], box.y + points[0][1]);
+        await page.mouse.down();
+        for (const [x, y] of points.slice(1)) await page.mouse.move(box.x + x, box.y + y, { steps: 2 });
+        await page.mouse.up();
+        if (alt) await page.keyboard.up('Alt');
+      };
+      // A stroke round O at 0.3, well inside the disk (dabs of radius 0.3 reach 0.6).
+      const stroke = [];
+      for (let k = 0; k <= 12; k++) stroke.push(await px(0.3 * Math.cos(Math.PI * k / 6), 0.3 * Math.sin(Math.PI * k / 6)));
+      await brush(stroke);
+      const painted = await settled();
+      assert.ok(painted.dabs >= 5, `the stroke laid ${painted.dabs} dabs`);
+      // Each dab inside adds 0.25 q over π r² / 3.
+      const expected = 100 * (Math.PI + painted.dabs * 0.25 * Math.PI * 0.09 / 3);
+      assert.ok(Math.abs(painted.load / expected - 1) < 5e-3, `painted total load ${painted.load} against ${expected}`);
+      assert.ok(painted.exact > uniform.exact * 1.05, `the exact plate rose from ${uniform.exact} to ${painted.exact}`);
+      assert.match(await page.locator('[data-readout="load"]').textContent(), /^\d/);
+      await page.waitForFunction(() => location.hash.includes('load='));
+      const times = await page.evaluate(() => window.plateSculptView.paintTimes);
+      const sorted = [...times].sort((a, b) => a - b);
+      console.log(`# ${backend.name}: brush dab main-thread time, median ${sorted[sorted.length >> 1].toFixed(1)} ms, max ${sorted.at(-1).toFixed(1)} ms over ${times.length} dabs; the worker's job ${(1000 * uniform.seconds).toFixed(0)} ms first, ${(1000 * painted.seconds).toFixed(0)} ms for the last stroke update`);
+      // Alt takes pressure away where it brushes.
+      await brush([await px(0, 0), await px(0.05, 0), await px(0.1, 0)], true);
+      const lighter = await settled();
+      assert.ok(lighter.dabs > painted.dabs && lighter.load < painted.load, `Alt: ${lighter.load} after ${painted.load}`);
+      // Reset load: the uniform plate again, to the digit.
+      await page.getByRole('button', { name: 'Reset load' }).click();
+      const back = await settled();
+      assert.equal(back.dabs, 0);
+      assert.ok(Math.abs(back.exact / uniform.exact - 1) < 1e-9, `${back.exact} vs ${uniform.exact}`);
+      // Under the paper's model the brush says why not, and nothing changes.
+      await page.getByLabel('Model', { exact: true }).selectOption('paper');
+      await brush([await px(0, 0), await px(0.1, 0)]);
+      assert.match(await page.locator('#alert').textContent(), /choose the exact or the large-deflection model/);
+      assert.equal(await page.evaluate(() => window.plateSculptView.loadDabs), 0);
     });
 
     it('an element with model="exact" solves in its worker and says so with data-solving', async () => {

@@ -35,7 +35,7 @@ for (const backend of BACKENDS) {
       // Before a region, the solved plates' readouts and the validity note are empty.
       assert.deepEqual(await readoutTexts(page), {
         D: '0.915751', m: '1.70625', max: '0', region: '0', map: '', paper: '0', exact: '', ratio: '', shape: '', estimate: '',
-        large: '', 'w-over-h': '0', stress: '', membrane: '', validity: '',
+        large: '', 'w-over-h': '0', stress: '', membrane: '', validity: '', load: '',
       });
     });
 

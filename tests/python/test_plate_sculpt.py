@@ -103,6 +103,25 @@ def test_the_exact_plate_on_a_disk():
     assert r.stats["exact"]["ratio"] == pytest.approx(1 / 16, rel=0.02)
 
 
+def test_a_painted_load_is_the_command_lines():
+    # One dab of radius 1 and amount 1 at the centre of the clamped unit
+    # disk: w(0) = m (1 + 23/36) (docs/method.md, "The painted load").
+    disk = [[math.cos(t), math.sin(t), 0.0] for t in np.linspace(0, 2 * math.pi, 128, endpoint=False)]
+    dab = {"at": np.zeros(3), "radius": 1.0, "amount": 1.0}
+    kwargs = dict(surface="plane", boundary=disk, model="exact", solve_vertices=8000)
+    uniform = plate_sculpt.deform(**kwargs)
+    painted = plate_sculpt.deform(load=[dab], **kwargs)
+    rise = painted.stats["max_displacement"] / uniform.stats["max_displacement"]
+    assert rise == pytest.approx(1 + 23 / 36, rel=2e-3)
+    assert painted.stats["load"]["total"] == pytest.approx(100 * (math.pi + math.pi / 3), rel=3e-3)
+    assert painted.stats["load"]["dabs"] == 1
+    assert uniform.stats["load"]["dabs"] == 0
+    with pytest.raises(ValueError, match="load: load dab 0 has a radius of zero or less"):
+        plate_sculpt.deform(load={"dabs": [dict(dab, radius=0.0)]}, **kwargs)
+    with pytest.raises(ValueError, match="take a uniform load"):
+        plate_sculpt.deform(load=[dab], surface="plane", boundary=disk)
+
+
 def grid(n=24, size=4.0):
     xs = np.linspace(-size / 2, size / 2, n + 1)
     vertices = np.array([[x, y, 0.0] for y in xs for x in xs])

@@ -20,6 +20,7 @@ mod harmonic;
 mod io;
 mod io_independent;
 mod mapping;
+mod paint;
 mod presets;
 mod properties;
 mod regressions;

@@ -406,6 +406,8 @@ fn spec(reach: i64) -> impl Strategy<Value = SceneSpec> {
                         mirror,
                         ..Settings::default()
                     },
+                    // tests/suite/paint.rs has the painted load's round trip.
+                    load: Vec::new(),
                 }
             },
         )

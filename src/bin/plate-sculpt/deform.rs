@@ -57,6 +57,12 @@ pub struct DeformArgs {
     /// built-in surface (default 20000).
     #[arg(long)]
     solve_vertices: Option<u32>,
+    /// A painted load on the region, from a JSON file: brush dabs
+    /// `{"dabs": [{"at": [x, y, z], "radius": r, "amount": a}, ...]}`, each
+    /// adding a·q under a bump of radius r round its point (file units); the
+    /// exact and large models answer it (docs/cli.md).
+    #[arg(long, value_name = "FILE.json")]
+    load: Option<PathBuf>,
     /// The settings' flags (--E, --nu, --h, --model, --map, --mirror,
     /// --refine), from the library's table.
     #[command(flatten)]
@@ -121,6 +127,23 @@ fn request(args: &DeformArgs) -> Result<DeformRequest, String> {
         settings: args.settings.given.clone(),
         compare: args.compare,
         solve_vertices: args.solve_vertices,
+        load: match &args.load {
+            Some(path) => {
+                let size = std::fs::metadata(path).map_or(0, |m| m.len());
+                if size > plate_sculpt::report::request::MAX_LOAD_BYTES as u64 {
+                    return Err(format!(
+                        "--load {}: the file has {size} bytes, more than the {} a load may take",
+                        path.display(),
+                        plate_sculpt::report::request::MAX_LOAD_BYTES
+                    ));
+                }
+                let text = std::fs::read_to_string(path)
+                    .map_err(|e| format!("--load: cannot read {}: {e}", path.display()))?;
+                plate_sculpt::report::request::load_from_json(&text)
+                    .map_err(|e| format!("--load {}: {e}", path.display()))?
+            }
+            None => Vec::new(),
+        },
     })
 }
 

@@ -27,7 +27,9 @@ pub(crate) mod test_meshes;
 pub use boundary::{BoundaryGeometry, BoundaryShape};
 pub use operators::{MassKind, Operators, SymmetricCsc, operators};
 pub use peak::Peak;
-pub use supported::{Support, row_weights, supported_solution, supported_solution_with};
+pub use supported::{
+    Support, factor_supported, row_weights, supported_solution, supported_solution_with,
+};
 
 use glam::DVec3;
 use std::fmt;
@@ -285,6 +287,82 @@ fn solve_weighted(
     progress: &mut dyn FnMut(Stage) -> bool,
     row_weights: &dyn Fn(&PlateMesh, &Operators) -> Vec<f64>,
 ) -> Result<ExactSolution, ExactError> {
+    let system = factor_weighted(mesh, options, progress, row_weights)?;
+    if !progress(Stage::Solve) {
+        return Err(ExactError::Cancelled(Stage::Solve));
+    }
+    let now = || options.clock.map_or(0.0, |c| c());
+    let t3 = now();
+    let phi = system.phi(None)?;
+    let mut timings = system.timings;
+    timings.solve = now() - t3;
+    Ok(ExactSolution {
+        phi,
+        timings,
+        stats: system.stats,
+    })
+}
+
+/// A plate's system factored once: φ for any load shape is then two
+/// triangular solves (a painted load's every stroke, in the worker).
+pub struct FactoredPlate {
+    unknowns: solver::Unknowns,
+    /// The lumped mass of every vertex (the load's quadrature weights).
+    mass: Vec<f64>,
+    factor: solver::Factor,
+    /// Seconds of the stages up to the factorisation (`solve` is 0).
+    pub timings: Timings,
+    /// System sizes.
+    pub stats: SystemStats,
+}
+
+impl std::fmt::Debug for FactoredPlate {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("FactoredPlate")
+            .field("stats", &self.stats)
+            .finish_non_exhaustive()
+    }
+}
+
+impl FactoredPlate {
+    /// φ per vertex for the load `q · shape[v]` over q (`Q_ff φ_f = (M
+    /// shape)_f`): with `shape` None, the uniform load's φ (Δ²φ = 1).
+    /// A shape of the wrong length is read as uniform where it is short.
+    pub fn phi(&self, shape: Option<&[f64]>) -> Result<Vec<f64>, ExactError> {
+        let mut rhs: Vec<f64> = self
+            .unknowns
+            .vertex
+            .iter()
+            .map(|&v| {
+                let v = v as usize;
+                self.mass[v] * shape.and_then(|s| s.get(v)).copied().unwrap_or(1.0)
+            })
+            .collect();
+        solver::solve(&self.factor, &mut rhs)?;
+        let mut phi = vec![0.0; self.mass.len()];
+        for (&v, &x) in self.unknowns.vertex.iter().zip(&rhs) {
+            phi[v as usize] = x;
+        }
+        Ok(phi)
+    }
+
+    /// `∫ shape dA` over the whole mesh (its area for the uniform load):
+    /// the total load over q.
+    pub fn load_integral(&self, shape: Option<&[f64]>) -> f64 {
+        match shape {
+            None => self.mass.iter().sum(),
+            Some(s) => self.mass.iter().zip(s).map(|(m, f)| m * f).sum(),
+        }
+    }
+}
+
+/// The factored system of [`solve_weighted`], before any load.
+fn factor_weighted(
+    mesh: &PlateMesh,
+    options: &SolveOptions,
+    progress: &mut dyn FnMut(Stage) -> bool,
+    row_weights: &dyn Fn(&PlateMesh, &Operators) -> Vec<f64>,
+) -> Result<FactoredPlate, ExactError> {
     let now = || options.clock.map_or(0.0, |c| c());
     let mut stage = |s: Stage| {
         if progress(s) {
@@ -304,11 +382,6 @@ fn solve_weighted(
     check_attached(&ops.laplacian, &mesh.fixed, &unknowns)?;
     let weights = row_weights(mesh, &ops);
     let q = solver::weighted_bilaplacian_lower(&ops.laplacian, &weights, &unknowns);
-    let mut rhs: Vec<f64> = unknowns
-        .vertex
-        .iter()
-        .map(|&v| ops.mass[v as usize])
-        .collect();
 
     let t1 = stage(Stage::Analyse)?;
     timings.assemble = t1 - t0;
@@ -322,27 +395,22 @@ fn solve_weighted(
     let t2 = stage(Stage::Factor)?;
     timings.analyse = t2 - t1;
     let factor = solver::factor(symbolic, &q)?;
+    timings.factor = now() - t2;
 
-    let t3 = stage(Stage::Solve)?;
-    timings.factor = t3 - t2;
-    solver::solve(&factor, &mut rhs)?;
-    timings.solve = now() - t3;
-
-    let mut phi = vec![0.0; mesh.positions.len()];
-    for (&v, &x) in unknowns.vertex.iter().zip(&rhs) {
-        phi[v as usize] = x;
-    }
     let free = mesh.fixed.iter().filter(|&&f| !f).count();
-    Ok(ExactSolution {
-        phi,
+    let stats = SystemStats {
+        unknowns: unknowns.vertex.len(),
+        nnz_lower: q.compute_nnz(),
+        nnz_factor: factor.nnz(),
+        skipped_triangles: ops.skipped_triangles,
+        held_vertices: free - unknowns.vertex.len(),
+    };
+    Ok(FactoredPlate {
+        unknowns,
+        mass: ops.mass,
+        factor,
         timings,
-        stats: SystemStats {
-            unknowns: unknowns.vertex.len(),
-            nnz_lower: q.compute_nnz(),
-            nnz_factor: factor.nnz(),
-            skipped_triangles: ops.skipped_triangles,
-            held_vertices: free - unknowns.vertex.len(),
-        },
+        stats,
     })
 }
 

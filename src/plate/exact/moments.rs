@@ -101,42 +101,121 @@ pub struct PeakMoment {
 /// A vertex whose rings are too few for a cubic gets a quadratic fit, one
 /// without even that zeros; a mesh the operators reject gets the fits alone.
 pub fn curvatures(mesh: &PlateMesh, w: &[f64], edge: Edge) -> Vec<Curvature> {
-    let adjacency = adjacency(mesh);
-    let n = mesh.positions.len();
-    let mut mark = vec![u32::MAX; n];
-    let mut samples = Vec::new();
-    let mut k: Vec<Curvature> = (0..n)
-        .map(|v| {
+    CurvatureRecovery::new(mesh, edge).curvatures(w)
+}
+
+/// What [`curvatures`] does to a w, built once for a mesh and an edge: the
+/// recovery is linear in w (a least-squares fit is a fixed combination of
+/// the values it fits), so each vertex's fit becomes weights on its
+/// samples' values, and a new w (a newly painted load, a new edge's
+/// moments) costs a sparse product instead of a fit per vertex.
+pub struct CurvatureRecovery {
+    /// Vertex v's samples are `weights[starts[v]..starts[v + 1]]`.
+    starts: Vec<usize>,
+    /// A sample's vertex and its weights in w_xx, w_yy and w_xy.
+    weights: Vec<(u32, [f64; 3])>,
+    /// The mixed Laplacian and lumped mass, for the trace (None where the
+    /// operators reject the mesh: the fits alone then).
+    laplacian: Option<(super::SymmetricCsc, Vec<f64>)>,
+    /// What the trace does at each vertex.
+    trace: Vec<Trace>,
+}
+
+/// How a vertex's recovered curvature takes the Laplacian's trace.
+#[derive(Debug, Clone, Copy)]
+enum Trace {
+    /// Shifted so that its trace is the Laplacian's (an interior vertex).
+    Shift,
+    /// Δw n nᵀ (a clamped boundary vertex with a chord normal n).
+    Normal(DVec2),
+    /// The fit as it is (no mass, or a boundary vertex not so held).
+    Fit,
+}
+
+impl CurvatureRecovery {
+    /// The recovery on `mesh` held by `edge`.
+    pub fn new(mesh: &PlateMesh, edge: Edge) -> Self {
+        let adjacency = adjacency(mesh);
+        let n = mesh.positions.len();
+        let mut mark = vec![u32::MAX; n];
+        let mut samples = Vec::new();
+        let mut starts = Vec::with_capacity(n + 1);
+        let mut weights = Vec::with_capacity(n * MIN_SAMPLES);
+        starts.push(0);
+        for v in 0..n {
             gather(&adjacency, v, &mut mark, &mut samples);
-            fit_curvature(mesh, w, v, &samples).unwrap_or_default()
-        })
-        .collect();
-    let Ok(ops) = operators(mesh, MassKind::default()) else {
-        return k;
-    };
-    let lw = ops.laplacian.mul_vec(w);
-    let geometry = BoundaryGeometry::of(mesh);
-    for (v, kv) in k.iter_mut().enumerate() {
-        if ops.mass[v] <= 0.0 {
-            continue;
+            fit_weights(mesh, v, &samples, &mut weights);
+            starts.push(weights.len());
         }
-        let laplacian = -lw[v] / ops.mass[v];
-        let boundary = mesh.fixed[v] && geometry.on_boundary[v];
-        if !boundary {
-            let shift = (laplacian - kv.xx - kv.yy) / 2.0;
-            kv.xx += shift;
-            kv.yy += shift;
-        } else if edge == Edge::Clamped
-            && let Some(normal) = boundary_normal(mesh, &adjacency, &geometry, v)
-        {
-            *kv = Curvature {
-                xx: laplacian * normal.x * normal.x,
-                yy: laplacian * normal.y * normal.y,
-                xy: laplacian * normal.x * normal.y,
-            };
+        let ops = operators(mesh, MassKind::default()).ok();
+        let geometry = BoundaryGeometry::of(mesh);
+        let trace = (0..n)
+            .map(|v| match &ops {
+                Some(ops) if ops.mass[v] > 0.0 => {
+                    if !(mesh.fixed[v] && geometry.on_boundary[v]) {
+                        Trace::Shift
+                    } else if edge == Edge::Clamped {
+                        boundary_normal(mesh, &adjacency, &geometry, v)
+                            .map_or(Trace::Fit, Trace::Normal)
+                    } else {
+                        Trace::Fit
+                    }
+                }
+                _ => Trace::Fit,
+            })
+            .collect();
+        Self {
+            starts,
+            weights,
+            laplacian: ops.map(|ops| (ops.laplacian, ops.mass)),
+            trace,
         }
     }
-    k
+
+    /// The curvature of `w` at every vertex (see [`curvatures`]).
+    pub fn curvatures(&self, w: &[f64]) -> Vec<Curvature> {
+        let at = |u: u32| w.get(u as usize).copied().unwrap_or(0.0);
+        let lw = self.laplacian.as_ref().map(|(l, _)| l.mul_vec(w));
+        self.trace
+            .iter()
+            .enumerate()
+            .map(|(v, trace)| {
+                let mut k = Curvature::default();
+                for &(u, [xx, yy, xy]) in &self.weights[self.starts[v]..self.starts[v + 1]] {
+                    let wu = at(u);
+                    k.xx += xx * wu;
+                    k.yy += yy * wu;
+                    k.xy += xy * wu;
+                }
+                let (Some(lw), Some((_, mass))) = (&lw, &self.laplacian) else {
+                    return k;
+                };
+                let laplacian = -lw[v] / mass[v];
+                match *trace {
+                    Trace::Shift => {
+                        let shift = (laplacian - k.xx - k.yy) / 2.0;
+                        k.xx += shift;
+                        k.yy += shift;
+                        k
+                    }
+                    Trace::Normal(n) => Curvature {
+                        xx: laplacian * n.x * n.x,
+                        yy: laplacian * n.y * n.y,
+                        xy: laplacian * n.x * n.y,
+                    },
+                    Trace::Fit => k,
+                }
+            })
+            .collect()
+    }
+
+    /// The moments of `w` in a plate of rigidity D and Poisson ratio μ.
+    pub fn moments(&self, w: &[f64], rigidity: f64, poisson_ratio: f64) -> Vec<Moment> {
+        self.curvatures(w)
+            .into_iter()
+            .map(|k| Moment::of(k, rigidity, poisson_ratio))
+            .collect()
+    }
 }
 
 /// The unit normal to the boundary at v: perpendicular to the chord
@@ -237,69 +316,99 @@ fn gather(adjacency: &[Vec<u32>], v: usize, mark: &mut [u32], samples: &mut Vec<
     }
 }
 
-/// The curvature at v of the least-squares cubic (else quadratic) through
-/// w at `samples`, in coordinates scaled by the samples' radius.
-fn fit_curvature(mesh: &PlateMesh, w: &[f64], v: usize, samples: &[u32]) -> Option<Curvature> {
+/// Appends the weights with which the least-squares cubic (else
+/// quadratic) through the values at `samples` gives its curvature at v,
+/// in coordinates scaled by the samples' radius; none where neither fit
+/// is determined (the curvature is then zero).
+fn fit_weights(mesh: &PlateMesh, v: usize, samples: &[u32], out: &mut Vec<(u32, [f64; 3])>) {
     let origin = mesh.positions[v];
-    let local: Vec<(DVec2, f64)> = samples
+    let local: Vec<DVec2> = samples
         .iter()
         .map(|&u| {
             let d = mesh.positions[u as usize] - origin;
-            (DVec2::new(d.x, d.y), w[u as usize])
+            DVec2::new(d.x, d.y)
         })
         .collect();
-    let radius = local.iter().map(|(p, _)| p.length()).fold(0.0, f64::max);
+    let radius = local.iter().map(|p| p.length()).fold(0.0, f64::max);
     if radius <= 0.0 {
-        return None;
+        return;
     }
     for terms in [10, 6] {
         if local.len() < terms + 2 {
             continue;
         }
-        if let Some(c) = least_squares(&local, radius, terms) {
-            let s = radius * radius;
-            return Some(Curvature {
-                xx: 2.0 * c[3] / s,
-                xy: c[4] / s,
-                yy: 2.0 * c[5] / s,
-            });
-        }
-    }
-    None
-}
-
-/// Coefficients of the first `terms` monomials 1, x, y, x², xy, y², x³,
-/// x²y, xy², y³ fitted to `samples` at positions divided by `radius`.
-fn least_squares(samples: &[(DVec2, f64)], radius: f64, terms: usize) -> Option<Vec<f64>> {
-    let mut a = vec![vec![0.0; terms + 1]; terms];
-    for &(p, value) in samples {
-        let (x, y) = (p.x / radius, p.y / radius);
-        let basis = [
-            1.0,
-            x,
-            y,
-            x * x,
-            x * y,
-            y * y,
-            x * x * x,
-            x * x * y,
-            x * y * y,
-            y * y * y,
-        ];
-        for r in 0..terms {
-            for c in 0..terms {
-                a[r][c] += basis[r] * basis[c];
+        let basis: Vec<[f64; 10]> = local.iter().map(|p| monomials(*p / radius)).collect();
+        // Rows 3, 4 and 5 of the normal matrix's inverse: the x², xy and
+        // y² coefficients as combinations of the fitted values.
+        // The normal matrix with e₃, e₄, e₅ beside it: one elimination
+        // gives rows 3, 4 and 5 of its inverse (it is symmetric). On the
+        // stack: this runs once per vertex of every solve.
+        let mut a = [[0.0; 13]; 10];
+        for b in &basis {
+            for (r, br) in b[..terms].iter().enumerate() {
+                for (x, bc) in a[r][r..terms].iter_mut().zip(&b[r..terms]) {
+                    *x += br * bc;
+                }
             }
-            a[r][terms] += basis[r] * value;
         }
+        for r in 1..terms {
+            let (above, below) = a.split_at_mut(r);
+            for (c, row) in above.iter().enumerate() {
+                below[0][c] = row[r];
+            }
+        }
+        for (j, k) in [3, 4, 5].into_iter().enumerate() {
+            a[k][terms + j] = 1.0;
+        }
+        let Some(x) = solve_dense(&mut a, terms) else {
+            continue;
+        };
+        let rows: [[f64; 10]; 3] = std::array::from_fn(|j| {
+            let mut row = [0.0; 10];
+            for t in 0..terms {
+                row[t] = x[t][j];
+            }
+            row
+        });
+        let s = radius * radius;
+        for (&u, b) in samples.iter().zip(&basis) {
+            let dot = |row: &[f64; 10]| (0..terms).map(|t| row[t] * b[t]).sum::<f64>();
+            out.push((
+                u,
+                [
+                    2.0 * dot(&rows[0]) / s,
+                    2.0 * dot(&rows[2]) / s,
+                    dot(&rows[1]) / s,
+                ],
+            ));
+        }
+        return;
     }
-    solve_dense(a)
 }
 
-/// Gaussian elimination with partial pivoting on an augmented n × (n + 1)
-/// system; None when a pivot is (relatively) zero.
-fn solve_dense(mut a: Vec<Vec<f64>>) -> Option<Vec<f64>> {
-    let n = a.len();
+/// The monomials 1, x, y, x², xy, y², x³, x²y, xy², y³ at p.
+fn monomials(p: DVec2) -> [f64; 10] {
+    let (x, y) = (p.x, p.y);
+    [
+        1.0,
+        x,
+        y,
+        x * x,
+        x * y,
+        y * y,
+        x * x * x,
+        x * x * y,
+        x * y * y,
+        y * y * y,
+    ]
+}
+
+/// Gaussian elimination with partial pivoting on the n × n system in
+/// `a`'s first n columns with its three right-hand sides in the next
+/// three (n ≤ 10); the solution's rows; None when a pivot is
+/// (relatively) zero.
+fn solve_dense(a: &mut [[f64; 13]; 10], n: usize) -> Option<[[f64; 3]; 10]> {
+    let width = n + 3;
     let scale = (0..n).map(|i| a[i][i].abs()).fold(0.0, f64::max);
     for col in 0..n {
         let pivot = (col..n).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))?;
@@ -307,18 +416,20 @@ fn solve_dense(mut a: Vec<Vec<f64>>) -> Option<Vec<f64>> {
             return None;
         }
         a.swap(col, pivot);
-        let pivot_row = a[col].clone();
-        for row in a.iter_mut().skip(col + 1) {
+        let pivot_row = a[col];
+        for row in a.iter_mut().take(n).skip(col + 1) {
             let f = row[col] / pivot_row[col];
-            for (x, p) in row.iter_mut().zip(&pivot_row).skip(col) {
-                *x -= f * p;
+            for k in col..width {
+                row[k] -= f * pivot_row[k];
             }
         }
     }
-    let mut x = vec![0.0; n];
+    let mut x = [[0.0; 3]; 10];
     for row in (0..n).rev() {
-        let tail: f64 = (row + 1..n).map(|k| a[row][k] * x[k]).sum();
-        x[row] = (a[row][n] - tail) / a[row][row];
+        for j in 0..3 {
+            let tail: f64 = (row + 1..n).map(|k| a[row][k] * x[k][j]).sum();
+            x[row][j] = (a[row][n + j] - tail) / a[row][row];
+        }
     }
     Some(x)
 }

@@ -112,6 +112,20 @@ pub fn supported_solution_with(
     })
 }
 
+/// The plate's system with the edge condition of `support`, factored and
+/// kept: φ for any load shape follows by [`super::FactoredPlate::phi`].
+/// Progress as in [`supported_solution_with`], up to the factorisation.
+pub fn factor_supported(
+    mesh: &PlateMesh,
+    support: &Support,
+    options: &SolveOptions,
+    progress: &mut dyn FnMut(Stage) -> bool,
+) -> Result<super::FactoredPlate, ExactError> {
+    super::factor_weighted(mesh, options, progress, &|mesh, ops| {
+        row_weights(mesh, ops, support)
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -76,6 +76,7 @@ pub(super) fn guess(
             .collect()
     };
     let heights = problem.initial_height.map(read_fine);
+    let shape = problem.load_shape.map(read_fine);
     let support = match &problem.support.shape {
         BoundaryShape::Curvature(k) if k.len() == nv => Support {
             shape: BoundaryShape::Curvature(read_fine(k)),
@@ -89,6 +90,7 @@ pub(super) fn guess(
         in_plane: problem.in_plane,
         material: problem.material,
         load: problem.load,
+        load_shape: shape.as_deref(),
         initial_height: heights.as_deref(),
     };
     let coarse_options = NewtonOptions {

@@ -55,8 +55,12 @@ pub struct LargeDeflection<'a> {
     pub in_plane: InPlane,
     /// E, μ and h.
     pub material: Material,
-    /// The uniform pressure q, along +w.
+    /// The pressure q, along +w: uniform, or shaped by `load_shape`.
     pub load: f64,
+    /// The load's factor per vertex (a painted load, see
+    /// [`crate::plate::paint`]): the pressure at v is `load · shape[v]`;
+    /// None for a uniform load.
+    pub load_shape: Option<&'a [f64]>,
     /// Marguerre's initial height w₀ per vertex (a shallow shell); None
     /// for a flat plate.
     pub initial_height: Option<&'a [f64]>,
@@ -234,7 +238,12 @@ impl System {
         let mut unit_load = vec![0.0; n];
         for v in 0..nv {
             if dof[v][2] != NONE {
-                unit_load[dof[v][2]] = ops.mass[v];
+                let shape = problem
+                    .load_shape
+                    .and_then(|s| s.get(v))
+                    .copied()
+                    .unwrap_or(1.0);
+                unit_load[dof[v][2]] = ops.mass[v] * shape;
             }
         }
         let w0 = |i: u32| problem.initial_height.map_or(0.0, |h| h[i as usize]);

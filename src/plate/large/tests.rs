@@ -16,6 +16,7 @@ fn problem(mesh: &PlateMesh, load: f64) -> LargeDeflection<'_> {
         in_plane: InPlane::Held,
         material: way(),
         load,
+        load_shape: None,
         initial_height: None,
     }
 }

@@ -72,6 +72,11 @@ pub struct Readouts {
     /// Why the shown model is outside its theory here, in words (None
     /// where it is within it).
     pub validity: Option<String>,
+    /// The total load `∫ q (1 + s) dA` over the region, once the linear
+    /// plate is solved (q times the area for a uniform load).
+    pub load: Option<f64>,
+    /// The largest pressure `q (1 + s)` on the region, with `load`.
+    pub load_max: Option<f64>,
 }
 
 /// Beyond this w/h the small-deflection plate (and the paper's formula,
@@ -257,6 +262,7 @@ impl Readouts {
                 "validity",
                 self.validity.clone().map_or(Value::Missing, Value::Text),
             ),
+            ("load", self.load.map_or(Value::Missing, Value::Number)),
         ]
     }
 
@@ -293,6 +299,9 @@ impl Readouts {
         let h = scene.material().thickness();
         let plan = scene.plan();
         self.w_over_h = self.max_displacement / h;
+        let q = plan.large.load.abs();
+        self.load = self.exact.map(|e| q * e.load_total);
+        self.load_max = self.exact.map(|e| q * e.load_max);
         let shown = self.shown;
         let settings = scene.settings();
         self.updating = shown == Model::Large && self.large.is_some_and(|l| !l.current);
@@ -350,6 +359,16 @@ impl Scene {
                 .warnings()
                 .iter()
                 .map(ToString::to_string)
+                .chain(
+                    (self.painted_load().dabs().len() > crate::scene::LINK_DABS).then(|| {
+                        format!(
+                            "the link leaves out the painted load: it has {} dabs, and a link \
+                             carries at most {}",
+                            self.painted_load().dabs().len(),
+                            crate::scene::LINK_DABS
+                        )
+                    }),
+                )
                 .collect(),
             points: self.points().len(),
             undo: self.undo_depth(),
@@ -382,6 +401,8 @@ impl Scene {
             updating: false,
             stress: None,
             validity: None,
+            load: None,
+            load_max: None,
         }
         .with_theory(self)
     }

@@ -13,6 +13,7 @@
 //! | `q`, `dir` | the force and its direction (settings: `x`, `y`, `z`, `normal`) |
 //! | `cam` | `yaw,pitch,zoom` (zoom: times the framing distance) |
 //! | `views` | teaching views shown: `mapping,profile,formulas,colours,difference,stress` |
+//! | `load` | a painted load's dabs, `x,y,z,r,a;…` (centre and radius in the source's units, amount over q; at most 64) |
 //! | the settings' link keys | see [`SETTINGS`]: `model`, `map`, `mirror`, … |
 //!
 //! Unknown keys and unknown view names are ignored with a warning; any
@@ -37,6 +38,8 @@ use std::fmt::Write;
 pub const MAX_LENGTH: usize = 16384;
 /// The most boundary points a link carries.
 pub const MAX_POINTS: usize = 256;
+/// The most painted-load dabs a link carries ([`crate::scene::LINK_DABS`]).
+pub const MAX_DABS: usize = crate::scene::LINK_DABS;
 /// The teaching views a link can name.
 pub const VIEWS: [&str; 6] = [
     "mapping",
@@ -144,6 +147,7 @@ impl SceneSpec {
                     scene.resolution = Some(n);
                 }
                 "pts" => scene.boundary = points(value)?,
+                "load" => scene.load = dabs(value)?,
                 "closed" => {
                     scene.closed = match value {
                         "1" => true,
@@ -252,6 +256,18 @@ impl SceneSpec {
         if let Some(views) = &self.views {
             put("views", &views.join(","));
         }
+        if !self.load.is_empty() && self.load.len() <= MAX_DABS {
+            let dabs: Vec<String> = self
+                .load
+                .iter()
+                .map(|d| {
+                    [d.at.x, d.at.y, d.at.z, d.radius, d.amount]
+                        .map(short)
+                        .join(",")
+                })
+                .collect();
+            put("load", &dabs.join(";"));
+        }
         // The scene's settings that a link carries, where they are not the
         // start's (every start has the defaults), so that links stay short.
         for setting in SETTINGS {
@@ -266,23 +282,50 @@ impl SceneSpec {
     }
 }
 
-/// A number in at most 7 significant digits, without exponent or trailing zeros.
+/// A painted load's dabs, `x,y,z,r,a;…`.
+fn dabs(value: &str) -> Result<Vec<crate::plate::Dab>, LinkError> {
+    let items: Vec<&str> = value.split(';').filter(|d| !d.is_empty()).collect();
+    if items.len() > MAX_DABS {
+        return Err(bad(
+            "load",
+            format!("{} dabs, at most {MAX_DABS}", items.len()),
+        ));
+    }
+    items
+        .iter()
+        .map(|item| {
+            let v: Vec<f64> = item
+                .split(',')
+                .map(|x| number("load", x))
+                .collect::<Result<_, _>>()?;
+            match v[..] {
+                [x, y, z, radius, amount]
+                    if radius > 0.0 && [x, y, z].iter().all(|c| c.abs() <= MAX_COORDINATE) =>
+                {
+                    Ok(crate::plate::Dab {
+                        at: DVec3::new(x, y, z),
+                        radius,
+                        amount,
+                    })
+                }
+                [_, _, _, _, _] => Err(bad(
+                    "load",
+                    format!(
+                        "\"{}\" has a radius of zero or less, or is out of range",
+                        clip(item)
+                    ),
+                )),
+                _ => Err(bad(
+                    "load",
+                    format!("\"{}\" is not x,y,z,radius,amount", clip(item)),
+                )),
+            }
+        })
+        .collect()
+}
+
 fn short(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return "0".into();
-    }
-    let digits = (6 - v.abs().log10().floor() as i32).clamp(0, 12) as usize;
-    let text = format!("{v:.digits$}");
-    let text = if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.')
-    } else {
-        &text
-    };
-    if text == "-0" {
-        "0".into()
-    } else {
-        text.to_string()
-    }
+    crate::names::short_number(v)
 }
 
 fn bad(key: &'static str, why: String) -> LinkError {
@@ -403,6 +446,7 @@ mod tests {
                 mirror: Some(crate::geometry::mirror::Axis::X),
                 ..Settings::default()
             },
+            load: Vec::new(),
         };
         let hash = scene.to_link();
         assert_eq!(
@@ -499,9 +543,18 @@ mod tests {
                 mirror: Some(crate::geometry::mirror::Axis::X),
                 ..Settings::default()
             },
+            load: vec![
+                crate::plate::Dab {
+                    at: DVec3::splat(wide),
+                    radius: -wide,
+                    amount: wide,
+                };
+                MAX_DABS
+            ],
         };
         let link = scene.to_link();
-        assert_eq!(link.len(), 8_700);
+        assert_eq!(link.len(), 13_761);
+        assert!(link.len() < MAX_LENGTH);
         let (back, warnings) = SceneSpec::from_link(&link).unwrap();
         assert!(warnings.is_empty());
         assert_eq!(back.to_link(), link);

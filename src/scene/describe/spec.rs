@@ -11,7 +11,7 @@
 use super::presets::{self, CameraPose};
 use crate::geometry::surfaces::{BuiltinSurface, DEFAULT_RESOLUTION, ResolutionError};
 use crate::names::UnknownName;
-use crate::plate::{ForceDirection, Load, Material, PlateError};
+use crate::plate::{Dab, ForceDirection, Load, Material, PaintedLoad, PlateError};
 use crate::scene::{Scene, SceneError, Settings};
 use glam::{DVec2, DVec3};
 
@@ -113,6 +113,10 @@ pub struct SceneSpec {
     /// default leaves it as the start has it; a link carries the model, the
     /// map and the mirror, the command line every setting but the shading.
     pub settings: Settings,
+    /// A painted load on the closed region: dabs in the units of the
+    /// scene's source (a mesh file's own; see [`crate::plate::paint`]).
+    /// Empty: the uniform load.
+    pub load: Vec<Dab>,
 }
 
 /// Why a spec cannot be built. Each shell words the context itself (a
@@ -172,6 +176,10 @@ pub enum SpecError {
     /// The model, map or mirror cannot be used on this scene.
     #[error("{0}")]
     Setting(SceneError),
+    /// The painted load cannot be used (no closed region, a model of a
+    /// uniform load, a bad dab).
+    #[error("the painted load: {0}")]
+    Load(String),
     /// A spec for an existing scene (an imported mesh) names a start.
     #[error("a figure or a built-in surface cannot be combined with a mesh file")]
     StartGiven,
@@ -275,6 +283,22 @@ impl SceneSpec {
                     .close()
                     .map_err(|error| self.off_surface(&scene, error))?;
             }
+        }
+        if !self.load.is_empty() {
+            let placement = scene.placement();
+            let dabs = self
+                .load
+                .iter()
+                .map(|d| Dab {
+                    at: placement.point_to_world(d.at),
+                    radius: d.radius * placement.scale,
+                    amount: d.amount,
+                })
+                .collect();
+            let load = PaintedLoad::new(dabs).map_err(|e| SpecError::Load(e.to_string()))?;
+            scene
+                .set_painted_load(load)
+                .map_err(|e| SpecError::Load(e.to_string()))?;
         }
         let pose = self.camera.map_or(pose, |[yaw, pitch, zoom]| {
             CameraPose::new(yaw as f32, pitch as f32, zoom as f32)

@@ -63,6 +63,7 @@ impl Scene {
         self.history.push(step);
         self.spare = Some(region.weights);
         self.outline.clear();
+        self.forget_load();
         self.follow_mesh();
         Ok(())
     }

@@ -84,6 +84,7 @@ impl Scene {
     pub fn clear(&mut self) {
         self.open();
         self.outline.clear();
+        self.forget_load();
     }
 
     /// Puts `mesh` in place of the scene's (a refinement made or taken back).

@@ -8,6 +8,7 @@
 //! - [`close`]: closing the boundary into a region: its maps, the mirror
 //!   image, the refinement of small mesh regions;
 //! - [`apply`]: the plate's parameters; apply, undo, redo and reset;
+//! - [`paint`]: the painted load;
 //! - [`solves`]: the settings, and the solves a region needs, run at once
 //!   or handed out as jobs and their answers taken;
 //! - [`region`]: a closed region's parts (the drawn one and its mirror
@@ -22,6 +23,7 @@ pub mod apply;
 pub mod boundary;
 pub mod close;
 pub mod history;
+pub mod paint;
 pub mod placement;
 pub mod region;
 pub mod solves;

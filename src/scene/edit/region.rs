@@ -40,6 +40,8 @@ pub struct Plan {
     pub normal_load: bool,
     /// The mirror plane's normal, if the mirror is on.
     pub mirror: Option<glam::DVec3>,
+    /// The painted load's [`crate::plate::PaintedLoad::key`] (0: uniform).
+    pub paint: u64,
 }
 
 impl Plan {
@@ -325,12 +327,14 @@ impl RegionPart {
             .filter(|e| e.support.linear_holds_for(&support))
     }
 
-    /// Whether the exact answer's moments are for `plan`'s μ: a clamped
-    /// plate's φ holds for any μ ([`RegionPart::exact_for`]), its moments
-    /// (−D (w_xx + μ w_yy), …) do not, so a μ change asks for them again.
-    pub fn exact_moments_current(&self, plan: &Plan) -> bool {
+    /// Whether the exact answer is for `plan`'s μ and painted load: a
+    /// clamped plate's φ holds for any μ ([`RegionPart::exact_for`]), its
+    /// moments (−D (w_xx + μ w_yy), …) do not, so a μ change asks for them
+    /// again; a newly painted load asks for φ again (the last one is shown
+    /// meanwhile).
+    pub fn exact_current(&self, plan: &Plan) -> bool {
         self.exact_for(plan)
-            .is_some_and(|e| e.support.poisson_ratio == plan.poisson_ratio)
+            .is_some_and(|e| e.support.poisson_ratio == plan.poisson_ratio && e.paint == plan.paint)
     }
 
     /// The large answer, if it was solved for `plan`'s support (its
@@ -490,7 +494,7 @@ impl ClosedRegion {
         self.parts.iter().any(|p| {
             p.failure.is_none()
                 && (!p.map_ready()
-                    || (plan.model.is_solved() && p.exact_for(plan).is_none())
+                    || (plan.model.is_solved() && !p.exact_current(plan))
                     || (plan.wants_large() && !p.large_current(plan)))
         })
     }
@@ -626,6 +630,8 @@ impl ClosedRegion {
                 .iter()
                 .max_by(|a, b| a.1.moment_max.abs().total_cmp(&b.1.moment_max.abs()))
                 .map_or(DVec3::ZERO, |(_, e)| e.moment_at),
+            load_total: answers.iter().map(|(_, e)| e.load_total).sum(),
+            load_max: answers.iter().map(|(_, e)| e.load_max).fold(0.0, f64::max),
         })
     }
 }
@@ -678,6 +684,11 @@ pub struct ExactSummary {
     pub moment_max: f64,
     /// Where it is, on the surface.
     pub moment_at: DVec3,
+    /// `∫ (1 + s) dA` over the solve meshes: the total load over q (the
+    /// area for a uniform load).
+    pub load_total: f64,
+    /// The largest load factor `1 + s` (1 for a uniform load).
+    pub load_max: f64,
 }
 
 /// The display vertices a chart region covers: those whose chart point

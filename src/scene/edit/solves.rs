@@ -55,9 +55,11 @@ impl Scene {
                 load,
                 axis,
                 in_plane: self.settings.in_plane,
+                paint: self.paint.key(),
             },
             normal_load,
             mirror: self.settings.mirror.map(Axis::unit),
+            paint: self.paint.key(),
         }
     }
 
@@ -70,7 +72,7 @@ impl Scene {
             plan.edge == Edge::SimplySupported
                 || r.parts.iter().any(|p| {
                     (p.large.is_some() && !p.large_current(&plan))
-                        || (p.exact.is_some() && !p.exact_moments_current(&plan))
+                        || (p.exact.is_some() && !p.exact_current(&plan))
                 })
         });
         if stale {
@@ -178,9 +180,11 @@ impl Scene {
             edge,
             in_plane,
             tool,
+            brush_radius,
         } = settings;
         // The shells' input, not the scene's: kept, nothing to redo.
         self.settings.tool = tool;
+        self.settings.brush_radius = brush_radius;
         let now = self.settings;
         if refine != now.refine {
             self.set_refine(refine);
@@ -245,9 +249,10 @@ impl Scene {
             .enumerate()
             .filter_map(|(k, p)| {
                 let harmonic = p.kind == MapKind::Harmonic && p.harmonic.is_none();
-                // (Solved again for new moments when only μ changed: the
-                // φ shown meanwhile still holds.)
-                let exact = want_exact && !p.exact_moments_current(&plan);
+                // (Solved again for new moments when only μ changed, and
+                // for a newly painted load: the φ shown meanwhile is the
+                // last one.)
+                let exact = want_exact && !p.exact_current(&plan);
                 let large = want_large && !p.large_current(&plan);
                 if p.failure.is_some() || !(harmonic || exact || large) {
                     return None;
@@ -275,6 +280,7 @@ impl Scene {
                     solve_vertices: self.settings.solve_vertices,
                     support: plan.support_for(p),
                     large: large.then(|| plan.large_for(p)),
+                    paint: self.paint.clone(),
                 })
             })
             .collect()
@@ -566,6 +572,9 @@ mod tests {
                 moment_max: 0.0,
                 moment_at: DVec3::ZERO,
                 moment_targets: vec![0.0; job.targets.len()],
+                paint: job.paint.key(),
+                load_total: 1.0,
+                load_max: 1.0,
             }),
             large: None,
         }

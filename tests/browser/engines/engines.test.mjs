@@ -4,7 +4,8 @@
 // page draws, a clicked region bulges by m, the handle pulls it to the
 // pointer's height, the lasso and circle close the regions drawn (with the
 // mouse, and with touch and pen where the engine can send them), the exact
-// plate solves in the worker, and the two-element page runs. The Chromium
+// plate solves in the worker, the load brush paints pressure it answers, and
+// the two-element page runs. The Chromium
 // suites (tests/browser/*.test.mjs) hold the rest; this one finds what the
 // other engines do differently.
 import { describe, it, before, after, afterEach } from 'node:test';
@@ -235,6 +236,37 @@ for (const name of chosenEngines()) {
       assert.ok(Math.abs(r.exact / 0.164781 - 1) < 0.005, `exact max ${r.exact}`);
       assert.ok(Math.abs(r.ratio / 10.35 - 1) < 0.01, `ratio ${r.ratio}`);
       assert.ok(Math.abs(r.max / r.exact - 1) < 0.02, `the exact surface is shown: max ${r.max}`);
+    });
+
+    it('the load brush paints pressure the worker answers: the load readout rises by n × 0.25 q π r² / 3', async () => {
+      const circle = Array.from({ length: 64 }, (_, k) => {
+        const t = (2 * Math.PI * k) / 64;
+        return `${Math.cos(t).toFixed(6)},${Math.sin(t).toFixed(6)}`;
+      }).join(';');
+      const page = await open(`index.html#surface=plane&res=96&pts=${circle}&closed=1&model=exact&tool=load&brush=0.3`);
+      const settled = async () => {
+        await page.waitFor(() => {
+          const r = window.plateSculptView.readouts();
+          return r.exact !== null && !r.solving && !document.querySelector('.viewport').dataset.solving;
+        }, null, 120_000);
+        return page.evaluate(() => {
+          const r = window.plateSculptView.readouts();
+          return { exact: r.exact, load: r.load, dabs: window.plateSculptView.loadDabs };
+        });
+      };
+      const uniform = await settled();
+      assert.ok(Math.abs(uniform.load / (100 * Math.PI) - 1) < 3e-3, `uniform total load ${uniform.load}`);
+      const ring = [];
+      for (let k = 0; k <= 12; k++) ring.push(await project(page, 0.3 * Math.cos((Math.PI * k) / 6), 0.3 * Math.sin((Math.PI * k) / 6)));
+      await page.stroke(ring);
+      const painted = await settled();
+      assert.ok(painted.dabs >= 3, `the stroke laid ${painted.dabs} dabs`);
+      const expected = 100 * (Math.PI + painted.dabs * 0.25 * Math.PI * 0.09 / 3);
+      assert.ok(Math.abs(painted.load / expected - 1) < 5e-3, `painted total load ${painted.load} against ${expected}`);
+      assert.ok(painted.exact > uniform.exact * 1.05, `the exact plate rose from ${uniform.exact} to ${painted.exact}`);
+      const times = await page.evaluate(() => window.plateSculptView.paintTimes);
+      const sorted = [...times].sort((a, b) => a - b);
+      console.log(`  ${name}: brush dab main-thread time, median ${sorted[sorted.length >> 1].toFixed(1)} ms, max ${sorted.at(-1).toFixed(1)} ms over ${times.length} dabs`);
     });
 
     it('embed.html draws both elements and each runs its own slider', async () => {

@@ -102,6 +102,10 @@ pub enum Edit {
     Compare(bool),
     /// Refinement of small mesh regions: auto, off, or to this many vertices.
     Refine(u16),
+    /// A dab of the load brush at a point in space (taken away with the flag).
+    Paint([f32; 3], bool),
+    /// The uniform load again.
+    ResetLoad,
     /// The solves the region needs, through the worker's byte codec and
     /// back; then one of them fails (by number), as a worker's would.
     Jobs(u8),
@@ -117,6 +121,7 @@ fn fingerprint(scene: &Scene) -> String {
             scene.region().is_some(),
             scene.material(),
             scene.load(),
+            scene.painted_load(),
             scene.mesh().positions(),
             scene.undo_depth(),
             scene.redo_depth(),
@@ -386,6 +391,10 @@ fn step(run: &mut Run, edit: &Edit) {
             })
         }),
         Edit::Compare(on) => refusable(run, |s| s.set_compare(on)),
+        Edit::Paint(at, remove) => refusable(run, |s| {
+            s.paint_load(glam::Vec3::from_array(at).as_dvec3(), remove)
+        }),
+        Edit::ResetLoad => run.scene.reset_load(),
         Edit::Refine(n) => run.scene.set_refine(match n {
             0 => Refine::Auto,
             1 => Refine::Off,
