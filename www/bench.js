@@ -120,23 +120,27 @@ function slider(app, quads) {
  * `exact.seconds`: triangulation, assembly, ordering, factorisation, solve,
  * reading at the display vertices) and, round trip, from this page's.
  * Median of `repeats` after one run that starts the worker and compiles its
- * module.
+ * module. Each run is another region (the worker keeps a region's factor
+ * for its next job on the same region, which would then be a repaint's two
+ * triangular solves, not a first solve).
  */
 async function exact(app, vertices, repeats) {
-  const disk = Array.from({ length: 128 }, (_, k) => {
+  // Radius 2.5, a little larger each run: another region, the same work.
+  const disk = (run) => Array.from({ length: 128 }, (_, k) => {
     const t = (2 * Math.PI * k) / 128;
-    return `${(2.5 * Math.cos(t)).toFixed(5)},${(2.5 * Math.sin(t)).toFixed(5)}`;
+    const r = 2.5 + 1e-4 * run;
+    return `${(r * Math.cos(t)).toFixed(5)},${(r * Math.sin(t)).toFixed(5)}`;
   }).join(';');
   app.setSurface('plane', 160);
   app.setSolveVertices(vertices);
-  app.loadState(`surface=plane&pts=${disk}&closed=1&model=exact`);
-  const [job] = app.jobs();
   const solver = new Solver();
   const worker = [];
   const roundTrip = [];
   const finish = [];
   let solveVertices = 0;
   for (let i = 0; i <= repeats; i++) {
+    app.loadState(`surface=plane&pts=${disk(i)}&closed=1&model=exact`);
+    const [job] = app.jobs();
     const start = performance.now();
     const answer = await solver.run(job);
     const taken = performance.now();
@@ -168,12 +172,14 @@ async function exact(app, vertices, repeats) {
 async function large(app, repeats) {
   // The page's default (the exact benchmark above left 250k set).
   app.setSolveVertices(20_000);
-  app.loadState('preset=fig3&model=large');
-  const [job] = app.jobs();
   const solver = new Solver();
   const roundTrip = [];
   let answerOk = false;
   for (let i = 0; i <= repeats; i++) {
+    // Another region each run, as above: Figure 3's triangle on the plane
+    // at 160 quads a side, its top corner a little higher each run.
+    app.loadState(`surface=plane&res=160&pts=-2,-1.5;2,-1.5;0,${(2 + 1e-4 * i).toFixed(4)}&closed=1&model=large`);
+    const [job] = app.jobs();
     const start = performance.now();
     const answer = await solver.run(job);
     const taken = performance.now();
