@@ -1,6 +1,7 @@
 // Writes the bunny as glTF files the way people's tools write them (the
 // tests make them at setup; no copy is committed): obj2gltf, gltf-transform
-// (quantize, meshopt, reorder, unweld, weld, draco, copy to .gltf + .bin)
+// (quantize, meshopt, reorder, unweld, weld, draco, sparse, simplify, copy
+// to .gltf + .bin)
 // and gltfpack (defaults, -cc). Usage: node gltf-fixtures.mjs OUT_DIR
 // (the bunny OBJ is OUT_DIR/bunny.obj; files already there are kept).
 import { execFileSync } from 'node:child_process';
@@ -22,6 +23,8 @@ export const FIXTURES = [
   ['unweld.glb', ['gltf-transform', 'unweld', 'bunny.glb', 'unweld.glb']],
   ['weld.glb', ['gltf-transform', 'weld', 'unweld.glb', 'weld.glb']],
   ['draco.glb', ['gltf-transform', 'draco', 'bunny.glb', 'draco.glb']],
+  ['sparse.glb', ['gltf-transform', 'sparse', 'bunny.glb', 'sparse.glb']],
+  ['simplify.glb', ['gltf-transform', 'simplify', 'bunny.glb', 'simplify.glb', '--ratio', '0.5', '--error', '0.01']],
   ['copy.gltf', ['gltf-transform', 'copy', 'bunny.glb', 'copy.gltf']],
   ['gltfpack.glb', ['gltfpack', '-i', 'bunny.glb', '-o', 'gltfpack.glb']],
   ['gltfpack-cc.glb', ['gltfpack', '-i', 'bunny.glb', '-o', 'gltfpack-cc.glb', '-cc']],

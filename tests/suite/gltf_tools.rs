@@ -1,6 +1,7 @@
 //! glTF files as people's tools write them: the bunny converted by
 //! obj2gltf, then rewritten by gltf-transform (quantize, meshopt, reorder,
-//! unweld, weld, draco, copy to .gltf + .bin) and gltfpack (defaults, -cc);
+//! unweld, weld, draco, sparse, simplify, copy to .gltf + .bin) and gltfpack
+//! (defaults, -cc);
 //! and the CLI's export of them, in the frame of the file's node.
 //! `cargo xtask test` makes them before running these (no copy is
 //! committed) and names their folder in PLATE_SCULPT_GLTF. Run by hand with
@@ -33,7 +34,7 @@ fn import(name: &str) -> Result<Imported, ImportError> {
 /// The files that keep the source's vertices, with the bits their
 /// positions were quantized to (gltf-transform's and gltfpack's default,
 /// 14, for the quantizing ones; Draco's too, inside its stream).
-const SAME_VERTICES: [(&str, Option<u32>); 10] = [
+const SAME_VERTICES: [(&str, Option<u32>); 11] = [
     ("bunny-embedded.gltf", None),
     ("copy.gltf", None),
     ("reorder.glb", None),
@@ -44,6 +45,11 @@ const SAME_VERTICES: [(&str, Option<u32>); 10] = [
     ("gltfpack.glb", Some(14)),
     ("gltfpack-cc.glb", Some(14)),
     ("draco.glb", Some(14)),
+    // gltf-transform's sparse stores an accessor sparsely where a third of
+    // its values are zero; the bunny has none such, so its file is the
+    // source's rewritten (the sparse reader's own tests are hand-made:
+    // src/io/gltf/accessors.rs).
+    ("sparse.glb", None),
 ];
 
 /// How far a quantized bound may be from the source's: a step of `bits`
@@ -81,6 +87,24 @@ fn every_tools_file_imports_with_the_sources_vertices_and_bounds() {
     // than its vertices' spacing: none fall together, the bounds move more.
     let coarse = check("quantize-8.glb", Some(8));
     assert_eq!(coarse.vertex_count(), source.vertex_count());
+    // gltf-transform's simplify to half the triangles (error 1 %): fewer
+    // vertices, within the source's bounds, still one closed surface.
+    let simple = import("simplify.glb").unwrap().mesh;
+    let (l, h) = simple.bounds();
+    assert!(
+        simple.vertex_count() < source.vertex_count() * 3 / 4
+            && simple.vertex_count() > source.vertex_count() / 4,
+        "{} vertices",
+        simple.vertex_count()
+    );
+    assert!(
+        l.cmpge(lo - 1e-5 * extent).all() && h.cmple(hi + 1e-5 * extent).all(),
+        "simplify.glb: bounds {l} {h} outside the source's {lo} {hi}"
+    );
+    assert!(
+        (h - l).min_element() > 0.9 * (hi - lo).min_element(),
+        "simplify.glb: bounds {l} {h} shrank from the source's {lo} {hi}"
+    );
 }
 
 /// The CLI's stats for a ring round the top of the bunny's back (y is up),
@@ -136,6 +160,26 @@ fn the_cli_deforms_each_like_the_source() {
             "{name}: {m}, the source {max}"
         );
     }
+    // The simplified bunny deforms too, under the same ring: fewer of its
+    // vertices inside, none moving further than the centre's m.
+    let simple = deform(&dir().join("simplify.glb"));
+    let simple_region = simple["region_vertices"].as_u64().unwrap();
+    assert!(
+        simple_region > 5 && simple_region < region,
+        "simplify.glb: {simple_region} vertices in the region, the source {region}"
+    );
+    let m: f64 = simple["m"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c.as_f64().unwrap().powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let moved = simple["max_displacement"].as_f64().unwrap();
+    assert!(
+        moved > 0.5 * m && moved <= m * (1.0 + 1e-9),
+        "simplify.glb: {moved} against m {m}"
+    );
 }
 
 /// A GLB of `json` and `bin` (the JSON padded with spaces).
