@@ -197,7 +197,7 @@ for (const backend of BACKENDS) {
       assert.ok(source.region > 20 && source.max > 0, `region of ${source.region} vertices`);
       // meshoptimizer's decoder and Draco's are each fetched once a file needs it, and only then.
       const fetched = (name) => suite.server.log.filter((e) => e.path === name).length;
-      for (const [files, meshopt, draco] of [[['quantize.glb'], 0, 0], [['gltfpack-cc.glb'], 1, 0], [['meshopt.glb'], 1, 0], [['copy.gltf', 'copy.bin'], 1, 0], [['draco.glb'], 1, 1], [['sparse.glb'], 0, 0]]) {
+      for (const [files, meshopt, draco] of [[['quantize.glb'], 0, 0], [['gltfpack-cc.glb'], 1, 0], [['meshopt.glb'], 1, 0], [['copy.gltf', 'copy.bin'], 1, 0], [['draco.glb'], 1, 1], [['sparse.glb'], 1, 1]]) {
         const r = await sculpt(files, files[0]);
         assert.equal(fetched('meshopt-decoder.js'), meshopt, `${files[0]}: meshopt-decoder.js fetched ${fetched('meshopt-decoder.js')} times`);
         for (const decoder of ['draco-decoder.js', 'draco-decoder.wasm']) {
