@@ -323,3 +323,47 @@ fn the_command_line_reads_a_load_file_and_reports_the_load() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_large_plate_takes_the_painted_load_and_meets_the_linear_one_at_small_loads() {
+    // q 0.1 on the clamped unit disk: w/h about 0.017, where von Kármán's
+    // plate is the linear one (within 0.2 %); the painted shape then rises
+    // the same in both.
+    let mut scene = disk(Model::Large, 3000);
+    let material = scene.material();
+    scene
+        .set_plate(
+            material,
+            plate_sculpt::plate::Load::Fixed(DVec3::new(0.0, 0.0, 0.1)),
+        )
+        .unwrap();
+    let both = |scene: &Scene| {
+        let r = scene.readouts();
+        let large = r.large.expect("the large plate solved");
+        let exact = r.exact.expect("the linear plate solved");
+        (large.max.abs(), exact.weight_max * r.amplitude_magnitude())
+    };
+    let (large_uniform, linear_uniform) = both(&scene);
+    assert_relative(
+        large_uniform,
+        linear_uniform,
+        2e-3,
+        "uniform: large against linear",
+    );
+    scene
+        .set_painted_load(PaintedLoad::new(vec![centre_dab(0.5, 1.0)]).unwrap())
+        .unwrap();
+    let (large_painted, linear_painted) = both(&scene);
+    assert_relative(
+        large_painted,
+        linear_painted,
+        2e-3,
+        "painted: large against linear",
+    );
+    assert_relative(
+        large_painted / large_uniform,
+        centred_dab_on_clamped_disk(0.5, 1.0),
+        3e-3,
+        "the large plate's rise under the dab",
+    );
+}

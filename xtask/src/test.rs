@@ -561,10 +561,12 @@ fn engine(root: &Path, chromium: &Path, dist: Option<&Path>, engine: &str) -> Co
     let mut command = Command::new("xvfb-run");
     command
         .args(["-a", "-s", "-screen 0 1280x1024x24", "node"])
-        // A test of its own fails after 3 minutes: once, a WebKit page's
-        // WebDriver call never answered, and the suite waited 20 minutes
-        // (each test takes 5–10 s).
-        .args(["--test", "--test-reporter=spec", "--test-timeout=180000"])
+        // Each test fails after 3 minutes (engines.test.mjs sets it: once, a
+        // WebKit page's WebDriver call never answered, and the suite waited
+        // 20 minutes); the whole file after 15 (node's --test-timeout is
+        // also the file's, and nine tests beside the other suites' load
+        // have taken over 3 minutes together).
+        .args(["--test", "--test-reporter=spec", "--test-timeout=900000"])
         .arg("engines/engines.test.mjs")
         .env("PLATE_SCULPT_ENGINE", engine)
         .current_dir(root.join("tests/browser"));

@@ -8,10 +8,13 @@
 // the two-element page runs. The Chromium
 // suites (tests/browser/*.test.mjs) hold the rest; this one finds what the
 // other engines do differently.
-import { describe, it, before, after, afterEach } from 'node:test';
+import { describe, it as nodeIt, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import { serve } from '../harness.mjs';
 import { chosenEngines, launchEngine } from './driver.mjs';
+
+/** Each test fails after 3 minutes: a WebDriver call that never answers (seen once in WebKit) must not hold the run. */
+const it = (name, fn) => nodeIt(name, { timeout: 180_000 }, fn);
 
 const BACKGROUND = [231, 235, 240];
 // A triangle in the middle of the default view of the plane, as canvas fractions (as page.test.mjs).
