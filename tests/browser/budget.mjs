@@ -40,8 +40,9 @@ const BUDGETS = {
   // stress view, the handle, the view keys, `src`, links on meshes) took
   // its wasm from 224 to 242 KB gzipped, then 275 000 until glTF as the web
   // ships it (.gltf, quantized, sparse) and the widget's boundary took it to
-  // 250 KB; docs/embedding.md has the figures.
-  webgpu: { 'demo page': 300_000, 'one-element embed page': 280_000 },
+  // 250 KB, then 280 000 until the load brush and glTF's node frame took it
+  // to 257 KB; docs/embedding.md has the figures.
+  webgpu: { 'demo page': 300_000, 'one-element embed page': 285_000 },
   webgl2: { 'demo page': 900_000, 'one-element embed page': 900_000 },
 };
 

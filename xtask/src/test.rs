@@ -561,11 +561,10 @@ fn engine(root: &Path, chromium: &Path, dist: Option<&Path>, engine: &str) -> Co
     let mut command = Command::new("xvfb-run");
     command
         .args(["-a", "-s", "-screen 0 1280x1024x24", "node"])
-        // Each test fails after 3 minutes (engines.test.mjs sets it: once, a
-        // WebKit page's WebDriver call never answered, and the suite waited
-        // 20 minutes); the whole file after 15 (node's --test-timeout is
-        // also the file's, and nine tests beside the other suites' load
-        // have taken over 3 minutes together).
+        // A test's try gets 150 s and one more try after a hang
+        // (engines.test.mjs: WebKit's WebDriver has left a call unanswered
+        // under load, and once the suite waited 20 minutes); the whole file
+        // 15 minutes (node's --test-timeout is also the file's).
         .args(["--test", "--test-reporter=spec", "--test-timeout=900000"])
         .arg("engines/engines.test.mjs")
         .env("PLATE_SCULPT_ENGINE", engine)

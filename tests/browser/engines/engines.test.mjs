@@ -13,8 +13,35 @@ import assert from 'node:assert/strict';
 import { serve } from '../harness.mjs';
 import { chosenEngines, launchEngine } from './driver.mjs';
 
-/** Each test fails after 3 minutes: a WebDriver call that never answers (seen once in WebKit) must not hold the run. */
-const it = (name, fn) => nodeIt(name, { timeout: 180_000 }, fn);
+/** How long one try of a test may take: a test takes 2–10 s, 30 s beside the other suites' load. */
+const TRY_MS = 150_000;
+
+/**
+ * A test tried again, once, when a try gets no answer in TRY_MS: WebKit's
+ * WebDriver has now and then left one call unanswered under load (a
+ * different call each time: the handle's drag, a wait after the pen), and
+ * the session answers again afterwards. The retry says so in the log; a
+ * second hang, or any other failure, fails the test.
+ */
+const it = (name, fn) => nodeIt(name, { timeout: 2 * TRY_MS + 30_000 }, async (t) => {
+  for (let attempt = 1; ; attempt++) {
+    let timer;
+    const hung = new Promise((_, reject) => {
+      timer = setTimeout(() => reject(Object.assign(new Error(`no answer in ${TRY_MS / 1000} s`), { hung: true })), TRY_MS);
+    });
+    const run = fn(t);
+    // A hung try that fails later must not surface as an unhandled rejection.
+    run.catch(() => {});
+    try {
+      return await Promise.race([run, hung]);
+    } catch (error) {
+      if (attempt >= 2 || !error.hung) throw error;
+      console.log(`  ${name}: tried again after a WebDriver call gave no answer in ${TRY_MS / 1000} s`);
+    } finally {
+      clearTimeout(timer);
+    }
+  }
+});
 
 const BACKGROUND = [231, 235, 240];
 // A triangle in the middle of the default view of the plane, as canvas fractions (as page.test.mjs).
