@@ -249,15 +249,11 @@ fn read(
     };
     let welded = weld::weld(raw)?;
     let mesh = Mesh::new(welded.positions, welded.triangles, None).map_err(Problem::from)?;
-    let frame = match format {
-        MeshFormat::Glb | MeshFormat::Gltf => gltf::frame(bytes),
-        MeshFormat::Obj | MeshFormat::Stl | MeshFormat::Ply => None,
-    };
     Ok(Imported {
         mesh,
         format,
         welded_vertices: welded.merged,
-        frame,
+        frame: frame_of(bytes, format),
     })
 }
 
@@ -277,6 +273,11 @@ pub fn export(mesh: &Mesh, format: MeshFormat) -> Vec<u8> {
 /// writes it back.
 pub fn file_frame(bytes: &[u8], file_name: &str) -> Option<glam::Mat4> {
     let format = MeshFormat::sniff(bytes).or_else(|| MeshFormat::from_file_name(file_name))?;
+    frame_of(bytes, format)
+}
+
+/// The node transform of a file read as `format` (glTF's alone have nodes).
+fn frame_of(bytes: &[u8], format: MeshFormat) -> Option<glam::Mat4> {
     match format {
         MeshFormat::Glb | MeshFormat::Gltf => gltf::frame(bytes),
         MeshFormat::Obj | MeshFormat::Stl | MeshFormat::Ply => None,

@@ -122,30 +122,7 @@ impl PaintedLoad {
         if self.is_uniform() {
             return None;
         }
-        // Why the boxes: a stroke's dabs each cover a small part of the
-        // region, and most points are outside most of them.
-        let boxes: Vec<(DVec3, DVec3)> = self
-            .dabs
-            .iter()
-            .map(|d| (d.at - DVec3::splat(d.radius), d.at + DVec3::splat(d.radius)))
-            .collect();
-        Some(
-            points
-                .iter()
-                .map(|&x| {
-                    let s: f64 = self
-                        .dabs
-                        .iter()
-                        .zip(&boxes)
-                        .filter(|(_, (lo, hi))| x.cmpge(*lo).all() && x.cmple(*hi).all())
-                        .map(|(d, _)| {
-                            d.amount * bump(x.distance_squared(d.at), d.radius * d.radius)
-                        })
-                        .sum();
-                    (1.0 + s).max(0.0)
-                })
-                .collect(),
-        )
+        Some(points.iter().map(|&x| self.factor_at(x)).collect())
     }
 
     /// A number that differs between loads that differ (0 for the

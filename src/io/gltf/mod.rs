@@ -703,6 +703,22 @@ mod tests {
         read_glb(bytes, &mut |_| Err("not given".to_owned()))
     }
 
+    /// Unsigned-short positions (each padded to 8 bytes, as the
+    /// quantization extension aligns them) followed by short indices.
+    fn quantized_bin(points: &[[u16; 3]], indices: &[u16]) -> Vec<u8> {
+        let mut bin = Vec::new();
+        for p in points {
+            for c in p {
+                bin.extend_from_slice(&c.to_le_bytes());
+            }
+            bin.extend_from_slice(&[0, 0]);
+        }
+        for i in indices {
+            bin.extend_from_slice(&i.to_le_bytes());
+        }
+        bin
+    }
+
     /// A GLB of `json` and `bin`, chunks padded as the spec asks.
     fn glb(json: &str, bin: &[u8]) -> Vec<u8> {
         let mut json = json.as_bytes().to_vec();
@@ -954,16 +970,7 @@ mod tests {
     /// them back to the file's units.
     #[test]
     fn reads_quantized_positions_through_the_node_transform() {
-        let mut bin = Vec::new();
-        for p in [[0u16, 0, 0], [16383, 0, 0], [0, 16383, 8000]] {
-            for c in p {
-                bin.extend_from_slice(&c.to_le_bytes());
-            }
-            bin.extend_from_slice(&[0, 0]);
-        }
-        for i in [0u16, 1, 2, 0] {
-            bin.extend_from_slice(&i.to_le_bytes());
-        }
+        let bin = quantized_bin(&[[0, 0, 0], [16383, 0, 0], [0, 16383, 8000]], &[0, 1, 2, 0]);
         let json = r#"{"asset":{"version":"2.0"},"extensionsRequired":["KHR_mesh_quantization"],
             "buffers":[{"byteLength":32}],
             "bufferViews":[{"buffer":0,"byteLength":24,"byteStride":8},{"buffer":0,"byteOffset":24,"byteLength":6}],
@@ -1130,21 +1137,15 @@ mod tests {
     /// transform as the node's matrix and writes the positions in its frame.
     #[test]
     fn export_keeps_the_files_node_transform() {
-        let mut bin = Vec::new();
-        for p in [
-            [0u16, 0, 0],
-            [16383, 0, 0],
-            [0, 16383, 8000],
-            [9000, 9000, 300],
-        ] {
-            for c in p {
-                bin.extend_from_slice(&c.to_le_bytes());
-            }
-            bin.extend_from_slice(&[0, 0]);
-        }
-        for i in [0u16, 1, 2, 1, 3, 2] {
-            bin.extend_from_slice(&i.to_le_bytes());
-        }
+        let bin = quantized_bin(
+            &[
+                [0, 0, 0],
+                [16383, 0, 0],
+                [0, 16383, 8000],
+                [9000, 9000, 300],
+            ],
+            &[0, 1, 2, 1, 3, 2],
+        );
         let json = r#"{"asset":{"version":"2.0"},"extensionsRequired":["KHR_mesh_quantization"],
             "buffers":[{"byteLength":44}],
             "bufferViews":[{"buffer":0,"byteLength":32,"byteStride":8},{"buffer":0,"byteOffset":32,"byteLength":12}],
