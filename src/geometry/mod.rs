@@ -16,6 +16,9 @@
 //! - [`metric`]: lengths, areas, normals and centroids measured on a
 //!   parametric surface;
 //! - [`pick`]: ray → mesh point, closest mesh point;
+//! - [`geodesic`]: distance along a mesh from a point, and its circles;
+//! - [`polyline`]: even spacing along strokes and loops in space, and their
+//!   simplification;
 //! - [`refine`]: splitting a small region's triangles so that it deforms smoothly;
 //! - [`polygon`]: area, winding, area centroid, barycentric coordinates,
 //!   repeated points and convexity of chart polygons and triangles;
@@ -25,6 +28,7 @@
 //!   a chart polygon (spade), lifting, and locating points in them.
 
 pub mod camera;
+pub mod geodesic;
 pub mod locate;
 pub mod mesh;
 pub mod metric;
@@ -32,6 +36,7 @@ pub mod mirror;
 pub mod periodic;
 pub mod pick;
 pub mod polygon;
+pub mod polyline;
 pub mod refine;
 pub mod sculpted;
 pub mod surfaces;

@@ -6,14 +6,23 @@
 //! points in space (the notebook widget's `boundary`), and read back so.
 
 use super::{Session, SessionError};
+use crate::geometry::geodesic::Distances;
 use crate::geometry::pick::{self, SurfacePoint};
+use crate::geometry::polyline;
 use glam::{DVec2, DVec3, Vec2, Vec3};
 
 /// The screen samples of a stroke that are cast onto the surface: a
 /// stroke's pointer moves are thinned to this many first.
 const SCREEN_SAMPLES: usize = 96;
-/// The most points a lasso keeps: evenly spaced along the surface.
+/// The most points a lasso keeps.
 pub const LASSO_POINTS: usize = 48;
+/// Points a lasso is resampled to, evenly along the surface, before it is
+/// simplified to at most [`LASSO_POINTS`].
+const LASSO_SAMPLES: usize = 2 * LASSO_POINTS;
+/// How far a simplified lasso may stray from the resampled one, as a
+/// fraction of its length (0.1 %: on a circle about 28 points, which hold
+/// its area to 1 %); doubled until at most [`LASSO_POINTS`] are left.
+const LASSO_TOLERANCE: f32 = 1e-3;
 /// Points of a drawn circle.
 pub const CIRCLE_POINTS: usize = 48;
 
@@ -41,29 +50,41 @@ impl Session {
             ));
         }
         let positions: Vec<Vec3> = hits.iter().map(|h| h.position).collect();
-        let at = even_along(&positions, LASSO_POINTS);
+        let even = polyline::even_along(&positions, LASSO_SAMPLES, false);
+        let spaced: Vec<Vec3> = even
+            .iter()
+            .map(|&at| polyline::point_along(&positions, at))
+            .collect();
+        let mut tolerance = LASSO_TOLERANCE * polyline::length(&spaced, true);
+        let kept = loop {
+            let kept = polyline::simplify_loop(&spaced, tolerance);
+            if kept.len() <= LASSO_POINTS || tolerance <= 0.0 || tolerance.is_nan() {
+                break kept;
+            }
+            tolerance *= 2.0;
+        };
         let mesh = self.scene.mesh();
         match self.scene.base_surface() {
             Some(_) => {
                 // On a parametric surface the chart carries the stroke: its
-                // points, interpolated at the even arc lengths.
+                // points, interpolated at the kept arc lengths.
                 let charts: Vec<DVec2> = hits
                     .iter()
                     .map(|h| h.chart(mesh).unwrap_or_default().as_dvec2())
                     .collect();
-                let points: Vec<DVec2> = at
+                let points: Vec<DVec2> = kept
                     .iter()
-                    .map(|&(i, f)| charts[i].lerp(charts[(i + 1).min(charts.len() - 1)], f as f64))
+                    .map(|&k| {
+                        let (i, f) = even[k];
+                        charts[i].lerp(charts[(i + 1).min(charts.len() - 1)], f as f64)
+                    })
                     .collect();
                 self.place_chart_loop(&points)
             }
             None => {
-                let near: Vec<SurfacePoint> = at
+                let near: Vec<SurfacePoint> = kept
                     .iter()
-                    .map(|&(i, f)| {
-                        let p = positions[i].lerp(positions[(i + 1).min(positions.len() - 1)], f);
-                        pick::closest_point(mesh, p)
-                    })
+                    .map(|&k| pick::closest_point(mesh, spaced[k]))
                     .collect();
                 self.place_loop(|scene| near.iter().try_for_each(|&h| scene.add_point(h)))
             }
@@ -71,30 +92,42 @@ impl Session {
     }
 
     /// Closes a circle: its centre where `centre` (CSS pixels) meets the
-    /// surface, its radius reaching where `edge` does, both measured in
-    /// the surface's chart (built-in surfaces; on a mesh file the circle
-    /// would have to be geodesic, which is not drawn yet).
+    /// surface, its edge through where `edge` does. On a built-in surface
+    /// it is a circle in the surface's chart; on a mesh file, which has no
+    /// chart, a geodesic circle: the loop where the distance along the
+    /// surface from the centre is the distance to the edge point.
     pub fn circle(&mut self, centre: Vec2, edge: Vec2) -> Result<(), SessionError> {
         if !(centre.is_finite() && edge.is_finite()) {
             return Err(SessionError::BadPixel);
         }
-        if self.scene.base_surface().is_none() {
-            return Err(SessionError::Stroke(
-                "the circle tool draws on the built-in surfaces; on a mesh file use the lasso or points"
-                    .into(),
-            ));
-        }
-        let chart_at = |p: Vec2| {
+        let hit = |p: Vec2| {
             let ray = self.camera.ray_through(p, self.viewport.css);
             pick::raycast(self.scene.mesh(), &ray)
-                .and_then(|h| h.chart(self.scene.mesh()))
-                .map(|c| c.as_dvec2())
         };
-        let (Some(c), Some(e)) = (chart_at(centre), chart_at(edge)) else {
+        let (Some(c), Some(e)) = (hit(centre), hit(edge)) else {
             return Err(SessionError::Stroke(
                 "the circle's centre and its edge both need to be on the surface".into(),
             ));
         };
+        let mesh = self.scene.mesh();
+        if self.scene.base_surface().is_none() {
+            let mut distances = Distances::from_point(mesh, c);
+            let radius = distances.at_point(e);
+            let ring = distances
+                .circle(radius)
+                .map_err(|why| SessionError::Stroke(why.to_string()))?;
+            let near: Vec<SurfacePoint> = polyline::even_along(&ring, CIRCLE_POINTS, true)
+                .into_iter()
+                .map(|at| pick::closest_point(mesh, polyline::point_along(&ring, at)))
+                .collect();
+            return self.place_loop(|scene| near.iter().try_for_each(|&h| scene.add_point(h)));
+        }
+        let (Some(c), Some(e)) = (c.chart(mesh), e.chart(mesh)) else {
+            return Err(SessionError::Stroke(
+                "the circle's centre and its edge both need to be on the surface".into(),
+            ));
+        };
+        let (c, e) = (c.as_dvec2(), e.as_dvec2());
         let radius = c.distance(e);
         let points: Vec<DVec2> = (0..CIRCLE_POINTS)
             .map(|k| {
@@ -184,55 +217,5 @@ impl Session {
         self.changes.weights = true;
         self.boundary_changed();
         Ok(())
-    }
-}
-
-/// Where `count` points evenly spaced by arc length lie along the closed
-/// polyline through `points` (the last point joins the first): each as
-/// (segment start index, fraction along the segment to the next point).
-fn even_along(points: &[Vec3], count: usize) -> Vec<(usize, f32)> {
-    let n = points.len();
-    let lengths: Vec<f32> = (0..n)
-        .map(|i| points[i].distance(points[(i + 1) % n]))
-        .collect();
-    let total: f32 = lengths.iter().sum();
-    // The closing segment is not walked: the loop closes there anyway.
-    let open = total - lengths[n - 1];
-    let count = count.max(3);
-    let spacing = open / count as f32;
-    let mut out = Vec::with_capacity(count);
-    let (mut segment, mut walked) = (0usize, 0.0f32);
-    for k in 0..count {
-        let target = k as f32 * spacing;
-        while segment + 1 < n - 1 && walked + lengths[segment] < target {
-            walked += lengths[segment];
-            segment += 1;
-        }
-        let f = if lengths[segment] > 0.0 {
-            ((target - walked) / lengths[segment]).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        out.push((segment, f));
-    }
-    out
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn even_spacing_along_a_square() {
-        let square = [Vec3::ZERO, Vec3::X, Vec3::new(1.0, 1.0, 0.0), Vec3::Y];
-        // Open length 3 (the closing side is the loop's own): 6 points at 0.5.
-        let at = even_along(&square, 6);
-        let p: Vec<Vec3> = at
-            .iter()
-            .map(|&(i, f)| square[i].lerp(square[(i + 1) % 4], f))
-            .collect();
-        for w in p.windows(2) {
-            assert!((w[0].distance(w[1]) - 0.5).abs() < 1e-6, "{p:?}");
-        }
     }
 }

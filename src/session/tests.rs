@@ -540,6 +540,126 @@ fn the_lasso_and_the_circle_close_the_regions_drawn() {
     assert_eq!(session.readouts().region_vertices as f64, circled);
 }
 
+/// A lasso drawn round a square keeps little more than its corners (not
+/// the 48 evenly spaced points it kept before it was simplified), and
+/// still closes the square's area (±5 %).
+#[test]
+fn a_lasso_round_a_square_keeps_its_corners() {
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    let quads = session.scene().sculpted().unwrap().quads() as f64;
+    let density = (quads / 6.0).powi(2);
+    let corners = [(-1.0f32, -1.0f32), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)];
+    let stroke: Vec<Vec2> = (0..=200)
+        .map(|k| {
+            let side = (k / 50) % 4;
+            let f = (k % 50) as f32 / 50.0;
+            let (a, b) = (corners[side], corners[(side + 1) % 4]);
+            pixel(&session, a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1))
+        })
+        .collect();
+    session.lasso(&stroke).unwrap();
+    let kept = session.scene().points().len();
+    // The corners fall between the even samples: one or two points each.
+    assert!((4..=12).contains(&kept), "{kept} points kept of a square");
+    let region = session.readouts().region_vertices as f64;
+    assert!(
+        (region / (4.0 * density) - 1.0).abs() < 0.05,
+        "{region} vertices against {:.0}",
+        4.0 * density
+    );
+}
+
+/// Opens a built-in surface's own mesh as a file (no chart: the circle is
+/// geodesic on it).
+fn as_file(surface: &str, resolution: u32) -> Session {
+    let mut maker = Session::new(BuiltinSurface::Plane, viewport());
+    maker.set_surface(surface, Some(resolution)).unwrap();
+    let obj = maker.export_mesh("obj").unwrap();
+    let mut session = Session::new(BuiltinSurface::Plane, viewport());
+    session
+        .import_mesh(&obj, &format!("{surface}.obj"))
+        .unwrap();
+    assert!(session.scene().base_surface().is_none());
+    session
+}
+
+/// Where a canvas pixel meets the session's surface, in space.
+fn hit(session: &Session, at: Vec2) -> Vec3 {
+    let ray = session.camera.ray_through(at, session.viewport.css);
+    crate::geometry::pick::raycast(session.scene().mesh(), &ray)
+        .unwrap()
+        .position
+}
+
+/// On a mesh file the circle tool draws a geodesic circle: on a sphere's
+/// mesh the boundary is the edge point's arc from the centre (±2 % on
+/// average, each point within half an edge),
+/// on a plane's the region holds the vertices of π r² (±5 %); a circle that
+/// runs off the mesh is refused and the region before it stays.
+#[test]
+fn the_circle_on_a_mesh_file_is_geodesic() {
+    let mut ball = as_file("sphere", 96);
+    let (lo, hi) = ball.scene().mesh().bounds();
+    let middle = (lo + hi) / 2.0;
+    let radius = (hi.x - lo.x) / 2.0;
+    let (c, e) = (Vec2::new(400.0, 300.0), Vec2::new(470.0, 300.0));
+    let (pc, pe) = (hit(&ball, c), hit(&ball, e));
+    let arc = |p: Vec3| {
+        radius
+            * ((p - middle)
+                .normalize()
+                .dot((pc - middle).normalize())
+                .clamp(-1.0, 1.0))
+            .acos()
+    };
+    let asked = arc(pe);
+    ball.circle(c, e).unwrap();
+    let points = ball.scene().points();
+    assert!(
+        points.len() > stroke::CIRCLE_POINTS * 3 / 4,
+        "{} points",
+        points.len()
+    );
+    // A boundary point on a mesh is a vertex: the circle's nearest, so up
+    // to half an edge off it; on average the circle.
+    let mesh = ball.scene().mesh();
+    let edge = mesh
+        .triangles()
+        .iter()
+        .flat_map(|t| (0..3).map(move |i| (t[i], t[(i + 1) % 3])))
+        .map(|(a, b)| mesh.positions()[a as usize].distance(mesh.positions()[b as usize]))
+        .fold(0.0f32, f32::max);
+    let arcs: Vec<f32> = points.iter().map(|p| arc(p.position)).collect();
+    for got in &arcs {
+        assert!(
+            (got - asked).abs() <= edge / 2.0 + 0.01 * asked,
+            "a boundary point {got} from the centre, not {asked} (edges up to {edge})"
+        );
+    }
+    let mean = arcs.iter().sum::<f32>() / arcs.len() as f32;
+    assert!(
+        (mean / asked - 1.0).abs() < 0.02,
+        "the boundary is {mean} from the centre on average, not {asked}"
+    );
+    let mut plane = as_file("plane", 120);
+    let (lo, hi) = plane.scene().mesh().bounds();
+    let density = plane.scene().mesh().vertex_count() as f32 / ((hi.x - lo.x) * (hi.y - lo.y));
+    let (c, e) = (Vec2::new(400.0, 300.0), Vec2::new(480.0, 320.0));
+    let r = hit(&plane, c).distance(hit(&plane, e));
+    plane.circle(c, e).unwrap();
+    let region = plane.readouts().region_vertices as f32;
+    let expected = std::f32::consts::PI * r * r * density;
+    assert!(
+        (region / expected - 1.0).abs() < 0.05,
+        "{region} vertices against {expected:.0}"
+    );
+    // From the middle to the mesh's corner: the circle would run off it.
+    let corner = plane.project(hi).unwrap();
+    let err = plane.circle(c, corner - Vec2::splat(2.0)).unwrap_err();
+    assert!(err.to_string().contains("edge"), "{err}");
+    assert_eq!(plane.readouts().region_vertices as f32, region);
+}
+
 /// A boundary given whole in space (the notebook widget's `boundary`) closes
 /// the same region as the clicked triangle, reads back as it was given,
 /// and a refused one (two points, a NaN, a loop that crosses itself)

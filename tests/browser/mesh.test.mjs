@@ -4,7 +4,7 @@
 // export as a download that parses; broken files refused with the old mesh
 // kept; the force along the surface normal; and glTF as the tools write it
 // (quantized, meshopt- and Draco-compressed, a .gltf with its .bin), made
-// at setup.
+// at setup; the circle tool's geodesic circle on a mesh file.
 import { describe, it, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs/promises';
@@ -239,6 +239,54 @@ for (const backend of BACKENDS) {
       const r = await element.evaluate(() => document.getElementById('fig').value);
       assert.ok(r.region > 20, `the state's ring closed a region on copy.gltf: ${r.region} vertices`);
       assert.equal(suite.server.log.filter((e) => e.path === 'models/copy.bin').length, 2, 'fetched again by the new page');
+    });
+
+    it('on a mesh file the circle tool draws a geodesic circle of the radius dragged; one off the mesh is refused', async () => {
+      // A plane of 100 × 100 quads as an OBJ whose half-diagonal is 3: the
+      // page places it in view at scale 1, so its units are the world's.
+      const half = 3 / Math.SQRT2;
+      const n = 100;
+      const lines = [];
+      for (let j = 0; j <= n; j++) for (let i = 0; i <= n; i++) lines.push(`v ${-half + (2 * half * i) / n} ${-half + (2 * half * j) / n} 0`);
+      const at = (i, j) => j * (n + 1) + i + 1;
+      for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) lines.push(`f ${at(i, j)} ${at(i + 1, j)} ${at(i + 1, j + 1)}`, `f ${at(i, j)} ${at(i + 1, j + 1)} ${at(i, j + 1)}`);
+      const page = await open();
+      await afterFrame(page, () => page.setInputFiles('#mesh-file', { name: 'grid.obj', mimeType: 'text/plain', buffer: Buffer.from(lines.join('\n')) }));
+      assert.match(await page.locator('#status').textContent(), /^grid\.obj: /);
+      const box = await page.locator('#canvas').boundingBox();
+      const px = (x, y) => page.evaluate(([x, y]) => window.plateSculpt.project(x, y, 0), [x, y]);
+      const drag = async (from, to) => {
+        await page.mouse.move(box.x + from[0], box.y + from[1]);
+        await page.mouse.down();
+        await page.mouse.move(box.x + (from[0] + to[0]) / 2, box.y + (from[1] + to[1]) / 2);
+        await page.mouse.move(box.x + to[0], box.y + to[1]);
+        await page.mouse.up();
+      };
+      // Unrefined, so that the region counts the file's own vertices.
+      await page.evaluate(() => window.plateSculptView.set('refine', 'off'));
+      await page.getByLabel('Tool', { exact: true }).selectOption('circle');
+      await drag(await px(0.2, 0.1), await px(1.0, 0.1));
+      const circled = (await readouts(page)).region;
+      // The boundary runs through vertices, each within 0.75 of a quad's
+      // side of the circle: the region holds every vertex nearer the centre
+      // than 0.8 less that, and none farther than 0.8 more.
+      const edge = (2 * half) / n;
+      const within = (r) => {
+        let count = 0;
+        for (let j = 0; j <= n; j++) for (let i = 0; i <= n; i++) if (Math.hypot(-half + edge * i - 0.2, -half + edge * j - 0.1) < r) count++;
+        return count;
+      };
+      const [least, most] = [within(0.8 - 0.75 * edge), within(0.8 + 0.75 * edge)];
+      assert.ok(circled >= least && circled <= most, `a circle of radius 0.8 holds ${circled} vertices, not ${least} to ${most}`);
+      // The boundary, read back in the file's units: each point 0.8 from the centre, to half a quad's diagonal.
+      const ring = await page.evaluate(() => window.plateSculptView.boundary());
+      for (const [x, y] of ring) {
+        const r = Math.hypot(x - 0.2, y - 0.1);
+        assert.ok(Math.abs(r - 0.8) < 0.75 * edge + 0.01, `a boundary point ${r.toFixed(3)} from the centre, not 0.8`);
+      }
+      await drag(await px(0, 0), await px(1.9, 1.9));
+      assert.match(await page.locator('#alert').textContent(), /edge/);
+      assert.equal((await readouts(page)).region, circled, 'the region before the refused circle stays');
     });
 
     it('the force along the normal pushes a cap on the sphere outwards', async () => {
