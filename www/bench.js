@@ -140,7 +140,8 @@ async function exact(app, vertices, repeats) {
   let solveVertices = 0;
   for (let i = 0; i <= repeats; i++) {
     app.loadState(`surface=plane&pts=${disk(i)}&closed=1&model=exact`);
-    const [job] = app.jobs();
+    const [{ generation, part }] = app.jobs();
+    const job = { generation, part, job: app.jobBytes(generation, part) };
     const start = performance.now();
     const answer = await solver.run(job);
     const taken = performance.now();
@@ -179,7 +180,8 @@ async function large(app, repeats) {
     // Another region each run, as above: Figure 3's triangle on the plane
     // at 160 quads a side, its top corner a little higher each run.
     app.loadState(`surface=plane&res=160&pts=-2,-1.5;2,-1.5;0,${(2 + 1e-4 * i).toFixed(4)}&closed=1&model=large`);
-    const [job] = app.jobs();
+    const [{ generation, part }] = app.jobs();
+    const job = { generation, part, job: app.jobBytes(generation, part) };
     const start = performance.now();
     const answer = await solver.run(job);
     const taken = performance.now();

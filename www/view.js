@@ -279,8 +279,13 @@ export class PlateSculptView extends EventTarget {
       if (!readouts.solving) delete this.#host.dataset.solving;
       return;
     }
-    const job = jobs[0];
-    if (running && running.generation === job.generation && running.part === job.part) return;
+    const { generation, part } = jobs[0];
+    if (running && running.generation === generation && running.part === part) return;
+    // Built only now: a job copies the region's surface, and edits during a
+    // solve (every slider move) ask for the jobs again.
+    const bytes = this.#session.jobBytes(generation, part);
+    if (!bytes) return;
+    const job = { generation, part, job: bytes };
     this.#host.dataset.solving = '1';
     this.#solver
       .run(job, (fraction, label) => this.dispatchEvent(new CustomEvent('progress', { detail: { fraction, label } })))

@@ -65,6 +65,20 @@ impl Session {
             .collect()
     }
 
+    /// The solves the scene still needs, as (region generation, part):
+    /// cheap, for a shell that asks after every edit whether the job it
+    /// runs is still the one wanted; [`Session::job_bytes`] then builds the
+    /// one it starts.
+    pub fn job_keys(&self) -> Vec<(u64, u32)> {
+        self.scene.job_keys()
+    }
+
+    /// The job for part `part` of region `generation` as bytes for a
+    /// solver worker, if the scene still needs it.
+    pub fn job_bytes(&self, generation: u64, part: u32) -> Option<Vec<u8>> {
+        self.scene.job(generation, part).map(|j| j.encode())
+    }
+
     /// Takes a solver worker's answer (its bytes); true if it was for the
     /// current region.
     pub fn finish_solve(&mut self, bytes: &[u8]) -> Result<bool, SessionError> {

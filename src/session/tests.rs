@@ -287,6 +287,11 @@ fn a_deferred_solve_goes_out_as_bytes_and_comes_back() {
     assert!(session.mapping_view().unwrap_err().contains("being solved"));
     let jobs = session.jobs();
     assert_eq!(jobs.len(), 1);
+    // The shell's cheap question names the same job, and builds the same bytes.
+    let key = (jobs[0].generation, jobs[0].part);
+    assert_eq!(session.job_keys(), vec![key]);
+    assert_eq!(session.job_bytes(key.0, key.1), Some(jobs[0].bytes.clone()));
+    assert_eq!(session.job_bytes(key.0 + 1, key.1), None, "not another region's");
     let job = RegionJob::decode(&jobs[0].bytes).unwrap();
     assert!(job.harmonic && !job.exact);
     let answer = run(&job, None, &mut |_| true).unwrap();
@@ -304,6 +309,7 @@ fn a_deferred_solve_goes_out_as_bytes_and_comes_back() {
     assert_eq!(view.map, "harmonic");
     assert!(!view.ray_curves.is_empty() && view.creases.is_empty());
     // An answer for an older boundary changes nothing.
+    assert!(session.job_keys().is_empty(), "nothing left to solve");
     session.close().unwrap();
     assert_eq!(session.finish_solve(&answer.encode()), Ok(false));
     assert!(session.readouts().solving);

@@ -468,23 +468,30 @@ impl PlateSculpt {
         self.edit(|s| s.set_refine(refine))
     }
 
-    /// The solves the region still needs: `[{ generation, part, job }]`,
-    /// `job` the bytes the solver worker's `solve` takes.
-    #[wasm_bindgen(
-        unchecked_return_type = "{ generation: number, part: number, job: Uint8Array }[]"
-    )]
+    /// The solves the region still needs: `[{ generation, part }]`, cheap
+    /// enough to ask after every edit; `jobBytes(generation, part)` builds
+    /// the one to start.
+    #[wasm_bindgen(unchecked_return_type = "{ generation: number, part: number }[]")]
     pub fn jobs(&self) -> Array {
         self.session
-            .jobs()
+            .job_keys()
             .into_iter()
-            .map(|j| {
+            .map(|(generation, part)| {
                 JsValue::from(js::object(&[
-                    ("generation", JsValue::from_f64(j.generation as f64)),
-                    ("part", JsValue::from_f64(j.part as f64)),
-                    ("job", js_sys::Uint8Array::from(&j.bytes[..]).into()),
+                    ("generation", JsValue::from_f64(generation as f64)),
+                    ("part", JsValue::from_f64(part as f64)),
                 ]))
             })
             .collect()
+    }
+
+    /// The bytes of the job `jobs()` named by `generation` and `part`, for
+    /// the solver worker; undefined if the scene no longer needs it.
+    #[wasm_bindgen(js_name = jobBytes)]
+    pub fn job_bytes(&self, generation: f64, part: u32) -> Option<js_sys::Uint8Array> {
+        self.session
+            .job_bytes(generation as u64, part)
+            .map(|bytes| js_sys::Uint8Array::from(&bytes[..]))
     }
 
     /// Takes a worker's answer (the bytes its `solve` returned); true if it

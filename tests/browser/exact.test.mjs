@@ -197,6 +197,27 @@ for (const backend of BACKENDS) {
       assert.ok(pulls.length >= 6, `the drag's moves were handled: ${pulls.length}`);
       console.log(`  ${backend.name}: handle drag on the 65k-vertex plate: ${pulls.length} pointer moves, main-thread time per move median ${pulls[pulls.length >> 1].toFixed(1)} ms, most ${pulls.at(-1).toFixed(1)} ms; longest task meanwhile ${dragLongest.toFixed(0)} ms (over 50 ms only)`);
 
+      // The load brushed over the 65k-vertex plate: each dab's main-thread
+      // time, the stroke updates' worker jobs, and every main-thread task
+      // over 50 ms until the last update is drawn. Printed, not asserted.
+      await page.evaluate(() => { window.longTasks = []; });
+      await page.getByLabel('Tool', { exact: true }).selectOption('load');
+      const dabsBefore = (await page.evaluate(() => window.plateSculptView.paintTimes)).length;
+      const onPlane = (x, y) => page.evaluate(([x, y]) => window.plateSculpt.project(x, y, 0), [x, y]);
+      const path = [];
+      for (let k = 0; k <= 8; k++) path.push(await onPlane(-1 + k / 4, 0.3 * Math.sin(k)));
+      await page.mouse.move(box.x + path[0][0], box.y + path[0][1]);
+      await page.mouse.down();
+      for (const [x, y] of path.slice(1)) await page.mouse.move(box.x + x, box.y + y, { steps: 2 });
+      await page.mouse.up();
+      await solved(page, 120_000);
+      const dabMs = (await page.evaluate(() => window.plateSculptView.paintTimes)).slice(dabsBefore).sort((a, b) => a - b);
+      const paintLongest = Math.max(0, ...(await page.evaluate(() => window.longTasks)));
+      const job = await page.evaluate(() => window.plateSculptView.readouts().exactSeconds);
+      assert.ok(dabMs.length >= 3, `the stroke laid ${dabMs.length} dabs`);
+      console.log(`  ${backend.name}: load brushed on the 65k-vertex plate: ${dabMs.length} dabs, main-thread time per dab median ${dabMs[dabMs.length >> 1].toFixed(1)} ms, most ${dabMs.at(-1).toFixed(1)} ms; the last stroke update's worker job ${(1000 * job).toFixed(0)} ms; longest task meanwhile ${paintLongest.toFixed(0)} ms (over 50 ms only)`);
+      await page.getByLabel('Tool', { exact: true }).selectOption('points');
+
       // A new boundary mid-solve: the solve is dropped, nothing stale lands.
       await page.evaluate(() => window.plateSculptView.setSolveVertices(65_000));
       await drawOnPlane(page, [[-2, -2], [2, -2], [2, 2], [-2, 2]]);

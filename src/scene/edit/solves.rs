@@ -232,8 +232,41 @@ impl Scene {
         })
     }
 
+    /// The solves the closed region still needs, as (region generation,
+    /// part) pairs: what [`Scene::jobs`] would build, without building it
+    /// (a shell asks after every edit, and a job copies the surface).
+    pub fn job_keys(&self) -> Vec<(u64, u32)> {
+        let Some(region) = &self.closed else {
+            return Vec::new();
+        };
+        self.pending()
+            .into_iter()
+            .map(|p| (region.generation, p.part as u32))
+            .collect()
+    }
+
     /// The solves the closed region still needs, as jobs to run elsewhere.
     pub fn jobs(&self) -> Vec<RegionJob> {
+        self.pending()
+            .into_iter()
+            .filter_map(|p| self.job_for(p))
+            .collect()
+    }
+
+    /// The job for part `part` of region `generation`, if it still needs one.
+    pub fn job(&self, generation: u64, part: u32) -> Option<RegionJob> {
+        let region = self.closed.as_ref()?;
+        if region.generation != generation {
+            return None;
+        }
+        self.pending()
+            .into_iter()
+            .find(|p| p.part == part as usize)
+            .and_then(|p| self.job_for(p))
+    }
+
+    /// Which parts of the closed region need a solve, and of what.
+    fn pending(&self) -> Vec<Pending> {
         let Some(region) = &self.closed else {
             return Vec::new();
         };
@@ -257,33 +290,44 @@ impl Scene {
                 if p.failure.is_some() || !(harmonic || exact || large) {
                     return None;
                 }
-                // A solve answers both at once; a second one repeats the map.
-                let harmonic = p.kind == MapKind::Harmonic;
-                let domain = match &p.chart.faces {
-                    Some(faces) => self.mesh_domain(p, faces),
-                    None => Domain::Chart {
-                        polygon: p.chart.boundary.points().to_vec(),
-                        surface: self.sculpted()?.clone(),
-                    },
-                };
-                Some(RegionJob {
-                    generation: region.generation,
-                    part: k as u32,
-                    harmonic,
+                Some(Pending {
+                    part: k,
                     exact,
-                    targets: if p.chart.faces.is_some() {
-                        Vec::new()
-                    } else {
-                        p.target_chart.clone()
-                    },
-                    domain,
-                    solve_vertices: self.settings.solve_vertices,
-                    support: plan.support_for(p),
-                    large: large.then(|| plan.large_for(p)),
-                    paint: self.paint.clone(),
+                    large,
                 })
             })
             .collect()
+    }
+
+    fn job_for(&self, pending: Pending) -> Option<RegionJob> {
+        let region = self.closed.as_ref()?;
+        let plan = self.plan();
+        let p = region.parts.get(pending.part)?;
+        // A solve answers both at once; a second one repeats the map.
+        let harmonic = p.kind == MapKind::Harmonic;
+        let domain = match &p.chart.faces {
+            Some(faces) => self.mesh_domain(p, faces),
+            None => Domain::Chart {
+                polygon: p.chart.boundary.points().to_vec(),
+                surface: self.sculpted()?.clone(),
+            },
+        };
+        Some(RegionJob {
+            generation: region.generation,
+            part: pending.part as u32,
+            harmonic,
+            exact: pending.exact,
+            targets: if p.chart.faces.is_some() {
+                Vec::new()
+            } else {
+                p.target_chart.clone()
+            },
+            domain,
+            solve_vertices: self.settings.solve_vertices,
+            support: plan.support_for(p),
+            large: pending.large.then(|| plan.large_for(p)),
+            paint: self.paint.clone(),
+        })
     }
 
     fn mesh_domain(&self, part: &RegionPart, faces: &[u32]) -> Domain {
@@ -610,4 +654,13 @@ mod tests {
             "{centre} vs {indexed}"
         );
     }
+}
+
+/// A part of the closed region that needs a solve: which, and of what (the
+/// harmonic map goes with any solve of a harmonic part).
+#[derive(Debug, Clone, Copy)]
+struct Pending {
+    part: usize,
+    exact: bool,
+    large: bool,
 }
