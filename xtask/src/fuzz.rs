@@ -349,9 +349,12 @@ fn ensure_cargo_fuzz() -> Result<(), String> {
     tools::step(&format!(
         "Installing cargo-fuzz {CARGO_FUZZ_VERSION} (cargo install)"
     ));
+    // Unoptimised: it only drives cargo (22 s to build on the 2-core
+    // build machine against 37 s optimised).
     tools::run(tools::cargo().args([
         "install",
         "cargo-fuzz",
+        "--debug",
         "--locked",
         "--version",
         &format!("^{CARGO_FUZZ_VERSION}"),

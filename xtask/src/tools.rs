@@ -257,9 +257,14 @@ pub fn ensure_wasm_bindgen(root: &Path) -> Result<PathBuf, String> {
     step(&format!(
         "Installing wasm-bindgen-cli {version} (the version in Cargo.lock)"
     ));
+    // Unoptimised: measured on the 2-core build machine, its build took
+    // 74 s (121 s of CPU) against 163 s (292 s) optimised, and it then
+    // writes the three modules' bindings in 2.5 s instead of 0.6 s, the
+    // same bytes.
     run(cargo().args([
         "install",
         "wasm-bindgen-cli",
+        "--debug",
         "--version",
         &format!("={version}"),
     ]))?;
