@@ -291,7 +291,11 @@ fn a_deferred_solve_goes_out_as_bytes_and_comes_back() {
     let key = (jobs[0].generation, jobs[0].part);
     assert_eq!(session.job_keys(), vec![key]);
     assert_eq!(session.job_bytes(key.0, key.1), Some(jobs[0].bytes.clone()));
-    assert_eq!(session.job_bytes(key.0 + 1, key.1), None, "not another region's");
+    assert_eq!(
+        session.job_bytes(key.0 + 1, key.1),
+        None,
+        "not another region's"
+    );
     let job = RegionJob::decode(&jobs[0].bytes).unwrap();
     assert!(job.harmonic && !job.exact);
     let answer = run(&job, None, &mut |_| true).unwrap();
