@@ -49,34 +49,39 @@ pub struct Distances<'m> {
     mesh: &'m Mesh,
     distance: Vec<f64>,
     frozen: Vec<bool>,
-    queue: BinaryHeap<Entry>,
+    queue: BinaryHeap<Nearest>,
     /// The longest edge of a triangle round any vertex frozen so far: a
     /// vertex reached at distance d leaves every neighbour's final distance
     /// at most d plus this.
     longest_edge: f64,
 }
 
-/// A vertex in the marching queue, nearest first.
+/// A vertex in a search's queue by its distance (or estimate), ordered so
+/// that a `BinaryHeap` pops the nearest first: this march's, and the
+/// boundary's shortest paths along edges (`map::mesh_region`), one type for
+/// both so that the page's module holds one heap.
 #[derive(Debug, Clone, Copy)]
-struct Entry {
-    distance: f64,
-    vertex: u32,
+pub struct Nearest {
+    /// The distance, or the estimate the search orders by.
+    pub distance: f64,
+    /// The vertex.
+    pub vertex: u32,
 }
 
-impl PartialEq for Entry {
+impl PartialEq for Nearest {
     fn eq(&self, other: &Self) -> bool {
         self.cmp(other) == Ordering::Equal
     }
 }
-impl Eq for Entry {}
-impl PartialOrd for Entry {
+impl Eq for Nearest {}
+impl PartialOrd for Nearest {
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
         Some(self.cmp(other))
     }
 }
-impl Ord for Entry {
+impl Ord for Nearest {
     fn cmp(&self, other: &Self) -> Ordering {
-        // Reversed: BinaryHeap pops its greatest, the march wants the nearest.
+        // Reversed: BinaryHeap pops its greatest, a search wants the nearest.
         other.distance.total_cmp(&self.distance)
     }
 }
@@ -160,7 +165,7 @@ impl<'m> Distances<'m> {
         let mesh = self.mesh;
         // A crossing per edge (its corners in increasing order): the point
         // where the distance, linear along the edge, is `radius`.
-        let mut crossings: HashMap<(u32, u32), usize> = HashMap::new();
+        let mut crossings: HashMap<(u32, u32), u32> = HashMap::new();
         let mut points: Vec<Vec3> = Vec::new();
         // Each crossed triangle's segment, as its two crossings.
         let mut segments: Vec<[usize; 2]> = Vec::new();
@@ -184,9 +189,9 @@ impl<'m> Distances<'m> {
                     // The outside corner is reached (see `reach`), so finite.
                     let t = ((radius - du) / (dv - du)).clamp(0.0, 1.0);
                     points.push(self.position(u).lerp(self.position(v), t).as_vec3());
-                    points.len() - 1
+                    points.len() as u32 - 1
                 });
-                ends[k] = index;
+                ends[k] = index as usize;
                 k += 1;
             }
             segments.push(ends);
@@ -206,7 +211,7 @@ impl<'m> Distances<'m> {
     fn offer(&mut self, v: u32, d: f64) {
         if !self.frozen[v as usize] && d < self.distance[v as usize] {
             self.distance[v as usize] = d;
-            self.queue.push(Entry {
+            self.queue.push(Nearest {
                 distance: d,
                 vertex: v,
             });

@@ -3,12 +3,12 @@
 //! the side that holds the centre, and the chart is the projection onto the
 //! boundary's best-fit plane, refused where the region folds over in it.
 
+use crate::geometry::geodesic::Nearest;
 use crate::geometry::mesh::Mesh;
 use crate::geometry::pick;
 use crate::geometry::polygon::{self, BarycentricFrame};
 use crate::geometry::surfaces::Parametrization;
 use glam::{DMat3, DVec2, DVec3, Vec2};
-use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap, HashSet};
 
 /// Why a loop of mesh edges does not bound a usable region.
@@ -141,27 +141,6 @@ fn symmetric_eigen(m: DMat3) -> ([f64; 3], [DVec3; 3]) {
     )
 }
 
-/// A* frontier entry, ordered so that the heap pops the smallest estimate.
-#[derive(PartialEq)]
-struct Frontier {
-    estimate: f64,
-    vertex: u32,
-}
-
-impl Eq for Frontier {}
-
-impl Ord for Frontier {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other.estimate.total_cmp(&self.estimate)
-    }
-}
-
-impl PartialOrd for Frontier {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-
 /// The shortest path along mesh edges from `from` to `to` (both included),
 /// found by A* with the straight-line distance as estimate, so that only
 /// the part of the mesh near the path is searched.
@@ -171,11 +150,11 @@ pub fn shortest_path(mesh: &Mesh, from: u32, to: u32) -> Result<Vec<u32>, MeshRe
     let mut best: HashMap<u32, (f64, u32)> = HashMap::new();
     let mut heap = BinaryHeap::new();
     best.insert(from, (0.0, from));
-    heap.push(Frontier {
-        estimate: positions[from as usize].distance(goal) as f64,
+    heap.push(Nearest {
+        distance: positions[from as usize].distance(goal) as f64,
         vertex: from,
     });
-    while let Some(Frontier { vertex, .. }) = heap.pop() {
+    while let Some(Nearest { vertex, .. }) = heap.pop() {
         if vertex == to {
             let mut path = vec![to];
             let mut at = to;
@@ -197,8 +176,8 @@ pub fn shortest_path(mesh: &Mesh, from: u32, to: u32) -> Result<Vec<u32>, MeshRe
                 let cost = travelled + here.distance(there) as f64;
                 if best.get(&next).is_none_or(|&(c, _)| cost < c) {
                     best.insert(next, (cost, vertex));
-                    heap.push(Frontier {
-                        estimate: cost + there.distance(goal) as f64,
+                    heap.push(Nearest {
+                        distance: cost + there.distance(goal) as f64,
                         vertex: next,
                     });
                 }

@@ -145,6 +145,20 @@ pub enum SettingError {
     Plate(#[from] PlateError),
 }
 
+/// A table's prose, kept natively (the command line's help, the generated
+/// `.d.ts` and docs tables, and the tests that hold them to the table) and
+/// empty in the page's modules, which never show it: the settings' and
+/// readouts' doc lines and TypeScript types are 4 KB that would otherwise
+/// be in every visitor's download. Evaluated in the tables' constants, so
+/// that the page's module holds no copy of the text.
+const fn native_only(text: &'static str) -> &'static str {
+    if cfg!(target_arch = "wasm32") {
+        ""
+    } else {
+        text
+    }
+}
+
 const MODELS: &[&str] = &["paper", "size-aware", "exact", "large"];
 const EDGES: &[&str] = &["clamped", "simply-supported"];
 const IN_PLANES: &[&str] = &["held", "sliding"];
@@ -170,7 +184,7 @@ pub const SETTINGS: &[Setting] = &[
         attribute: None,
         flag: Some("E"),
         empty: None,
-        doc: "Young's modulus E (> 0).",
+        doc: native_only("Young's modulus E (> 0)."),
         rule: Rule::Plate(PlatePart::YoungsModulus),
     },
     Setting {
@@ -186,7 +200,9 @@ pub const SETTINGS: &[Setting] = &[
         attribute: None,
         flag: Some("nu"),
         empty: None,
-        doc: "Poisson's ratio μ (-1 < μ < 1; 0.5 and above is accepted as non-physical).",
+        doc: native_only(
+            "Poisson's ratio μ (-1 < μ < 1; 0.5 and above is accepted as non-physical).",
+        ),
         rule: Rule::Plate(PlatePart::PoissonRatio),
     },
     Setting {
@@ -202,7 +218,7 @@ pub const SETTINGS: &[Setting] = &[
         attribute: None,
         flag: Some("h"),
         empty: None,
-        doc: "Thickness h (> 0).",
+        doc: native_only("Thickness h (> 0)."),
         rule: Rule::Plate(PlatePart::Thickness),
     },
     Setting {
@@ -218,7 +234,7 @@ pub const SETTINGS: &[Setting] = &[
         attribute: None,
         flag: None,
         empty: None,
-        doc: "The force per unit area along its direction (negative pushes).",
+        doc: native_only("The force per unit area along its direction (negative pushes)."),
         rule: Rule::Plate(PlatePart::Force),
     },
     Setting {
@@ -230,7 +246,7 @@ pub const SETTINGS: &[Setting] = &[
         attribute: None,
         flag: None,
         empty: None,
-        doc: "The force's direction: an axis, or each point's own normal.",
+        doc: native_only("The force's direction: an axis, or each point's own normal."),
         rule: Rule::Plate(PlatePart::Direction),
     },
     Setting {
@@ -242,10 +258,12 @@ pub const SETTINGS: &[Setting] = &[
         attribute: Some("model"),
         flag: Some("model"),
         empty: None,
-        doc: "The deformation shown and applied: the paper's closed form through the disk map, \
+        doc: native_only(
+            "The deformation shown and applied: the paper's closed form through the disk map, \
               the same scaled by the region's size (an estimate), the linear (small-deflection) \
               plate solved on the region, or the plate solved with its membrane stretching \
               (large deflection).",
+        ),
         rule: Rule::Scene {
             apply: |settings, value| {
                 settings.model = value.parse()?;
@@ -264,8 +282,10 @@ pub const SETTINGS: &[Setting] = &[
         attribute: Some("edge"),
         flag: Some("edge"),
         empty: None,
-        doc: "How the region's edge holds the plate, in every model: clamped (built in: no \
+        doc: native_only(
+            "How the region's edge holds the plate, in every model: clamped (built in: no \
               deflection, no slope) or simply supported (no deflection, free to turn).",
+        ),
         rule: Rule::Scene {
             apply: |settings, value| {
                 settings.edge = crate::names::lookup("edge", value, &Edge::ALL, Edge::name)?;
@@ -284,8 +304,10 @@ pub const SETTINGS: &[Setting] = &[
         attribute: Some("inplane"),
         flag: Some("inplane"),
         empty: None,
-        doc: "How the edge holds the plate in its own plane, for the large-deflection model: \
+        doc: native_only(
+            "How the edge holds the plate in its own plane, for the large-deflection model: \
               held (it cannot draw in) or sliding (free in the plane).",
+        ),
         rule: Rule::Scene {
             apply: |settings, value| {
                 settings.in_plane =
@@ -305,8 +327,10 @@ pub const SETTINGS: &[Setting] = &[
         attribute: Some("map"),
         flag: Some("map"),
         empty: None,
-        doc: "The disk map: radial where the region allows it, the paper's rays \
+        doc: native_only(
+            "The disk map: radial where the region allows it, the paper's rays \
               (star-shaped regions only), or harmonic (any simple region).",
+        ),
         rule: Rule::Scene {
             apply: |settings, value| {
                 settings.map = value.parse()?;
@@ -325,8 +349,10 @@ pub const SETTINGS: &[Setting] = &[
         attribute: Some("mirror"),
         flag: Some("mirror"),
         empty: Some("the surface's own plane"),
-        doc: "Deforms the boundary's mirror image too, across the plane x = 0, y = 0 or z = 0 \
+        doc: native_only(
+            "Deforms the boundary's mirror image too, across the plane x = 0, y = 0 or z = 0 \
               through the surface's (or the mesh's) centre.",
+        ),
         rule: Rule::Scene {
             apply: |settings, value| {
                 settings.mirror = match value {
@@ -348,11 +374,13 @@ pub const SETTINGS: &[Setting] = &[
         attribute: Some("tool"),
         flag: None,
         empty: None,
-        doc: "How the pointer draws a boundary: points (a click each), lasso (press and draw \
+        doc: native_only(
+            "How the pointer draws a boundary: points (a click each), lasso (press and draw \
               round the region in one stroke, closed on release) or circle (press at the centre, \
               drag out the radius; built-in surfaces); or load: brush over the closed region to \
               paint pressure on it (Alt takes it away), which the exact and large-deflection \
               plates answer.",
+        ),
         rule: Rule::Scene {
             apply: |settings, value| {
                 settings.tool = value.parse()?;
@@ -375,8 +403,10 @@ pub const SETTINGS: &[Setting] = &[
         attribute: Some("brush-radius"),
         flag: None,
         empty: None,
-        doc: "The load brush's radius, in the surface's units (built-in surfaces are 6 units \
+        doc: native_only(
+            "The load brush's radius, in the surface's units (built-in surfaces are 6 units \
               across; a mesh file is placed to fit the view).",
+        ),
         rule: Rule::Scene {
             apply: |settings, value| {
                 let radius: f64 = value.trim().parse().unwrap_or(f64::NAN);
@@ -403,8 +433,10 @@ pub const SETTINGS: &[Setting] = &[
         attribute: None,
         flag: Some("refine"),
         empty: None,
-        doc: "How a small region on a mesh file is refined before it deforms: \
+        doc: native_only(
+            "How a small region on a mesh file is refined before it deforms: \
               to 1500 vertices where it has fewer, not at all, or to this many vertices.",
+        ),
         rule: Rule::Scene {
             apply: |settings, value| {
                 settings.refine = value.parse()?;
@@ -537,9 +569,9 @@ const fn readout(
     Readout {
         key,
         stats,
-        ts,
+        ts: native_only(ts),
         unit,
-        doc,
+        doc: native_only(doc),
     }
 }
 

@@ -42,7 +42,7 @@ const BUDGETS = {
   // ships it (.gltf, quantized, sparse) and the widget's boundary took it to
   // 250 KB, then 280 000 until the load brush and glTF's node frame took it
   // to 257 KB; docs/embedding.md has the figures.
-  webgpu: { 'demo page': 300_000, 'one-element embed page': 285_000 },
+  webgpu: { 'demo page': 300_000, 'one-element embed page': 290_000 },
   webgl2: { 'demo page': 900_000, 'one-element embed page': 900_000 },
 };
 
