@@ -261,7 +261,7 @@ impl Stats {
                 None
             },
             w_over_h: readouts.w_over_h,
-            validity: readouts.validity.clone(),
+            validity: readouts.validity.map(|v| v.to_string()),
             load: readouts
                 .load
                 .zip(readouts.load_max)

@@ -69,14 +69,48 @@ pub struct Readouts {
     /// The shown plate's largest bending stress 6 |M| / h²: the large
     /// plate's where it is shown, else the linear plate's, once solved.
     pub stress: Option<f64>,
-    /// Why the shown model is outside its theory here, in words (None
-    /// where it is within it).
-    pub validity: Option<String>,
+    /// Why the shown model is outside its theory here (None where it is
+    /// within it); in words by its `Display`.
+    pub validity: Option<Validity>,
     /// The total load `∫ q (1 + s) dA` over the region, once the linear
     /// plate is solved (q times the area for a uniform load).
     pub load: Option<f64>,
     /// The largest pressure `q (1 + s)` on the region, with `load`.
     pub load_max: Option<f64>,
+}
+
+/// Why the shown model is outside its theory: w/h past the small-deflection
+/// limit, and what the large-deflection plate makes of the same load. Kept
+/// as numbers, put in words only where it is shown (a slider's change reads
+/// the readouts every time, and the words are most of their cost).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Validity {
+    /// The shown model's largest displacement over the thickness h.
+    pub w_over_h: f64,
+    /// The large-deflection plate's largest displacement under the same load.
+    pub large: f64,
+    /// `large` is the solved large-deflection plate's (else the disk's estimate).
+    pub solved: bool,
+    /// How many times the shown model overstates `large`.
+    pub ratio: f64,
+}
+
+impl std::fmt::Display for Validity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let how = if self.solved {
+            "the large-deflection plate (solved)"
+        } else {
+            "the disk's large deflection with this edge (an estimate)"
+        };
+        write!(
+            f,
+            "w/h = {:.2}: beyond small-deflection theory (w/h ≲ {SMALL_DEFLECTION_LIMIT}); \
+             {how} moves {}, so this model overstates it {:.2}×",
+            self.w_over_h,
+            significant(self.large, 4),
+            self.ratio
+        )
+    }
 }
 
 /// Beyond this w/h the small-deflection plate (and the paper's formula,
@@ -108,17 +142,19 @@ pub fn disk_cubic_coefficient(edge: Edge, in_plane: InPlane) -> f64 {
 }
 
 /// The large deflection w of the disk held by `edge` and `in_plane` whose
-/// linear deflection is `linear`, for thickness h: the root of
-/// `w/h + k (w/h)³ = w_linear/h` ([`disk_cubic_coefficient`]), by Newton's
-/// method.
+/// linear deflection is `linear`, for thickness h: the one real root of
+/// `w/h + k (w/h)³ = w_linear/h` ([`disk_cubic_coefficient`]; k > 0), in
+/// closed form. With x = w/h and t = w_linear/h the depressed cubic
+/// x³ + x/k − t/k = 0 has x = 2 sinh(asinh(3t √(3k) / 2) / 3) / √(3k), the
+/// hyperbolic form of Cardano's root, which keeps its digits as t → 0
+/// (where Cardano's two cube roots cancel); one Newton step polishes the
+/// last bits. (It was 60 Newton steps, most of a slider change's time.)
 pub fn disk_large_estimate(linear: f64, thickness: f64, edge: Edge, in_plane: InPlane) -> f64 {
     let k = disk_cubic_coefficient(edge, in_plane);
     let target = (linear / thickness).abs();
-    let mut x = target.cbrt().min(target);
-    for _ in 0..60 {
-        let f = x + k * x * x * x - target;
-        x -= f / (1.0 + 3.0 * k * x * x);
-    }
+    let s = (3.0 * k).sqrt();
+    let mut x = 2.0 * ((1.5 * target * s).asinh() / 3.0).sinh() / s;
+    x -= (x + k * x * x * x - target) / (1.0 + 3.0 * k * x * x);
     x * thickness * linear.signum()
 }
 
@@ -260,7 +296,8 @@ impl Readouts {
             ),
             (
                 "validity",
-                self.validity.clone().map_or(Value::Missing, Value::Text),
+                self.validity
+                    .map_or(Value::Missing, |v| Value::Text(v.to_string())),
             ),
             ("load", self.load.map_or(Value::Missing, Value::Number)),
         ]
@@ -314,21 +351,19 @@ impl Readouts {
             _ if self.w_over_h <= SMALL_DEFLECTION_LIMIT => None,
             _ => {
                 let linear = self.max_displacement;
-                let (large, how) = match self.large.filter(|l| l.current) {
-                    Some(l) => (l.max.abs(), "the large-deflection plate (solved)"),
+                let (large, how_solved) = match self.large.filter(|l| l.current) {
+                    Some(l) => (l.max.abs(), true),
                     None => (
                         disk_large_estimate(linear, h, settings.edge, settings.in_plane),
-                        "the disk's large deflection with this edge (an estimate)",
+                        false,
                     ),
                 };
-                let ratio = linear / large.max(f64::MIN_POSITIVE);
-                Some(format!(
-                    "w/h = {:.2}: beyond small-deflection theory (w/h ≲ {SMALL_DEFLECTION_LIMIT}); \
-                     {how} moves {}, so this model overstates it {:.2}×",
-                    self.w_over_h,
-                    significant(large, 4),
-                    ratio
-                ))
+                Some(Validity {
+                    w_over_h: self.w_over_h,
+                    large,
+                    solved: how_solved,
+                    ratio: linear / large.max(f64::MIN_POSITIVE),
+                })
             }
         };
         self
@@ -538,6 +573,34 @@ fn significant(x: f64, digits: i32) -> String {
 
 #[cfg(test)]
 mod tests {
+    /// The closed form is the cubic's root to rounding, from a thousandth
+    /// of a thickness to a thousand, for every edge.
+    #[test]
+    fn the_disks_large_deflection_is_the_cubics_root() {
+        for (edge, in_plane) in [
+            (Edge::Clamped, InPlane::Held),
+            (Edge::Clamped, InPlane::Sliding),
+            (Edge::SimplySupported, InPlane::Held),
+            (Edge::SimplySupported, InPlane::Sliding),
+        ] {
+            let k = disk_cubic_coefficient(edge, in_plane);
+            for e in -30..=30 {
+                let t = 10f64.powf(e as f64 / 10.0);
+                let x = disk_large_estimate(t * 0.01, 0.01, edge, in_plane) / 0.01;
+                let residual = (x + k * x * x * x - t) / t;
+                assert!(residual.abs() < 1e-13, "t {t}: x {x}, residual {residual}");
+                assert_eq!(
+                    disk_large_estimate(-t, 1.0, edge, in_plane),
+                    -disk_large_estimate(t, 1.0, edge, in_plane)
+                );
+            }
+        }
+        assert_eq!(
+            disk_large_estimate(0.0, 0.01, Edge::Clamped, InPlane::Held),
+            0.0
+        );
+    }
+
     use super::*;
     use crate::geometry::surfaces::BuiltinSurface;
     use glam::DVec2;
