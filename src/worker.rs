@@ -18,7 +18,7 @@ thread_local! {
     static RUNNER: RefCell<Runner> = RefCell::new(Runner::default());
 }
 
-/// Runs the job in `job` (the bytes `PlateSculpt.jobs()` gave) and returns
+/// Runs the job in `job` (the bytes `PlateSculpt.jobBytes()` gave) and returns
 /// the answer's bytes for `PlateSculpt.finishSolve`. `progress(fraction,
 /// label)` is called before each step. Throws with the reason a solve
 /// failed.
