@@ -66,6 +66,18 @@ pub struct RegionChart {
     pub corners: Option<Vec<u32>>,
 }
 
+impl RegionChart {
+    /// The display vertices' chart points the region was drawn with: its
+    /// own projection on an imported mesh, else the mesh's chart (empty
+    /// for a mesh with neither).
+    pub fn vertex_chart_on<'a>(&'a self, mesh: &'a Mesh) -> &'a [Vec2] {
+        self.vertex_chart
+            .as_deref()
+            .or(mesh.chart())
+            .unwrap_or_default()
+    }
+}
+
 /// A boundary as drawn: chart points, or mesh vertices.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Trace {

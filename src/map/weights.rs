@@ -239,7 +239,9 @@ impl Weights {
                     hi = i;
                 }
                 None => {
-                    if dirty.contains(&i) && *sample != WeightSample::OUTSIDE {
+                    // Written without looking: reading the sample to compare
+                    // costs as much as the write, and a branch on it more.
+                    if dirty.contains(&i) {
                         *sample = WeightSample::OUTSIDE;
                     }
                 }
@@ -335,8 +337,14 @@ impl Weights {
         for &v in inside {
             for &t in mesh.triangles_around(v) {
                 let corners = triangles[t as usize].map(|c| c as usize);
-                let owner = corners.into_iter().find(|&c| samples[c].is_inside());
-                if owner != Some(v as usize) {
+                // Owned by its first corner inside, v or another; v is
+                // inside, so when neither a nor b is that corner, c (= v) is.
+                // The index comparisons come first: they need no load.
+                let [a, b, _] = corners;
+                let v = v as usize;
+                let owned =
+                    a == v || (!samples[a].is_inside() && (b == v || !samples[b].is_inside()));
+                if !owned {
                     continue;
                 }
                 let p = corners.map(|c| positions[c]);

@@ -122,6 +122,22 @@ pub fn simply_supported_centre(poisson_ratio: f64) -> f64 {
 mod tests {
     use super::*;
 
+    /// The scene finds the largest w of a region at its least ρ: each
+    /// edge's shape must not rise anywhere along ρ.
+    #[test]
+    fn both_shapes_never_rise_with_rho() {
+        for mu in [-0.9, -0.3, 0.0, 0.3, 0.49, 0.9, 0.999] {
+            let mut last = (f64::INFINITY, f64::INFINITY);
+            for k in 0..=3000 {
+                let rho = k as f64 / 1000.0;
+                let now = (crate::plate::weight(rho), simply_supported_weight(rho, mu));
+                assert!(now.0 <= last.0 && now.1 <= last.1, "μ {mu}, ρ {rho}");
+                assert!(now.0 >= 0.0 && now.1 >= 0.0, "μ {mu}, ρ {rho}");
+                last = now;
+            }
+        }
+    }
+
     #[test]
     fn names_round_trip_and_unknown_names_fail() {
         for e in Edge::ALL {

@@ -12,10 +12,9 @@ use crate::geometry::pick;
 use crate::geometry::refine::{self, Refinement};
 use crate::geometry::surfaces::Parametrization;
 use crate::map::outline::{self, Outline, RegionChart, Trace};
-use crate::map::radial::RadialMap;
 use crate::map::weights::Weights;
 use crate::scene::{MapChoice, MapKind, Model, Scene, SceneError, Shading};
-use glam::{DVec2, Vec2};
+use glam::DVec2;
 
 impl Scene {
     /// Closes the boundary from the last point to the first and computes
@@ -226,11 +225,7 @@ impl Scene {
             (MapChoice::Radial, Ok(_)) | (MapChoice::Auto, Ok(_)) => MapKind::Radial,
             (MapChoice::Harmonic, _) | (MapChoice::Auto, Err(_)) => MapKind::Harmonic,
         };
-        let vertex_chart = chart
-            .vertex_chart
-            .as_deref()
-            .or(self.mesh.chart())
-            .unwrap_or_default();
+        let vertex_chart = chart.vertex_chart_on(&self.mesh);
         let mut dense = None;
         if let (MapKind::Radial, Ok(map)) = (kind, &chart.radial)
             && !mirrored
@@ -253,21 +248,21 @@ impl Scene {
                     }
                     _ => None,
                 };
-                (vertices, points, rho)
+                (vertices, Some(points), rho)
             }
             (None, MapKind::Radial, Ok(map)) => match &dense {
-                Some(weights) => radial_targets(weights, map, vertex_chart),
+                Some(weights) => radial_targets(weights),
                 None => {
                     let mut weights = buffers.take().unwrap_or_else(|| Weights::none(0));
                     weights.recompute(&self.mesh, vertex_chart, map);
-                    let found = radial_targets(&weights, map, vertex_chart);
+                    let found = radial_targets(&weights);
                     *buffers = Some(weights);
                     found
                 }
             },
             (None, _, _) => {
                 let (targets, points) = region::chart_targets(&chart, vertex_chart);
-                (targets, points, None)
+                (targets, Some(points), None)
             }
         };
         let centre_chart = chart.centroid_chart;
@@ -345,18 +340,11 @@ fn overlap(a: &[u32], b: &[u32]) -> usize {
 }
 
 /// The display vertices a radial part covers (those its weights put
-/// inside), at their chart copies nearest O, with ρ there.
-fn radial_targets(
-    weights: &Weights,
-    map: &RadialMap,
-    vertex_chart: &[Vec2],
-) -> (Vec<u32>, Vec<DVec2>, Option<Vec<f32>>) {
+/// inside), with ρ there; their chart points are left to
+/// [`RegionPart::target_charts`].
+fn radial_targets(weights: &Weights) -> (Vec<u32>, Option<Vec<DVec2>>, Option<Vec<f32>>) {
     let inside = weights.inside().to_vec();
     let samples = weights.samples();
-    let points = inside
-        .iter()
-        .map(|&v| map.nearest_copy(vertex_chart[v as usize].as_dvec2()))
-        .collect();
     let rho = inside.iter().map(|&v| samples[v as usize].rho).collect();
-    (inside, points, Some(rho))
+    (inside, None, Some(rho))
 }

@@ -206,9 +206,12 @@ pub struct RegionPart {
     pub mirrored: bool,
     /// The display vertices the region covers (the solves are read there).
     pub targets: Vec<u32>,
-    /// The chart point of each target (a chart domain), at its copy nearest
-    /// the region.
-    pub target_chart: Vec<DVec2>,
+    /// The chart point of each target, at its copy nearest the region;
+    /// None for a radial part on a chart, whose points are the radial
+    /// map's nearest copies of the targets' own ([`RegionPart::target_charts`]
+    /// makes them when a solve asks: a close at a million vertices would
+    /// otherwise write megabytes that the paper's model never reads).
+    pub target_chart: Option<Vec<DVec2>>,
     /// The paper's ρ at each target (radial parts at once, harmonic ones
     /// once solved; ≥ 1 outside).
     pub rho: Option<Vec<f32>>,
@@ -312,6 +315,22 @@ impl RegionPart {
         let phi =
             locate::interpolate_once(&f.field.chart, &f.field.triangles, &e.field, near_chart)?;
         Some(64.0 * phi)
+    }
+
+    /// The chart point of each target, at its copy nearest the region, on
+    /// the display mesh the part was drawn on.
+    pub fn target_charts(&self, mesh: &Mesh) -> Vec<DVec2> {
+        let vertex_chart = self.chart.vertex_chart_on(mesh);
+        match (&self.target_chart, &self.chart.radial) {
+            (Some(listed), _) => listed.clone(),
+            (None, Ok(map)) => self
+                .targets
+                .iter()
+                .map(|&v| map.nearest_copy(vertex_chart[v as usize].as_dvec2()))
+                .collect(),
+            // Not made: only a radial part leaves its points unlisted.
+            (None, Err(_)) => Vec::new(),
+        }
     }
 
     /// Whether the map (radial at once, harmonic once solved) is ready.
@@ -524,18 +543,26 @@ impl ClosedRegion {
 
     /// Gathers the readouts that need a pass over the region's vertices.
     pub fn summarise(&mut self, plan: &Plan) {
-        let paper_weight = self
+        // Either edge's shape decreases in ρ up to the boundary and is 0
+        // beyond: the largest w is at the least ρ (one evaluation, not one
+        // a target).
+        let least_rho = self
             .parts
             .iter()
             .filter_map(|p| p.rho.as_ref())
             .flatten()
-            .map(|&rho| plan.shape(rho as f64))
-            .fold(0.0, f64::max);
+            .fold(f32::INFINITY, |least, &rho| least.min(rho));
+        let paper_weight = plan.shape(least_rho as f64);
         let samples = self.weights.samples();
         let counts = self
             .parts
             .iter()
             .map(|p| {
+                // A radial part's targets are its weights' inside list: a
+                // comparison of two runs of memory, not a lookup a target.
+                if p.targets == self.weights.inside() {
+                    return p.targets.len();
+                }
                 p.targets
                     .iter()
                     .filter(|&&v| samples.get(v as usize).is_some_and(|s| s.is_inside()))

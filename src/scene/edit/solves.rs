@@ -320,7 +320,7 @@ impl Scene {
             targets: if p.chart.faces.is_some() {
                 Vec::new()
             } else {
-                p.target_chart.clone()
+                p.target_charts(&self.mesh)
             },
             domain,
             solve_vertices: self.settings.solve_vertices,
@@ -356,7 +356,7 @@ impl Scene {
             positions,
             triangles,
             boundary,
-            chart: part.target_chart.clone(),
+            chart: part.target_charts(&self.mesh),
         }
     }
 
