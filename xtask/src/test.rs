@@ -3,8 +3,9 @@
 //! suites two at a time: Chromium's on WebGPU and WebGL2, then Firefox's and
 //! WebKit's on WebGL2 under Xvfb; the budgets), the native one (clippy on the Rust
 //! test build, the Rust tests, clippy for wasm32), the fuzz smoke and the
-//! Python package's (its environments, its wheel, pytest) — then the first
-//! frame alone; a table of every stage's time at the end.
+//! Python package's (its environments, its wheel, pytest, then the
+//! notebook widget's once the browser lane has written dist/); then the
+//! first frame alone; a table of every stage's time at the end.
 //!
 //! `cargo xtask test --suite NAME --backend webgpu|webgl2` is the quick
 //! loop: the modules into www/pkg and that browser suite only (NAME
@@ -100,8 +101,24 @@ fn full(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
         let native =
             scope.spawn(|| tools::niced(BACKGROUND_NICE, || native(root, &bunny, &gltf, stages)));
         let fuzz = scope.spawn(|| fuzz_smoke(root, stages));
-        let python = scope.spawn(|| tools::niced(BACKGROUND_NICE, || python_lane(root, stages)));
+        // The widget ships the dist/ the browser lane writes, and its wheel
+        // is packed from python/plate_sculpt/, which the Python lane's own
+        // wheel clears: it runs in that lane, after it, once dist/ is
+        // written (not after every lane).
+        let (dist_written, dist_wait) = std::sync::mpsc::channel::<bool>();
+        let python = scope.spawn(move || {
+            tools::niced(BACKGROUND_NICE, || {
+                python_lane(root, stages)?;
+                match dist_wait.recv() {
+                    Ok(true) => widget_lane(root, stages, &root.join("dist")),
+                    // The browser lane failed: its error is the run's.
+                    _ => Ok(()),
+                }
+            })
+        });
         let browser = browser(root, stages, options);
+        // None waits when the Python lane has already failed.
+        let _ = dist_written.send(browser.is_ok());
         vec![
             browser,
             native.join().expect("the native lane does not panic"),
@@ -111,8 +128,6 @@ fn full(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
     });
     wasm::first_error(results)?;
     let dist = root.join("dist");
-    // After the browser lane: the widget ships the dist/ it wrote.
-    widget_lane(root, stages, &dist)?;
     // Alone, as it measures how soon the page draws.
     let chromium = tools::ensure_chromium()?;
     stages.run("first frame (dist/; printed, not asserted)", || {
@@ -160,10 +175,13 @@ fn native(root: &Path, bunny: &Path, gltf: &Path, stages: &Stages) -> Result<(),
         },
     )?;
     // The bunny's tests are ignored in a plain `cargo test`, which has no
-    // bunny (nor its glTF files).
+    // bunny (nor its glTF files). `--workspace` as above: without it the
+    // features are unified over this package alone, which rebuilds the
+    // library and the suite (a minute of CPU; two on a busy machine).
     stages.logged("Rust tests: the bunny, its glTF files", || {
         tools::run(&mut cargo(&[
             "test",
+            "--workspace",
             "--test",
             "suite",
             "--",
