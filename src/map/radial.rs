@@ -46,21 +46,12 @@ impl DiskPoint {
     }
 }
 
-/// Equal slices of the pseudo-angle's range [0, 4) that
-/// [`RadialMap`]'s sector search starts from.
-const SLICES: usize = 256;
-
 /// The radial disk map of one region, ready for many queries.
 #[derive(Debug, Clone)]
 pub struct RadialMap {
     centre: DVec2,
     /// Pseudo-angle of the ray to the first point of each sector, ascending.
     starts: Vec<f64>,
-    /// Per slice of [`SLICES`] equal pseudo-angle slices: how many starts
-    /// lie at or before the slice's own start, where the search for a
-    /// point's sector begins (a step or two instead of a binary search's
-    /// unpredictable branches, once per vertex).
-    slice_starts: Vec<u32>,
     /// Per sector: ρ(X) = gauge · (X − O).
     gauges: Vec<DVec2>,
     /// Per sector: the boundary edge it is bounded by (the edge from point
@@ -125,16 +116,9 @@ impl RadialMap {
             });
         }
         let (lower, upper) = boundary.bounding_box();
-        let slice_starts = (0..SLICES)
-            .map(|j| {
-                let from = 4.0 * j as f64 / SLICES as f64;
-                starts.partition_point(|&s| s <= from) as u32
-            })
-            .collect();
         RadialMap {
             centre,
             starts,
-            slice_starts,
             gauges,
             edges,
             region: region.clone(),
@@ -244,14 +228,7 @@ impl RadialMap {
     #[inline]
     fn locate(&self, d: DVec2) -> (usize, f64) {
         let a = pseudo_angle(d);
-        // The starts at or before `a`: those at or before its slice's
-        // start, then any inside the slice.
-        let slice = ((a * (SLICES as f64 / 4.0)) as usize).min(SLICES - 1);
-        let mut count = self.slice_starts[slice] as usize;
-        while self.starts.get(count).is_some_and(|&s| s <= a) {
-            count += 1;
-        }
-        let k = match count {
+        let k = match self.starts.partition_point(|&s| s <= a) {
             0 => self.starts.len() - 1, // before the first ray: the wrap-around sector
             k => k - 1,
         };

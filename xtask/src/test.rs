@@ -579,7 +579,7 @@ fn engine(root: &Path, chromium: &Path, dist: Option<&Path>, engine: &str) -> Co
     let mut command = Command::new("xvfb-run");
     command
         .args(["-a", "-s", "-screen 0 1280x1024x24", "node"])
-        // A test's try gets 150 s and one more try after a hang
+        // A test's try gets 60 s and one more try after a hang
         // (engines.test.mjs: WebKit's WebDriver has left a call unanswered
         // under load, and once the suite waited 20 minutes); the whole file
         // 15 minutes (node's --test-timeout is also the file's).

@@ -33,6 +33,25 @@ export async function launchEngine(name) {
   return name === 'firefox' ? firefox() : webkit();
 }
 
+/**
+ * The WebDriver calls sent to WebKitWebDriver and not yet answered, by
+ * number: what a try that hangs names (`unanswered()`).
+ */
+const pending = new Map();
+let calls = 0;
+
+/** `promise`, the answer to the WebDriver call `what`, counted as pending until it settles. */
+function tracked(what, promise) {
+  const id = calls++;
+  pending.set(id, { what, since: Date.now() });
+  return Promise.resolve(promise).finally(() => pending.delete(id));
+}
+
+/** The calls still waiting for an answer, oldest first, each with its age: `["executeScript (...) for 150 s", …]`. */
+export function unanswered() {
+  return [...pending.values()].map(({ what, since }) => `${what} for ${((Date.now() - since) / 1000).toFixed(0)} s`);
+}
+
 /** Polls `probe()` every 100 ms until it is truthy; throws `what` after `timeout` ms. */
 async function until(probe, what, timeout) {
   const end = Date.now() + timeout;
@@ -154,20 +173,22 @@ async function webkit() {
   return {
     name: 'webkit',
     async open(url, { width = 1000, height = 720 } = {}) {
-      const driver = await new Builder()
+      const driver = await tracked('new session', new Builder()
         .usingServer(server)
         .withCapabilities({
           browserName: 'MiniBrowser',
           'webkitgtk:browserOptions': { binary: MINIBROWSER, args: ['--automation'] },
         })
-        .build();
+        .build());
       sessions.add(driver);
-      const run = (fn, arg) => driver.executeScript(`return (${fn})(arguments[0]);`, arg);
-      await driver.manage().window().setRect({ width, height });
+      const name = (fn) => String(fn).replace(/\s+/g, ' ').slice(0, 60);
+      const run = (fn, arg) => tracked(`executeScript (${name(fn)})`, driver.executeScript(`return (${fn})(arguments[0]);`, arg));
+      const size = (rect) => tracked('setRect', driver.manage().window().setRect(rect));
+      await size({ width, height });
       // The viewport is the window less its frame: size the window so the page gets width × height.
       const inner = await run(() => [innerWidth, innerHeight]);
-      await driver.manage().window().setRect({ width: 2 * width - inner[0], height: 2 * height - inner[1] });
-      await driver.get(url);
+      await size({ width: 2 * width - inner[0], height: 2 * height - inner[1] });
+      await tracked(`get ${url}`, driver.get(url));
       await run(watchProblems);
       return page({
         // WebKitGTK's driver turns touch actions into mouse events (seen:
@@ -184,13 +205,13 @@ async function webkit() {
           const ticks = [at(first), pointer.press(input.Button.LEFT, 0, 0, force)];
           for (const p of rest) ticks.push(at(p));
           ticks.push(pointer.release(input.Button.LEFT));
-          await actions.insert(pointer, ...ticks).perform();
+          await tracked(`actions (${kind}, ${points.length} points)`, actions.insert(pointer, ...ticks).perform());
         },
-        keyRaw: (key) => driver.actions({ async: true }).sendKeys(SELENIUM_KEYS[key] ?? key).perform(),
-        shot: async (selector) => Buffer.from(await driver.findElement({ css: selector }).takeScreenshot(), 'base64'),
+        keyRaw: (key) => tracked(`actions (key ${key})`, driver.actions({ async: true }).sendKeys(SELENIUM_KEYS[key] ?? key).perform()),
+        shot: async (selector) => Buffer.from(await tracked(`screenshot ${selector}`, driver.findElement({ css: selector }).takeScreenshot()), 'base64'),
         close: async () => {
           sessions.delete(driver);
-          await driver.quit();
+          await tracked('quit', driver.quit());
         },
       });
     },

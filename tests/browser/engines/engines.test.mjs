@@ -11,17 +11,22 @@
 import { describe, it as nodeIt, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import { serve } from '../harness.mjs';
-import { chosenEngines, launchEngine } from './driver.mjs';
+import { chosenEngines, launchEngine, unanswered } from './driver.mjs';
 
-/** How long one try of a test may take: a test takes 2–10 s, 30 s beside the other suites' load. */
-const TRY_MS = 150_000;
+/**
+ * How long one try of a test may take: a test takes 2–11 s, 30 s at most
+ * beside the other suites' load (a fresh clone's run, WebKit: 2.7–11.1 s).
+ * A hang waits this long before the retry, so it is not longer.
+ */
+const TRY_MS = 60_000;
 
 /**
  * A test tried again, once, when a try gets no answer in TRY_MS: WebKit's
  * WebDriver has now and then left one call unanswered under load (a
- * different call each time: the handle's drag, a wait after the pen), and
- * the session answers again afterwards. The retry says so in the log; a
- * second hang, or any other failure, fails the test.
+ * different test each time: the handle's drag, the pen, the two-element
+ * page), and the session answers again afterwards. The retry says so in
+ * the log, with the WebDriver calls still unanswered (driver.mjs
+ * `unanswered`); a second hang, or any other failure, fails the test.
  */
 const it = (name, fn) => nodeIt(name, { timeout: 2 * TRY_MS + 30_000 }, async (t) => {
   for (let attempt = 1; ; attempt++) {
@@ -36,7 +41,8 @@ const it = (name, fn) => nodeIt(name, { timeout: 2 * TRY_MS + 30_000 }, async (t
       return await Promise.race([run, hung]);
     } catch (error) {
       if (attempt >= 2 || !error.hung) throw error;
-      console.log(`  ${name}: tried again after a WebDriver call gave no answer in ${TRY_MS / 1000} s`);
+      const waiting = unanswered();
+      console.log(`  ${name}: tried again after a WebDriver call gave no answer in ${TRY_MS / 1000} s (unanswered: ${waiting.length ? waiting.join('; ') : 'none'})`);
     } finally {
       clearTimeout(timer);
     }
