@@ -334,14 +334,14 @@ impl Weights {
         // The touched vertices lie in this index range; on a grid it spans
         // only the rows the region covers.
         let (mut lo, mut hi) = (usize::MAX, 0);
-        for &v in inside {
-            for &t in mesh.triangles_around(v) {
+        for &vertex in inside {
+            let v = vertex as usize;
+            for &t in mesh.triangles_around(vertex) {
                 let corners = triangles[t as usize].map(|c| c as usize);
                 // Owned by its first corner inside, v or another; v is
                 // inside, so when neither a nor b is that corner, c (= v) is.
                 // The index comparisons come first: they need no load.
                 let [a, b, _] = corners;
-                let v = v as usize;
                 let owned =
                     a == v || (!samples[a].is_inside() && (b == v || !samples[b].is_inside()));
                 if !owned {

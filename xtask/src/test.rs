@@ -117,7 +117,8 @@ fn full(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
             })
         });
         let browser = browser(root, stages, options);
-        // None waits when the Python lane has already failed.
+        // The send fails only when the Python lane has already ended in an
+        // error: then nothing waits for it.
         let _ = dist_written.send(browser.is_ok());
         vec![
             browser,

@@ -211,7 +211,7 @@ pub struct RegionPart {
     /// map's nearest copies of the targets' own ([`RegionPart::target_charts`]
     /// makes them when a solve asks: a close at a million vertices would
     /// otherwise write megabytes that the paper's model never reads).
-    pub target_chart: Option<Vec<DVec2>>,
+    pub(super) target_chart: Option<Vec<DVec2>>,
     /// The paper's ρ at each target (radial parts at once, harmonic ones
     /// once solved; ≥ 1 outside).
     pub rho: Option<Vec<f32>>,
@@ -558,8 +558,9 @@ impl ClosedRegion {
             .parts
             .iter()
             .map(|p| {
-                // A radial part's targets are its weights' inside list: a
-                // comparison of two runs of memory, not a lookup a target.
+                // A lone radial part's targets are the weights' inside
+                // list: one comparison of two runs of memory, not a lookup
+                // a target.
                 if p.targets == self.weights.inside() {
                     return p.targets.len();
                 }
