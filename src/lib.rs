@@ -35,10 +35,12 @@ pub mod io;
 pub mod map;
 pub mod names;
 pub mod plate;
+#[cfg(feature = "render")]
 pub mod render;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod report;
 pub mod scene;
+#[cfg(feature = "render")]
 pub mod session;
 pub mod solve;
 #[cfg(all(target_arch = "wasm32", not(feature = "worker")))]

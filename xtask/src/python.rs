@@ -42,6 +42,11 @@ pub enum Profile {
 /// (made when missing; pip leaves what is already there). Returns its
 /// folder.
 pub fn environment(root: &Path, name: &str, packages: &[&str]) -> Result<PathBuf, String> {
+    // The test's lanes may ask at once (the native lane builds the wheel
+    // while the Python lane makes its environments): one venv and one pip
+    // at a time.
+    static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let dir = root.join("target/python").join(name);
     if !python(&dir).exists() {
         tools::step(&format!(

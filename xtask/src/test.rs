@@ -2,9 +2,10 @@
 //! two cores are kept busy — the browser's (wasm builds, dist/, the browser
 //! suites two at a time: Chromium's on WebGPU and WebGL2, then Firefox's and
 //! WebKit's on WebGL2 under Xvfb; the budgets), the native one (clippy on the Rust
-//! test build, the Rust tests, clippy for wasm32), the fuzz smoke and the
-//! Python package's (its environments, its wheel, pytest, then the
-//! notebook widget's once the browser lane has written dist/); then the
+//! test build, the Python package's wheel, the Rust tests, clippy for
+//! wasm32), the fuzz smoke and the Python package's (its environments,
+//! pytest once the native lane has built the wheel, then the notebook
+//! widget's once the browser lane has written dist/); then the
 //! first frame alone; a table of every stage's time at the end.
 //!
 //! `cargo xtask test --suite NAME --backend webgpu|webgl2` is the quick
@@ -65,7 +66,7 @@ pub fn run(options: &Options) -> Result<(), String> {
     let root = crate::root();
     let stages = Stages::new(root.join("target/xtask/logs"));
     let result = if options.python {
-        python_lane(&root, &stages).and_then(|()| {
+        python_lane(&root, &stages, || built_for_python(&root, &stages)).and_then(|()| {
             // The widget needs dist/'s modules: written here (the wasm
             // builds are cargo's, so cheap once built), in `full` by the
             // browser lane.
@@ -98,8 +99,16 @@ fn full(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
     // Once, before the lanes: two rustups adding it at once would collide.
     tools::ensure_wasm_target()?;
     let results = std::thread::scope(|scope| {
-        let native =
-            scope.spawn(|| tools::niced(BACKGROUND_NICE, || native(root, &bunny, &gltf, stages)));
+        // The Python lane's wheel is built by the native lane, right after
+        // the test build: both hold the target folder's lock while they
+        // compile, and `cargo test` holds it while the tests run too, so a
+        // wheel built in its own lane waited for the whole native lane.
+        let (built, wheel_wait) = std::sync::mpsc::channel::<(PathBuf, PathBuf)>();
+        let native = scope.spawn(|| {
+            tools::niced(BACKGROUND_NICE, || {
+                native(root, &bunny, &gltf, stages, built)
+            })
+        });
         let fuzz = scope.spawn(|| fuzz_smoke(root, stages));
         // The widget ships the dist/ the browser lane writes, and its wheel
         // is packed from python/plate_sculpt/, which the Python lane's own
@@ -108,7 +117,12 @@ fn full(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
         let (dist_written, dist_wait) = std::sync::mpsc::channel::<bool>();
         let python = scope.spawn(move || {
             tools::niced(BACKGROUND_NICE, || {
-                python_lane(root, stages)?;
+                python_lane(root, stages, || {
+                    // The native lane failed before the wheel: its error is the run's.
+                    wheel_wait
+                        .recv()
+                        .map_err(|_| "no wheel: the native lane failed".to_string())
+                })?;
                 match dist_wait.recv() {
                     Ok(true) => widget_lane(root, stages, &root.join("dist")),
                     // The browser lane failed: its error is the run's.
@@ -138,12 +152,19 @@ fn full(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
     Ok(())
 }
 
-/// Clippy natively on the Rust test build, the Rust tests (unit,
+/// Clippy natively on the Rust test build, the Python lane's wheel and
+/// command line (sent on `built`), the Rust tests (unit,
 /// integration, CLI, benchmarks once, the bunny and the tools' glTF files,
 /// the doc tests), then
 /// clippy for wasm32 (after the native builds: it shares their folder for
 /// the build scripts and macros).
-fn native(root: &Path, bunny: &Path, gltf: &Path, stages: &Stages) -> Result<(), String> {
+fn native(
+    root: &Path,
+    bunny: &Path,
+    gltf: &Path,
+    stages: &Stages,
+    built: std::sync::mpsc::Sender<(PathBuf, PathBuf)>,
+) -> Result<(), String> {
     let cargo = |args: &[&str]| -> Result<Command, String> {
         let mut command = tools::cargo();
         command
@@ -168,6 +189,9 @@ fn native(root: &Path, bunny: &Path, gltf: &Path, stages: &Stages) -> Result<(),
             ])?)
         },
     )?;
+    // The Python lane waits for these; a send fails only when that lane has
+    // already ended in an error.
+    let _ = built.send(built_for_python(root, stages)?);
     stages.logged(
         "Rust tests (unit, integration, CLI, benchmarks once)",
         || {
@@ -203,16 +227,11 @@ fn native(root: &Path, bunny: &Path, gltf: &Path, stages: &Stages) -> Result<(),
     Ok(())
 }
 
-/// The Python package: its two environments (pip, while the other lanes
-/// compile), its wheel in the test build's profile (the cargo builds of
-/// the other lanes hold the same target folder's lock, so it waits for
-/// them rather than compiling beside them), the command line it is
-/// compared with, then pytest on tests/python.
-fn python_lane(root: &Path, stages: &Stages) -> Result<(), String> {
-    let environment = stages.logged("python: environments (maturin; numpy, pytest)", || {
-        python::build_environment(root)?;
-        python::test_environment(root)
-    })?;
+/// What the Python tests need built: the wheel in the test build's profile
+/// and the command line it is compared with (the native lane's own first
+/// build, the same command, so the same features and fingerprints: nothing
+/// to do once that lane has run it). Returns their paths.
+fn built_for_python(root: &Path, stages: &Stages) -> Result<(PathBuf, PathBuf), String> {
     let wheel = stages.logged("python: the wheel (maturin, dev profile; clippy)", || {
         python::wheel(
             root,
@@ -221,8 +240,6 @@ fn python_lane(root: &Path, stages: &Stages) -> Result<(), String> {
             None,
         )
     })?;
-    // The native lane's own first build (the same command, so the same
-    // features and fingerprints): nothing to do once that lane has run it.
     let cli = stages.logged("python: the command line to compare with", || {
         let mut command = tools::cargo();
         command
@@ -231,6 +248,22 @@ fn python_lane(root: &Path, stages: &Stages) -> Result<(), String> {
         tools::run(lint::with_clippy(&mut command)?)?;
         Ok(root.join("target/debug/plate-sculpt"))
     })?;
+    Ok((wheel, cli))
+}
+
+/// The Python package: its two environments (pip, while the other lanes
+/// compile), what `built` gives (the wheel and the command line; in a full
+/// run the native lane builds them), then pytest on tests/python.
+fn python_lane(
+    root: &Path,
+    stages: &Stages,
+    built: impl FnOnce() -> Result<(PathBuf, PathBuf), String>,
+) -> Result<(), String> {
+    let environment = stages.logged("python: environments (maturin; numpy, pytest)", || {
+        python::build_environment(root)?;
+        python::test_environment(root)
+    })?;
+    let (wheel, cli) = built()?;
     stages.logged("python: pytest tests/python", || {
         python::test(root, &environment, &wheel, &cli)
     })
@@ -451,21 +484,23 @@ fn times_file(root: &Path) -> PathBuf {
 }
 
 /// Each suite's seconds (both backends) as measured on the 2-core machine
-/// in a full run, for a clone that has no run of its own on record: there
-/// the longrun suite, started last by name, ran alone for minutes at the end.
-const MEASURED_SECONDS: [(&str, f64); 12] = [
-    ("longrun", 628.0),
-    ("embed", 177.0),
-    ("page", 155.0),
-    ("mesh", 142.0),
-    ("figures", 126.0),
-    ("element", 97.0),
-    ("exact", 88.0),
-    ("regions", 83.0),
-    ("lazy", 81.0),
-    ("package", 42.0),
-    ("firefox", 35.0),
-    ("webkit", 35.0),
+/// in a fresh clone's full run (b90f5b0), for a clone that has no run of
+/// its own on record: there the longrun suite, started last by name, ran
+/// alone for minutes at the end.
+const MEASURED_SECONDS: [(&str, f64); 13] = [
+    ("longrun", 412.0),
+    ("page", 231.0),
+    ("mesh", 140.0),
+    ("embed", 136.0),
+    ("exact", 120.0),
+    ("figures", 84.0),
+    ("element", 79.0),
+    ("webkit", 57.0),
+    ("regions", 51.0),
+    ("lazy", 43.0),
+    ("firefox", 27.0),
+    ("package", 23.0),
+    ("a11y", 17.0),
 ];
 
 /// The suites in the order to start them: longest first by the last run's
