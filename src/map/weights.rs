@@ -325,7 +325,7 @@ impl Weights {
     fn accumulate_gradients(&mut self, mesh: &Mesh, inside: &[u32]) -> Option<(usize, usize)> {
         let positions = mesh.positions();
         let triangles = mesh.triangles();
-        let samples = &mut self.samples;
+        let samples = &mut self.samples[..];
         // The vertices outside the region that get a gradient: with the
         // inside list, all that the division below must visit (a vertex
         // may come twice if its sum passes through zero, hence the dedup).
@@ -337,30 +337,30 @@ impl Weights {
         for &vertex in inside {
             let v = vertex as usize;
             for &t in mesh.triangles_around(vertex) {
-                let corners = triangles[t as usize].map(|c| c as usize);
+                let [a, b, c] = triangles[t as usize];
+                let (a, b, c) = (a as usize, b as usize, c as usize);
                 // Owned by its first corner inside, v or another; v is
                 // inside, so when neither a nor b is that corner, c (= v) is.
                 // The index comparisons come first: they need no load.
-                let [a, b, _] = corners;
                 let owned =
                     a == v || (!samples[a].is_inside() && (b == v || !samples[b].is_inside()));
                 if !owned {
                     continue;
                 }
-                let p = corners.map(|c| positions[c]);
-                let w = corners.map(|c| samples[c].weight());
+                let p = [positions[a], positions[b], positions[c]];
+                let w = [samples[a].weight, samples[b].weight, samples[c].weight];
                 let Some((area_gradient, _)) = gradient::area_gradient(p, w) else {
                     continue;
                 };
-                for i in corners {
+                for i in [a, b, c] {
                     let sample = &mut samples[i];
                     if sample.gradient == Vec3::ZERO && !sample.is_inside() {
                         rim.push(i as u32);
                     }
                     sample.gradient += area_gradient;
-                    lo = lo.min(i);
-                    hi = hi.max(i);
                 }
+                lo = lo.min(a.min(b).min(c));
+                hi = hi.max(a.max(b).max(c));
             }
         }
         if lo > hi {

@@ -62,22 +62,41 @@ fn clippy_driver() -> Result<PathBuf, String> {
 }
 
 /// The wasm32 lint of every target (tests, benchmarks, binaries, the
-/// library): with the WebGPU build's features. The library alone is linted
-/// with each module's features where `cargo xtask test` builds the modules
-/// (clippy's driver compiles them): three check builds of every dependency
-/// for wasm32 cost minutes, and only the library's code differs by feature.
+/// library): with the WebGPU build's features.
 pub const WASM_ALL_TARGETS: (&str, &[&str]) =
     ("webgpu", &["--no-default-features", "--features", "webgpu"]);
 
-/// Clippy for wasm32 with `features`, all targets, warnings as errors.
-pub fn wasm(root: &Path, name: &str, features: &[&str]) -> Result<(), String> {
+/// The wasm32 lint of the library alone with the other modules' features
+/// (only the library's code differs by feature). A check of its own, not
+/// clippy's driver compiling the modules: the driver turns MIR
+/// optimisations off, so the modules it compiled were not those shipped.
+pub const WASM_LIBRARY: [(&str, &[&str]); 2] = [
+    ("webgl", &["--no-default-features", "--features", "webgl"]),
+    ("worker", &["--no-default-features", "--features", "worker"]),
+];
+
+/// Which targets a lint checks.
+#[derive(Clone, Copy, PartialEq)]
+pub enum Targets {
+    /// Tests, benchmarks, binaries and the library.
+    All,
+    /// The library alone.
+    Library,
+}
+
+/// Clippy for wasm32 with `features`, warnings as errors.
+pub fn wasm(root: &Path, name: &str, features: &[&str], targets: Targets) -> Result<(), String> {
     tools::ensure_wasm_target()?;
+    let (flag, what) = match targets {
+        Targets::All => ("--all-targets", "all targets"),
+        Targets::Library => ("--lib", "the library"),
+    };
     tools::step(&format!(
-        "Lint: cargo clippy (wasm32 with {name}, all targets, warnings are errors)"
+        "Lint: cargo clippy (wasm32 with {name}, {what}, warnings are errors)"
     ));
     tools::run(
         tools::cargo()
-            .args(["clippy", "--package", "plate-sculpt", "--all-targets"])
+            .args(["clippy", "--package", "plate-sculpt", flag])
             .args(features)
             .args(["--target", "wasm32-unknown-unknown", "--", "-D", "warnings"])
             .current_dir(root),

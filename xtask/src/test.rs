@@ -218,12 +218,15 @@ fn native(
     stages.logged("Rust doc tests", || {
         tools::run(&mut cargo(&["test", "--workspace", "--doc"])?)
     })?;
-    // The library is linted for wasm32 by the module builds (the browser
-    // lane), once per feature set; the other targets once here.
     let (name, features) = lint::WASM_ALL_TARGETS;
     stages.logged(&format!("lint: clippy wasm32 {name} (all targets)"), || {
-        lint::wasm(root, name, features)
+        lint::wasm(root, name, features, lint::Targets::All)
     })?;
+    for (name, features) in lint::WASM_LIBRARY {
+        stages.logged(&format!("lint: clippy wasm32 {name} (the library)"), || {
+            lint::wasm(root, name, features, lint::Targets::Library)
+        })?;
+    }
     Ok(())
 }
 
@@ -372,7 +375,7 @@ fn browser(root: &Path, stages: &Stages, options: &Options) -> Result<(), String
                 tools::ensure_npm_packages(&root.join("xtask"))
             })
         });
-        let modules = wasm::compile_all(root, stages, wasm::Lint::Clippy);
+        let modules = wasm::compile_all(root, stages);
         let chromium = chromium.join().expect("the Chromium thread does not panic");
         let npm = npm.join().expect("the npm thread does not panic");
         let (modules, chromium) = (modules?, chromium?);

@@ -68,25 +68,13 @@ pub fn all_builds() -> impl Iterator<Item = Build> {
 /// www/pkg.
 pub fn build(stages: &Stages) -> Result<(), String> {
     let root = crate::root();
-    let modules = compile_all(&root, stages, Lint::No)?;
+    let modules = compile_all(&root, stages)?;
     stages.run("wasm-bindgen into www/pkg", || {
         for (build, module) in &modules {
             bindgen(&root, module, &root.join("www/pkg"), *build, false)?;
         }
         Ok(())
     })
-}
-
-/// Whether a module's build lints this crate too.
-#[derive(Clone, Copy, PartialEq)]
-pub enum Lint {
-    /// Clippy's driver compiles this crate, warnings are errors: the
-    /// library's lint for wasm32 with that build's features, at the cost
-    /// of its lints alone (the dependencies are compiled once, by rustc,
-    /// as without it).
-    Clippy,
-    /// rustc alone (serving, dist/ on its own).
-    No,
 }
 
 /// Compiles every module, side by side, and installs the wasm-bindgen CLI
@@ -99,11 +87,12 @@ pub enum Lint {
 /// cdylib`): with both crate types, as Cargo.toml lists them for the tests,
 /// link-time optimisation does not apply, and it is worth a fifth of the
 /// module's size.
-pub fn compile_all(
-    root: &Path,
-    stages: &Stages,
-    lint: Lint,
-) -> Result<Vec<(Build, PathBuf)>, String> {
+///
+/// rustc alone compiles them, never clippy's driver: the driver turns MIR
+/// optimisations off (`-Zmir-opt-level=0`, for its lints), which made each
+/// page's module about 950 B larger gzipped than the one `cargo xtask
+/// build` ships, so budgets measured on it measured another module.
+pub fn compile_all(root: &Path, stages: &Stages) -> Result<Vec<(Build, PathBuf)>, String> {
     tools::ensure_wasm_target()?;
     std::thread::scope(|scope| {
         let bindgen_cli = scope.spawn(|| {
@@ -114,12 +103,8 @@ pub fn compile_all(
         let builds: Vec<_> = all_builds()
             .map(|build| {
                 scope.spawn(move || {
-                    let what = match lint {
-                        Lint::Clippy => "wasm build + clippy on it",
-                        Lint::No => "wasm build",
-                    };
-                    stages.logged(&format!("{what}: {}", build.label), || {
-                        compile(root, build, lint).map(|module| (build, module))
+                    stages.logged(&format!("wasm build: {}", build.label), || {
+                        compile(root, build).map(|module| (build, module))
                     })
                 })
             })
@@ -153,7 +138,7 @@ pub fn first_error<T>(results: Vec<Result<T, String>>) -> Result<Vec<T>, String>
     }
 }
 
-fn compile(root: &Path, build: Build, lint: Lint) -> Result<PathBuf, String> {
+fn compile(root: &Path, build: Build) -> Result<PathBuf, String> {
     tools::step(&format!(
         "Building the WebAssembly module: {} ({})",
         build.label, build.name
@@ -194,9 +179,6 @@ fn compile(root: &Path, build: Build, lint: Lint) -> Result<PathBuf, String> {
     all.extend(flags);
     all.extend(build.rustflags.iter().map(|f| f.to_string()));
     let mut command = tools::cargo();
-    if lint == Lint::Clippy {
-        crate::lint::with_clippy(&mut command)?;
-    }
     tools::run(
         command
             .args([
@@ -290,7 +272,7 @@ pub const SHIPPED: [&str; 28] = [
 /// (dist/package/). Returns dist/'s path.
 pub fn dist(stages: &Stages) -> Result<PathBuf, String> {
     let root = crate::root();
-    let modules = compile_all(&root, stages, Lint::No)?;
+    let modules = compile_all(&root, stages)?;
     stages.run("dist/: wasm-opt, terser, npm package", || {
         package(&root, &modules)
     })
