@@ -20,10 +20,15 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::Mutex;
 
-/// The priority of the lanes nothing waits for (the native checks, the fuzz
-/// build): a little below the browser's lane, which ends the run. Only a
+/// The priority of the lanes nothing waits for (the fuzz build, the Python
+/// lane's pip and pytest): a little below the browser's lane. Only a
 /// little: on a machine busy with other work, a lane at nice 10 waits for
 /// every other build there (seen: clippy on the crate was not done after 30 minutes).
+/// The native lane runs at the browser lane's priority: the Python lane
+/// waits for its wheel, and niced it got the cores only when the browser
+/// suites left them, so in a fresh clone its test build ended at minute 20
+/// of 26 and the wheel, the Rust tests and the Python tests ran after every
+/// browser suite, one after another.
 const BACKGROUND_NICE: u8 = 3;
 
 /// Browser suites run at the same time (each has its own server and Chromium).
@@ -104,11 +109,7 @@ fn full(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
         // compile, and `cargo test` holds it while the tests run too, so a
         // wheel built in its own lane waited for the whole native lane.
         let (built, wheel_wait) = std::sync::mpsc::channel::<(PathBuf, PathBuf)>();
-        let native = scope.spawn(|| {
-            tools::niced(BACKGROUND_NICE, || {
-                native(root, &bunny, &gltf, stages, built)
-            })
-        });
+        let native = scope.spawn(|| native(root, &bunny, &gltf, stages, built));
         let fuzz = scope.spawn(|| fuzz_smoke(root, stages));
         // The widget ships the dist/ the browser lane writes, and its wheel
         // is packed from python/plate_sculpt/, which the Python lane's own
