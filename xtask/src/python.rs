@@ -118,7 +118,14 @@ pub fn wheel(
         Profile::Release => command.arg("--release"),
         // The tests' build is linted as it compiles, as the Rust tests are
         // (clippy's driver around rustc for the workspace's crates).
-        Profile::Dev => crate::lint::with_clippy(command.args(["--profile", "dev"]))?,
+        // `test-build`: the test build's features in the shared
+        // dependencies, so that none is compiled again (python/Cargo.toml).
+        Profile::Dev => crate::lint::with_clippy(command.args([
+            "--profile",
+            "dev",
+            "--features",
+            "test-build",
+        ]))?,
     };
     tools::run(&mut command)?;
     let mut built = wheels(out)?;
