@@ -61,18 +61,28 @@ fn clippy_driver() -> Result<PathBuf, String> {
     }
 }
 
-/// The wasm32 lint of every target (tests, benchmarks, binaries, the
-/// library): with the WebGPU build's features.
-pub const WASM_ALL_TARGETS: (&str, &[&str]) =
-    ("webgpu", &["--no-default-features", "--features", "webgpu"]);
-
-/// The wasm32 lint of the library alone with the other modules' features
-/// (only the library's code differs by feature). A check of its own, not
-/// clippy's driver compiling the modules: the driver turns MIR
-/// optimisations off, so the modules it compiled were not those shipped.
-pub const WASM_LIBRARY: [(&str, &[&str]); 2] = [
-    ("webgl", &["--no-default-features", "--features", "webgl"]),
-    ("worker", &["--no-default-features", "--features", "worker"]),
+/// The wasm32 lints: every target (tests, benchmarks, binaries, the
+/// library) with the WebGPU build's features, then the library alone with
+/// the other modules' (only the library's code differs by feature). Checks
+/// of their own, not clippy's driver compiling the modules: the driver
+/// turns MIR optimisations off, so the modules it compiled were not those
+/// shipped.
+pub const WASM: [(&str, &[&str], Targets); 3] = [
+    (
+        "webgpu",
+        &["--no-default-features", "--features", "webgpu"],
+        Targets::All,
+    ),
+    (
+        "webgl",
+        &["--no-default-features", "--features", "webgl"],
+        Targets::Library,
+    ),
+    (
+        "worker",
+        &["--no-default-features", "--features", "worker"],
+        Targets::Library,
+    ),
 ];
 
 /// Which targets a lint checks.
@@ -84,19 +94,33 @@ pub enum Targets {
     Library,
 }
 
+impl Targets {
+    /// The targets in words, for the log and the stage table.
+    pub fn words(self) -> &'static str {
+        match self {
+            Targets::All => "all targets",
+            Targets::Library => "the library",
+        }
+    }
+
+    fn flag(self) -> &'static str {
+        match self {
+            Targets::All => "--all-targets",
+            Targets::Library => "--lib",
+        }
+    }
+}
+
 /// Clippy for wasm32 with `features`, warnings as errors.
 pub fn wasm(root: &Path, name: &str, features: &[&str], targets: Targets) -> Result<(), String> {
     tools::ensure_wasm_target()?;
-    let (flag, what) = match targets {
-        Targets::All => ("--all-targets", "all targets"),
-        Targets::Library => ("--lib", "the library"),
-    };
     tools::step(&format!(
-        "Lint: cargo clippy (wasm32 with {name}, {what}, warnings are errors)"
+        "Lint: cargo clippy (wasm32 with {name}, {}, warnings are errors)",
+        targets.words()
     ));
     tools::run(
         tools::cargo()
-            .args(["clippy", "--package", "plate-sculpt", flag])
+            .args(["clippy", "--package", "plate-sculpt", targets.flag()])
             .args(features)
             .args(["--target", "wasm32-unknown-unknown", "--", "-D", "warnings"])
             .current_dir(root),

@@ -108,7 +108,7 @@ fn full(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
         // the test build: both hold the target folder's lock while they
         // compile, and `cargo test` holds it while the tests run too, so a
         // wheel built in its own lane waited for the whole native lane.
-        let (built, wheel_wait) = std::sync::mpsc::channel::<(PathBuf, PathBuf)>();
+        let (built, wheel_wait) = std::sync::mpsc::channel::<ForPython>();
         let native = scope.spawn(|| native(root, &bunny, &gltf, stages, built));
         let fuzz = scope.spawn(|| fuzz_smoke(root, stages));
         // The widget ships the dist/ the browser lane writes, and its wheel
@@ -164,7 +164,7 @@ fn native(
     bunny: &Path,
     gltf: &Path,
     stages: &Stages,
-    built: std::sync::mpsc::Sender<(PathBuf, PathBuf)>,
+    built: std::sync::mpsc::Sender<ForPython>,
 ) -> Result<(), String> {
     let cargo = |args: &[&str]| -> Result<Command, String> {
         let mut command = tools::cargo();
@@ -219,23 +219,27 @@ fn native(
     stages.logged("Rust doc tests", || {
         tools::run(&mut cargo(&["test", "--workspace", "--doc"])?)
     })?;
-    let (name, features) = lint::WASM_ALL_TARGETS;
-    stages.logged(&format!("lint: clippy wasm32 {name} (all targets)"), || {
-        lint::wasm(root, name, features, lint::Targets::All)
-    })?;
-    for (name, features) in lint::WASM_LIBRARY {
-        stages.logged(&format!("lint: clippy wasm32 {name} (the library)"), || {
-            lint::wasm(root, name, features, lint::Targets::Library)
+    for (name, features, targets) in lint::WASM {
+        let what = targets.words();
+        stages.logged(&format!("lint: clippy wasm32 {name} ({what})"), || {
+            lint::wasm(root, name, features, targets)
         })?;
     }
     Ok(())
 }
 
-/// What the Python tests need built: the wheel in the test build's profile
-/// and the command line it is compared with (the native lane's own first
-/// build, the same command, so the same features and fingerprints: nothing
-/// to do once that lane has run it). Returns their paths.
-fn built_for_python(root: &Path, stages: &Stages) -> Result<(PathBuf, PathBuf), String> {
+/// What the Python tests need built.
+struct ForPython {
+    /// The wheel in the test build's profile.
+    wheel: PathBuf,
+    /// The command line the package is compared with.
+    cli: PathBuf,
+}
+
+/// Builds what the Python tests need: the wheel, and the command line (the
+/// native lane's own first build, the same command, so the same features
+/// and fingerprints: nothing to do once that lane has run it).
+fn built_for_python(root: &Path, stages: &Stages) -> Result<ForPython, String> {
     let wheel = stages.logged("python: the wheel (maturin, dev profile; clippy)", || {
         python::wheel(
             root,
@@ -252,7 +256,7 @@ fn built_for_python(root: &Path, stages: &Stages) -> Result<(PathBuf, PathBuf), 
         tools::run(lint::with_clippy(&mut command)?)?;
         Ok(root.join("target/debug/plate-sculpt"))
     })?;
-    Ok((wheel, cli))
+    Ok(ForPython { wheel, cli })
 }
 
 /// The Python package: its two environments (pip, while the other lanes
@@ -261,13 +265,13 @@ fn built_for_python(root: &Path, stages: &Stages) -> Result<(PathBuf, PathBuf), 
 fn python_lane(
     root: &Path,
     stages: &Stages,
-    built: impl FnOnce() -> Result<(PathBuf, PathBuf), String>,
+    built: impl FnOnce() -> Result<ForPython, String>,
 ) -> Result<(), String> {
     let environment = stages.logged("python: environments (maturin; numpy, pytest)", || {
         python::build_environment(root)?;
         python::test_environment(root)
     })?;
-    let (wheel, cli) = built()?;
+    let ForPython { wheel, cli } = built()?;
     stages.logged("python: pytest tests/python", || {
         python::test(root, &environment, &wheel, &cli)
     })

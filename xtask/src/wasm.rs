@@ -178,9 +178,8 @@ fn compile(root: &Path, build: Build) -> Result<PathBuf, String> {
         .unwrap_or_default();
     all.extend(flags);
     all.extend(build.rustflags.iter().map(|f| f.to_string()));
-    let mut command = tools::cargo();
     tools::run(
-        command
+        tools::cargo()
             .args([
                 "rustc",
                 "--lib",
