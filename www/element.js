@@ -41,7 +41,8 @@ const ERROR = { noGpu: 'no-gpu', deviceLost: 'device-lost', badState: 'bad-state
  * `state` then applies to it, its points in the file's units), `preset`,
  * `surface`, `state` (a link's hash), `controls` ("none" or
  * "compact": Close, Clear, Apply, Undo and a force slider), `height` (CSS
- * pixels, default 360), `webgl2`, `loading` ("lazy" or "eager"), `poster`
+ * pixels, default 360), `webgl2`, `antialias` ("auto", "on" or "off", read
+ * at the start), `loading` ("lazy" or "eager"), `poster`
  * (an image shown until the first frame), `alt` (the canvas's text
  * alternative). Events: `ready`, `load`, `progress` (`detail.totalProgress`
  * while `src` loads), `error` (`detail.type`: also `fetch` and `bad-file`
@@ -381,6 +382,7 @@ export class PlateSculptElement extends HTMLElement {
         surface: src ? undefined : this.getAttribute('surface') ?? undefined,
         state: src ? undefined : this.getAttribute('state') ?? undefined,
         webgl2: this.hasAttribute('webgl2'),
+        antialias: this.getAttribute('antialias') ?? undefined,
         host: this,
         alt: this.getAttribute('alt') ?? '',
       });

@@ -19,13 +19,17 @@ const params = new URLSearchParams(location.search);
 let view;
 try {
   // `?webgl2` is read by the loader, which then loads the WebGL2 build.
-  view = await PlateSculptView.create(canvas, { surface: params.get('surface') ?? undefined, host: viewport });
+  view = await PlateSculptView.create(canvas, {
+    surface: params.get('surface') ?? undefined,
+    antialias: params.get('antialias') ?? undefined,
+    host: viewport,
+  });
 } catch (error) {
   showNoGpu(viewport, showAlert, error);
   throw error;
 }
-// `?surface=` names a surface that does not exist: the plane is shown instead.
-if (view.startError) showAlert(`Cannot show the surface "${params.get('surface')}", so here is the plane: ${view.startError.message}`);
+// `?surface=` names a surface that does not exist (the plane is shown), or `?antialias=` is not a choice.
+if (view.startError) showAlert(`Part of the page's address could not be used, so the page started without it: ${view.startError.message}`);
 // For tests and the browser console.
 window.plateSculpt = view.session;
 window.plateSculptView = view;

@@ -57,6 +57,8 @@ export interface ViewOptions {
   state?: string;
   /** Use the WebGL2 build and backend even where WebGPU exists. */
   webgl2?: boolean;
+  /** 'auto' (the default: 4× multisampling except on an adapter that runs on the CPU), 'on' or 'off'. */
+  antialias?: 'auto' | 'on' | 'off';
   /** The element that gets `data-backend` (the canvas's parent by default). */
   host?: HTMLElement;
   /** The canvas's text alternative (the scene's sentence becomes its description). */
@@ -131,6 +133,8 @@ export class PlateSculptView extends EventTarget {
   readonly backend: 'webgpu' | 'webgl2';
   /** Which build of the wasm module runs the view. */
   readonly module: ModuleName;
+  /** Samples a pixel of the frames: 4 when multisampled, 1 when not, 0 while the view holds no device. */
+  readonly samples: number;
   /** True while the view holds a GPU device. */
   readonly hasDevice: boolean;
   /** True after `release()`, until `resume()` has a new device. */
@@ -145,7 +149,7 @@ export class PlateSculptView extends EventTarget {
   readonly busy: boolean;
   /** What loading `options.state` returned, if given. */
   startState?: { warnings: string[]; views: string[] | null };
-  /** Why `options.surface`, `options.preset` or `options.state` could not be loaded, if so. */
+  /** Why `options.antialias`, `options.surface`, `options.preset` or `options.state` could not be used, if so (the view started as without it); the first such error. */
   startError?: Error;
 
   /** The built-in surfaces. */
@@ -235,7 +239,8 @@ export class PlateSculptView extends EventTarget {
 
 /**
  * `<plate-sculpt preset="fig5c" controls="compact" height="360">`; attributes
- * `preset`, `surface`, `state`, `controls`, `height`, `webgl2`, `loading`
+ * `preset`, `surface`, `state`, `controls`, `height`, `webgl2`, `antialias`
+ * ('auto', 'on' or 'off'), `loading`
  * ('lazy' or 'eager'), `poster`, `alt`, and the settings' (`SettingAttribute`:
  * the values of `SettingValues`; removing one sets its default).
  */

@@ -49,7 +49,7 @@ export class PlateSculptView extends EventTarget {
   #solver = new Solver();
   /** What loading `options.state` returned, if it was given. */
   startState = undefined;
-  /** Why `options.surface`, `options.preset` or `options.state` could not be loaded, if so (the view then shows the plane or what loaded before). */
+  /** Why `options.antialias`, `options.surface`, `options.preset` or `options.state` could not be used, if so (the view then starts as without it: the plane, or what loaded before); the first such error. */
   startError = undefined;
 
   /** How many views on this page hold a GPU device now (created, not released, lost or destroyed). */
@@ -60,22 +60,35 @@ export class PlateSculptView extends EventTarget {
   /**
    * Starts a view on `canvas`. Options: `surface` (a built-in surface name),
    * `preset` (a figure id), `state` (a link's hash, see `shareState`),
-   * `webgl2` (the WebGL2 build and backend even where WebGPU exists), `host`
-   * (the element that gets `data-backend`; the canvas's parent by default),
-   * `alt` (the canvas's text alternative).
+   * `webgl2` (the WebGL2 build and backend even where WebGPU exists),
+   * `antialias` ('auto', the default: 4× multisampling except on an adapter
+   * that runs on the CPU, where it would halve the frame rate; 'on'; 'off'),
+   * `host` (the element that gets `data-backend`; the canvas's parent by
+   * default), `alt` (the canvas's text alternative).
    */
   static async create(canvas, options = {}) {
     const module = await load({ webgl2: Boolean(options.webgl2) });
     // The WebGL2 build draws with WebGL2: it is loaded where WebGPU is missing, or when asked.
-    const session = await module.PlateSculpt.create(canvas, undefined, module.name === 'webgl2');
+    const webgl2 = module.name === 'webgl2';
+    let session;
+    let antialiasError;
+    try {
+      session = await module.PlateSculpt.create(canvas, undefined, webgl2, options.antialias);
+    } catch (error) {
+      // An `antialias` that is not a choice does not stop the view: it starts as without one.
+      if (options.antialias === undefined) throw error;
+      antialiasError = error;
+      session = await module.PlateSculpt.create(canvas, undefined, webgl2);
+    }
     const view = new PlateSculptView(canvas, session, options.host ?? canvas.parentElement, module);
+    view.startError = antialiasError;
     view.#alt = options.alt ?? '';
     try {
       if (options.surface) session.setSurface(options.surface);
       if (options.preset) session.loadPreset(options.preset);
       if (options.state) view.startState = session.loadState(options.state);
     } catch (error) {
-      view.startError = error;
+      view.startError ??= error;
     }
     view.#changed();
     return view;
@@ -180,6 +193,11 @@ export class PlateSculptView extends EventTarget {
   /** 'webgpu' or 'webgl2'. */
   get backend() {
     return this.#session.backend;
+  }
+
+  /** Samples a pixel of the frames: 4 when multisampled, 1 when not, 0 while the view holds no device. */
+  get samples() {
+    return this.#session.samples;
   }
 
   /** Which build of the wasm module runs the view: 'webgpu' (WebGPU only) or 'webgl2'. */

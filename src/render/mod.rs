@@ -11,6 +11,7 @@
 //! a boundary closes. The amplitude m is one uniform, so moving a slider
 //! writes the 64-byte deform uniform whatever the mesh size.
 
+mod antialias;
 mod gpu;
 #[cfg(not(target_arch = "wasm32"))]
 mod offscreen;
@@ -18,6 +19,7 @@ mod overlay;
 mod surface;
 mod targets;
 
+pub use antialias::Antialias;
 pub use gpu::{Gpu, GpuError};
 #[cfg(not(target_arch = "wasm32"))]
 pub use offscreen::{Offscreen, ReadbackError};
@@ -128,17 +130,15 @@ pub struct Renderer {
 
 impl Renderer {
     /// Builds the pipelines for drawing into textures of `format` (an sRGB
-    /// format, so that both backends show the same colours).
-    pub fn new(gpu: &Gpu, format: wgpu::TextureFormat) -> Self {
+    /// format, so that both backends show the same colours), multisampled
+    /// as `antialias` and the adapter say.
+    pub fn new(gpu: &Gpu, format: wgpu::TextureFormat, antialias: Antialias) -> Self {
         let device = gpu.device.clone();
-        let sample_count = [4, 1]
-            .into_iter()
-            .find(|&n| {
-                let color = gpu.adapter.get_texture_format_features(format).flags;
-                let depth = gpu.adapter.get_texture_format_features(DEPTH_FORMAT).flags;
-                color.sample_count_supported(n) && depth.sample_count_supported(n)
-            })
-            .unwrap_or(1);
+        let color = gpu.adapter.get_texture_format_features(format).flags;
+        let depth = gpu.adapter.get_texture_format_features(DEPTH_FORMAT).flags;
+        let sample_count = antialias.samples(gpu.adapter.get_info().device_type, |n| {
+            color.sample_count_supported(n) && depth.sample_count_supported(n)
+        });
         let uniform_entry = |binding| wgpu::BindGroupLayoutEntry {
             binding,
             visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
@@ -224,7 +224,7 @@ impl Renderer {
         self.format
     }
 
-    /// Samples per pixel (4 where the adapter allows it).
+    /// Samples per pixel: 4 with multisampling, else 1.
     pub fn sample_count(&self) -> u32 {
         self.sample_count
     }

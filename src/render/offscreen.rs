@@ -1,7 +1,7 @@
 //! Drawing into a texture and reading the pixels back: figures from the
 //! command line and render tests, natively and without a window.
 
-use super::{Gpu, Renderer, View};
+use super::{Antialias, Gpu, Renderer, View};
 
 /// Why an offscreen frame could not be read back.
 #[derive(Debug, Clone, thiserror::Error)]
@@ -42,7 +42,8 @@ impl Offscreen {
         });
         Offscreen {
             gpu: gpu.clone(),
-            renderer: Renderer::new(gpu, format),
+            // Figures are drawn once: multisampled on any adapter.
+            renderer: Renderer::new(gpu, format, Antialias::On),
             texture,
         }
     }

@@ -2,7 +2,7 @@
 //! and the event that tells the page a device was lost.
 
 use super::error;
-use crate::render::{Gpu, Renderer, SurfaceFrames};
+use crate::render::{Antialias, Gpu, Renderer, SurfaceFrames};
 use crate::session::Viewport;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
@@ -21,12 +21,13 @@ const DEVICE_LOST_EVENT: &str = "plate-sculpt-device-lost";
 impl Graphics {
     /// Opens a device for `canvas`: WebGPU where the browser offers an
     /// adapter (unless `force_webgl2`), else WebGL2; without the `webgl`
-    /// feature, WebGPU or an error that says so. Its loss is announced for
-    /// session `id`.
+    /// feature, WebGPU or an error that says so; frames multisampled as
+    /// `antialias` says. Its loss is announced for session `id`.
     pub async fn new(
         canvas: &HtmlCanvasElement,
         viewport: Viewport,
         force_webgl2: bool,
+        antialias: Antialias,
         id: u32,
     ) -> Result<Self, JsError> {
         let backends = if force_webgl2 {
@@ -70,7 +71,7 @@ impl Graphics {
             .await
             .map_err(error)?;
         let frames = SurfaceFrames::new(target, &gpu, (width, height)).map_err(error)?;
-        let renderer = Renderer::new(&gpu, frames.view_format());
+        let renderer = Renderer::new(&gpu, frames.view_format(), antialias);
         Ok(Graphics {
             gpu,
             frames,

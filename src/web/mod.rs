@@ -17,7 +17,7 @@ pub use headless::SculptCore;
 
 use crate::geometry::surfaces::BuiltinSurface;
 use crate::plate::ForceDirection;
-use crate::render::SurfaceError;
+use crate::render::{Antialias, SurfaceError};
 use crate::session::{self, Session, Viewport, draw};
 use glam::Vec2;
 use graphics::{Graphics, announce_device_lost};
@@ -35,6 +35,8 @@ pub struct PlateSculpt {
     /// The backend of the last device ("webgpu" or "webgl2").
     backend: &'static str,
     force_webgl2: bool,
+    /// Kept for a restored device.
+    antialias: Antialias,
     /// Names this session in the device-lost event.
     id: u32,
 }
@@ -58,11 +60,14 @@ fn error(message: impl std::fmt::Display) -> JsError {
 impl PlateSculpt {
     /// Starts a session on `canvas`: picks WebGPU where the browser offers
     /// an adapter, else WebGL2 (always WebGL2 with `force_webgl2`), and shows
-    /// the built-in surface named `surface` (see `surfaces()`).
+    /// the built-in surface named `surface` (see `surfaces()`). `antialias`
+    /// is `auto` (the default: 4× multisampling except on an adapter that
+    /// runs on the CPU), `on` or `off`.
     pub async fn create(
         canvas: HtmlCanvasElement,
         surface: Option<String>,
         force_webgl2: Option<bool>,
+        antialias: Option<String>,
     ) -> Result<PlateSculpt, JsError> {
         install_panic_hook();
         let viewport = Viewport::new(
@@ -72,14 +77,19 @@ impl PlateSculpt {
         );
         let session = Session::named(surface.as_deref(), viewport).map_err(error)?;
         let force_webgl2 = force_webgl2.unwrap_or(false);
+        let antialias = antialias
+            .as_deref()
+            .map_or(Ok(Antialias::Auto), Antialias::parse)
+            .map_err(error)?;
         let id = NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        let graphics = Graphics::new(&canvas, viewport, force_webgl2, id).await?;
+        let graphics = Graphics::new(&canvas, viewport, force_webgl2, antialias, id).await?;
         let mut app = PlateSculpt {
             session,
             canvas,
             backend: graphics.gpu.backend_name(),
             graphics: Some(graphics),
             force_webgl2,
+            antialias,
             id,
         };
         app.sync();
@@ -95,6 +105,7 @@ impl PlateSculpt {
             &self.canvas,
             self.session.viewport(),
             self.force_webgl2,
+            self.antialias,
             self.id,
         )
         .await?;
@@ -184,6 +195,15 @@ impl PlateSculpt {
     #[wasm_bindgen(getter)]
     pub fn backend(&self) -> String {
         self.backend.to_string()
+    }
+
+    /// Samples a pixel of the frames: 4 when multisampled, 1 when not; 0
+    /// without a device (released).
+    #[wasm_bindgen(getter)]
+    pub fn samples(&self) -> u32 {
+        self.graphics
+            .as_ref()
+            .map_or(0, |g| g.renderer.sample_count())
     }
 
     /// The built-in surfaces as `[{ name, label }]`.

@@ -307,6 +307,30 @@ for (const backend of BACKENDS) {
       assert.equal(await page.evaluate(() => document.getElementById('odd').view.surface), 'plane');
     });
 
+    it('antialias="on" multisamples on SwiftShader, where auto does not; an unknown value is bad-state, with the view started', async () => {
+      const page = await open();
+      await clearEvents(page);
+      await page.evaluate(() => {
+        for (const [id, value] of [['smooth', 'on'], ['odd', 'sixteen']]) {
+          const element = Object.assign(document.createElement('plate-sculpt'), { id });
+          element.setAttribute('preset', 'fig3');
+          element.setAttribute('antialias', value);
+          element.setAttribute('loading', 'eager');
+          document.body.prepend(element);
+        }
+      });
+      for (const id of ['smooth', 'odd']) await page.waitForFunction(loaded(), id, { timeout: 30_000 });
+      const samples = (id) => page.evaluate((i) => document.getElementById(i).view.samples, id);
+      assert.equal(await samples('smooth'), 4);
+      assert.equal(await samples('odd'), 1);
+      assert.equal(await page.evaluate(() => document.getElementById('fig').view?.samples ?? 'not started'), 1, 'SwiftShader runs on the CPU: one sample a pixel');
+      assert.deepEqual(await events(page, 'error', 'smooth'), []);
+      const errors = await events(page, 'error', 'odd');
+      assert.equal(errors.length, 1);
+      assert.equal(errors[0].detail.type, 'bad-state');
+      assert.match(errors[0].detail.message, /unknown antialiasing "sixteen"; choose one of auto, on, off/);
+    });
+
     it('toBlob(type) is a snapshot with real pixels, also of an element that had not started', async () => {
       const page = await open();
       for (const [id, type] of [['fig', 'image/png'], ['far', 'image/png'], ['fig', 'image/jpeg']]) {

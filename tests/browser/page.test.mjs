@@ -4,7 +4,7 @@ import { describe, it } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   BACKENDS, pageSuite, afterFrame, readouts, readoutTexts,
-  clickCanvas, canvasPixels, difference, changedFraction, setInput, saveArtifact, WWW,
+  clickCanvas, canvasPixels, difference, changedFraction, setInput, saveArtifact, decodePixels, WWW,
 } from './harness.mjs';
 
 /** Files the tests make and serve beside the page (a mesh file for `mesh=`). */
@@ -13,6 +13,27 @@ const PAGES = {};
 // A triangle in the middle of the default view of the plane, as canvas fractions.
 const TRIANGLE = [[0.4, 0.65], [0.62, 0.65], [0.5, 0.35]];
 const INSIDE = [0.507, 0.55];
+
+/**
+ * The share of the canvas's rows whose first pixel off the background is a
+ * blend of the background and the surface (less than 3/4 of the way to the
+ * surface's colour three pixels further in): 0 where edges are aliased.
+ */
+function partialEdges(img) {
+  const background = img.at(2, 2);
+  const away = (p) => p.reduce((sum, v, i) => sum + Math.abs(v - background[i]), 0);
+  let rows = 0;
+  let blended = 0;
+  for (let y = 0; y < img.height; y++) {
+    let x = 1;
+    while (x < img.width - 4 && away(img.at(x, y)) <= 6) x++;
+    const inner = away(img.at(x + 3, y));
+    if (x >= img.width - 4 || inner < 30) continue;
+    rows++;
+    if (away(img.at(x, y)) < 0.75 * inner) blended++;
+  }
+  return blended / Math.max(rows, 1);
+}
 
 async function clickTriangle(page) {
   for (const [fx, fy] of TRIANGLE) await clickCanvas(page, fx, fy);
@@ -37,6 +58,32 @@ for (const backend of BACKENDS) {
         D: '0.915751', m: '1.70625', max: '0', region: '0', map: '', paper: '0', exact: '', ratio: '', shape: '', estimate: '',
         large: '', 'w-over-h': '0', stress: '', membrane: '', validity: '', load: '',
       });
+    });
+
+    it('multisamples on SwiftShader only when asked, in the same colours; a wrong ?antialias= is refused in words', async () => {
+      const samples = (p) => p.evaluate(() => window.plateSculptView.samples);
+      // SwiftShader runs on the CPU: one sample a pixel unless the link asks.
+      const page = await open();
+      assert.equal(await samples(page), 1);
+      const single = await page.locator('#canvas').screenshot();
+      const asked = await open('?antialias=on');
+      assert.equal(await samples(asked), 4);
+      const multi = await asked.locator('#canvas').screenshot();
+      // The multisampled frame is resolved and copied (architecture.md):
+      // the sRGB encoding survives it, in the background and on the plane.
+      const [a, b] = [decodePixels(single), decodePixels(multi)];
+      assert.deepEqual(b.at(12, 12), [231, 235, 240]);
+      assert.ok(difference(a, b, a.width / 2, a.height / 2, 2) <= 2, 'the plane reads the same bytes at the centre');
+      // The plane's outline blends into the background where it is
+      // multisampled (the grid lines are smoothed by their shader either way).
+      const [hard, soft] = [partialEdges(a), partialEdges(b)];
+      assert.ok(hard < 0.05, `${(100 * hard).toFixed(0)} % of the rows start with a blended pixel, one sample a pixel`);
+      assert.ok(soft > 0.3, `${(100 * soft).toFixed(0)} % of the rows start with a blended pixel, multisampled`);
+      const off = await open('?antialias=off');
+      assert.equal(await samples(off), 1);
+      const wrong = await open('?antialias=8x');
+      assert.equal(await samples(wrong), 1, 'the page starts as it would without the parameter');
+      assert.match(await wrong.locator('[role=alert]').textContent(), /could not be used, so the page started without it: unknown antialiasing "8x"; choose one of auto, on, off/);
     });
 
     it('a clicked triangle closed with Enter bulges with m = 1.70625', async () => {
