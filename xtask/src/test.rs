@@ -492,23 +492,24 @@ fn times_file(root: &Path) -> PathBuf {
 }
 
 /// Each suite's seconds (both backends) as measured on the 2-core machine
-/// in a fresh clone's full run (b90f5b0), for a clone that has no run of
-/// its own on record: there the longrun suite, started last by name, ran
+/// in a fresh clone's full run (23cbdd5; WebKit's from its runs with one
+/// MiniBrowser a suite, beside two busy cores), for a clone that has no run
+/// of its own on record: there the longrun suite, started last by name, ran
 /// alone for minutes at the end.
 const MEASURED_SECONDS: [(&str, f64); 13] = [
-    ("longrun", 412.0),
-    ("page", 231.0),
-    ("mesh", 140.0),
-    ("embed", 136.0),
+    ("longrun", 260.0),
+    ("page", 205.0),
+    ("embed", 120.0),
     ("exact", 120.0),
+    ("mesh", 116.0),
     ("figures", 84.0),
     ("element", 79.0),
-    ("webkit", 57.0),
-    ("regions", 51.0),
-    ("lazy", 43.0),
-    ("firefox", 27.0),
-    ("package", 23.0),
-    ("a11y", 17.0),
+    ("webkit", 50.0),
+    ("regions", 34.0),
+    ("firefox", 26.0),
+    ("lazy", 24.0),
+    ("package", 19.0),
+    ("a11y", 12.0),
 ];
 
 /// The suites in the order to start them: longest first by the last run's

@@ -40,12 +40,18 @@ export async function launchEngine(name) {
 const pending = new Map();
 let calls = 0;
 
-/** `promise`, the answer to the WebDriver call `what`, counted as pending until it settles. */
-function tracked(what, promise) {
+/**
+ * `promise`, the answer to the WebDriver call `what` (on session `driver`,
+ * if it has one yet), counted as pending until it settles.
+ */
+function tracked(what, promise, driver = null) {
   const id = calls++;
-  pending.set(id, { what, since: Date.now() });
+  pending.set(id, { what, since: Date.now(), driver });
   return Promise.resolve(promise).finally(() => pending.delete(id));
 }
+
+/** True while a call on session `driver` is unanswered. */
+const busy = (driver) => [...pending.values()].some((call) => call.driver === driver);
 
 /** The calls still waiting for an answer, oldest first, each with its age: `["executeScript (...) for 150 s", …]`. */
 export function unanswered() {
@@ -168,27 +174,55 @@ async function webkit() {
   const exited = new Promise((resolve) => service.on('exit', resolve));
   const server = `http://127.0.0.1:${port}`;
   await until(() => fetch(`${server}/status`).then((r) => r.ok, () => false), 'WebKitWebDriver', 10_000);
-  // One session (one MiniBrowser) per page: a session has one window to size.
+  // One session (one MiniBrowser window) that page after page opens in:
+  // starting a MiniBrowser ("new session") is the call WebKitWebDriver has
+  // left unanswered, and one start per suite takes the place of one a test.
+  // A session with a call still unanswered (a try that hung) is quit and
+  // the next page gets a new one.
   const sessions = new Set();
-  return {
-    name: 'webkit',
-    async open(url, { width = 1000, height = 720 } = {}) {
-      const driver = await tracked('new session', new Builder()
+  let current = null;
+  let currentSize = null;
+  const name = (fn) => String(fn).replace(/\s+/g, ' ').slice(0, 60);
+  const script = (driver) => (fn, arg) => tracked(`executeScript (${name(fn)})`, driver.executeScript(`return (${fn})(arguments[0]);`, arg), driver);
+  const quit = (driver) => {
+    sessions.delete(driver);
+    if (current === driver) current = null;
+    return tracked('quit', driver.quit(), driver);
+  };
+  async function session(width, height) {
+    if (current && busy(current)) quit(current).catch(() => {});
+    if (!current) {
+      const started = await tracked('new session', new Builder()
         .usingServer(server)
         .withCapabilities({
           browserName: 'MiniBrowser',
           'webkitgtk:browserOptions': { binary: MINIBROWSER, args: ['--automation'] },
         })
         .build());
-      sessions.add(driver);
-      const name = (fn) => String(fn).replace(/\s+/g, ' ').slice(0, 60);
-      const run = (fn, arg) => tracked(`executeScript (${name(fn)})`, driver.executeScript(`return (${fn})(arguments[0]);`, arg));
-      const size = (rect) => tracked('setRect', driver.manage().window().setRect(rect));
+      sessions.add(started);
+      // (A start that hung and answered late, after a retry's, is left to close().)
+      if (!current) {
+        current = started;
+        currentSize = null;
+      }
+    }
+    const driver = current;
+    if (currentSize !== `${width}x${height}`) {
+      const size = (rect) => tracked('setRect', driver.manage().window().setRect(rect), driver);
       await size({ width, height });
       // The viewport is the window less its frame: size the window so the page gets width × height.
-      const inner = await run(() => [innerWidth, innerHeight]);
+      const inner = await script(driver)(() => [innerWidth, innerHeight]);
       await size({ width: 2 * width - inner[0], height: 2 * height - inner[1] });
-      await tracked(`get ${url}`, driver.get(url));
+      currentSize = `${width}x${height}`;
+    }
+    return driver;
+  }
+  return {
+    name: 'webkit',
+    async open(url, { width = 1000, height = 720 } = {}) {
+      const driver = await session(width, height);
+      const run = script(driver);
+      await tracked(`get ${url}`, driver.get(url), driver);
       await run(watchProblems);
       return page({
         // WebKitGTK's driver turns touch actions into mouse events (seen:
@@ -205,13 +239,15 @@ async function webkit() {
           const ticks = [at(first), pointer.press(input.Button.LEFT, 0, 0, force)];
           for (const p of rest) ticks.push(at(p));
           ticks.push(pointer.release(input.Button.LEFT));
-          await tracked(`actions (${kind}, ${points.length} points)`, actions.insert(pointer, ...ticks).perform());
+          await tracked(`actions (${kind}, ${points.length} points)`, actions.insert(pointer, ...ticks).perform(), driver);
         },
-        keyRaw: (key) => tracked(`actions (key ${key})`, driver.actions({ async: true }).sendKeys(SELENIUM_KEYS[key] ?? key).perform()),
-        shot: async (selector) => Buffer.from(await tracked(`screenshot ${selector}`, driver.findElement({ css: selector }).takeScreenshot()), 'base64'),
+        keyRaw: (key) => tracked(`actions (key ${key})`, driver.actions({ async: true }).sendKeys(SELENIUM_KEYS[key] ?? key).perform(), driver),
+        shot: async (selector) => Buffer.from(await tracked(`screenshot ${selector}`, driver.findElement({ css: selector }).takeScreenshot(), driver), 'base64'),
+        // The session stays for the next page, on a blank one (the page's
+        // workers and devices go with it), unless a call on it hung.
         close: async () => {
-          sessions.delete(driver);
-          await tracked('quit', driver.quit());
+          if (driver === current && !busy(driver)) await tracked('get about:blank', driver.get('about:blank'), driver);
+          else if (sessions.has(driver)) await quit(driver);
         },
       });
     },

@@ -22,11 +22,14 @@ const TRY_MS = 60_000;
 
 /**
  * A test tried again, once, when a try gets no answer in TRY_MS: WebKit's
- * WebDriver has now and then left one call unanswered under load (a
- * different test each time: the handle's drag, the pen, the two-element
- * page), and the session answers again afterwards. The retry says so in
+ * WebDriver left one call unanswered under load once or twice a run (a
+ * different test each time, and each time the call was "new session": a
+ * MiniBrowser starting, then one a test). Since driver.mjs starts one
+ * MiniBrowser per suite, no run has hung (5 runs, 3 of them beside two
+ * busy cores). The retry stays for a hang that comes back: it says so in
  * the log, with the WebDriver calls still unanswered (driver.mjs
- * `unanswered`); a second hang, or any other failure, fails the test.
+ * `unanswered`), on a new session; a second hang, or any other failure,
+ * fails the test.
  */
 const it = (name, fn) => nodeIt(name, { timeout: 2 * TRY_MS + 30_000 }, async (t) => {
   for (let attempt = 1; ; attempt++) {
