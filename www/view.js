@@ -75,7 +75,9 @@ export class PlateSculptView extends EventTarget {
     try {
       session = await module.PlateSculpt.create(canvas, undefined, webgl2, options.antialias);
     } catch (error) {
-      // An `antialias` that is not a choice does not stop the view: it starts as without one.
+      // A start that fails with `antialias` given is tried once without it:
+      // a name that is not a choice fails there, before any device is
+      // opened, and does not stop the view (its error becomes startError).
       if (options.antialias === undefined) throw error;
       antialiasError = error;
       session = await module.PlateSculpt.create(canvas, undefined, webgl2);

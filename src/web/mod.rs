@@ -41,6 +41,13 @@ pub struct PlateSculpt {
     id: u32,
 }
 
+impl PlateSculpt {
+    /// The graphics while their device is usable (not released, not lost).
+    fn live_graphics(&self) -> Option<&Graphics> {
+        self.graphics.as_ref().filter(|g| g.gpu.lost().is_none())
+    }
+}
+
 /// Session ids, so that a page with several sessions knows whose device went.
 static NEXT_ID: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(1);
 
@@ -129,9 +136,7 @@ impl PlateSculpt {
     /// True while the session has a GPU device (not released, not lost).
     #[wasm_bindgen(getter, js_name = hasGraphics)]
     pub fn has_graphics(&self) -> bool {
-        self.graphics
-            .as_ref()
-            .is_some_and(|g| g.gpu.lost().is_none())
+        self.live_graphics().is_some()
     }
 
     /// Destroys the GPU device as a driver reset would (for testing the
@@ -198,11 +203,10 @@ impl PlateSculpt {
     }
 
     /// Samples a pixel of the frames: 4 when multisampled, 1 when not; 0
-    /// without a device (released).
+    /// without a device (released or lost), as `hasGraphics` says.
     #[wasm_bindgen(getter)]
     pub fn samples(&self) -> u32 {
-        self.graphics
-            .as_ref()
+        self.live_graphics()
             .map_or(0, |g| g.renderer.sample_count())
     }
 
