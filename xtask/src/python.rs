@@ -38,27 +38,17 @@ pub enum Profile {
     Dev,
 }
 
+/// The test's lanes may ask at once (the native lane builds the wheel
+/// while the Python lane makes its environments): one venv and one pip at
+/// a time.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// `target/python/NAME`, a virtual environment with `packages` installed
 /// (made when missing; pip leaves what is already there). Returns its
 /// folder.
 pub fn environment(root: &Path, name: &str, packages: &[&str]) -> Result<PathBuf, String> {
-    // The test's lanes may ask at once (the native lane builds the wheel
-    // while the Python lane makes its environments): one venv and one pip
-    // at a time.
-    static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    let dir = root.join("target/python").join(name);
-    if !python(&dir).exists() {
-        tools::step(&format!(
-            "Python: a virtual environment in {}",
-            dir.display()
-        ));
-        tools::run(
-            Command::new(tools::ensure_python()?)
-                .args(["-m", "venv"])
-                .arg(&dir),
-        )?;
-    }
+    let dir = venv(root, name)?;
     tools::run(
         Command::new(python(&dir))
             .args([
@@ -71,6 +61,61 @@ pub fn environment(root: &Path, name: &str, packages: &[&str]) -> Result<PathBuf
             .args(packages),
     )?;
     Ok(dir)
+}
+
+/// `target/python/NAME`, a virtual environment (made when missing, with
+/// nothing installed in it).
+fn venv(root: &Path, name: &str) -> Result<PathBuf, String> {
+    let dir = root.join("target/python").join(name);
+    if !python(&dir).exists() {
+        tools::step(&format!(
+            "Python: a virtual environment in {}",
+            dir.display()
+        ));
+        tools::run(
+            Command::new(tools::ensure_python()?)
+                .args(["-m", "venv"])
+                .arg(&dir),
+        )?;
+    }
+    Ok(dir)
+}
+
+/// The environment in which maturin builds PyO3: its interpreter and that
+/// interpreter's signature (`cpython-3.11-64bit`), as maturin sets them
+/// for cargo. PyO3's build script is run again whenever either changes,
+/// and PyO3, numpy and the package's crate are compiled again after it, so
+/// every cargo command that builds the workspace sets them too: without,
+/// the test build, the wheel and the command line's build compiled PyO3
+/// one after another, three times. Makes the build environment's
+/// interpreter if it is missing (without maturin: that is pip's, later).
+pub fn pyo3_env(root: &Path) -> Result<[(&'static str, String); 2], String> {
+    let interpreter = {
+        let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+        python(&venv(root, "build")?)
+    };
+    let out = Command::new(&interpreter)
+        .args([
+            "-c",
+            "import struct, sys; v = sys.version_info; \
+             print(f'{sys.implementation.name}-{v.major}.{v.minor}-{struct.calcsize(\"P\") * 8}bit')",
+        ])
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", interpreter.display()))?;
+    if !out.status.success() {
+        return Err(format!(
+            "{} could not say its version: {}",
+            interpreter.display(),
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    Ok([
+        ("PYO3_PYTHON", interpreter.display().to_string()),
+        (
+            "PYO3_ENVIRONMENT_SIGNATURE",
+            String::from_utf8_lossy(&out.stdout).trim().to_string(),
+        ),
+    ])
 }
 
 /// The environment's interpreter.

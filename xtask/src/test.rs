@@ -71,12 +71,12 @@ pub fn run(options: &Options) -> Result<(), String> {
     let root = crate::root();
     let stages = Stages::new(root.join("target/xtask/logs"));
     let result = if options.python {
-        python_lane(&root, &stages, || built_for_python(&root, &stages)).and_then(|()| {
+        python_lane(&root, &stages, || built_for_python(&root, &stages)).and_then(|widget| {
             // The widget needs dist/'s modules: written here (the wasm
             // builds are cargo's, so cheap once built), in `full` by the
             // browser lane.
             let dist = wasm::dist(&stages)?;
-            widget_lane(&root, &stages, &dist)
+            widget_lane(&root, &stages, &widget, &dist)
         })
     } else if options.suite.is_some() || options.backend.is_some() {
         quick(&root, &stages, options)
@@ -94,47 +94,56 @@ pub fn run(options: &Options) -> Result<(), String> {
 }
 
 fn full(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
-    // The npm packages come first: the Rust tests read the bunny they hold,
-    // and the glTF files their tools make of it.
-    let (bunny, gltf) = stages.run(
-        "npm packages (browser tests), the bunny as OBJ and glTF",
-        || Ok((tools::bunny_obj(root)?, tools::gltf_fixtures(root)?)),
-    )?;
     stages.run("lint: cargo fmt --check", || lint::fmt(root))?;
     // Once, before the lanes: two rustups adding it at once would collide.
     tools::ensure_wasm_target()?;
     let results = std::thread::scope(|scope| {
+        // The Rust tests read the bunny the browser tests' npm packages
+        // hold, and the glTF files their tools make of it; only the tests
+        // themselves, not their build, so the native lane waits for them
+        // just before running them (in a fresh clone, 50 s at the start
+        // that nothing else did).
+        let test_data = scope.spawn(|| {
+            stages.run(
+                "npm packages (browser tests), the bunny as OBJ and glTF",
+                || {
+                    tools::bunny_obj(root)?;
+                    tools::gltf_fixtures(root).map(|_| ())
+                },
+            )
+        });
         // The Python lane's wheel is built by the native lane, right after
         // the test build: both hold the target folder's lock while they
         // compile, and `cargo test` holds it while the tests run too, so a
         // wheel built in its own lane waited for the whole native lane.
         let (built, wheel_wait) = std::sync::mpsc::channel::<ForPython>();
-        let native = scope.spawn(|| native(root, &bunny, &gltf, stages, built));
+        let native = scope.spawn(|| native(root, test_data, stages, built));
         let fuzz = scope.spawn(|| fuzz_smoke(root, stages));
         // The widget ships the dist/ the browser lane writes, and its wheel
         // is packed from python/plate_sculpt/, which the Python lane's own
         // wheel clears: it runs in that lane, after it, once dist/ is
-        // written (not after every lane).
+        // written (beside the browser suites, not after them).
         let (dist_written, dist_wait) = std::sync::mpsc::channel::<bool>();
         let python = scope.spawn(move || {
             tools::niced(BACKGROUND_NICE, || {
-                python_lane(root, stages, || {
+                let widget = python_lane(root, stages, || {
                     // The native lane failed before the wheel: its error is the run's.
                     wheel_wait
                         .recv()
                         .map_err(|_| "no wheel: the native lane failed".to_string())
                 })?;
                 match dist_wait.recv() {
-                    Ok(true) => widget_lane(root, stages, &root.join("dist")),
+                    Ok(true) => widget_lane(root, stages, &widget, &root.join("dist")),
                     // The browser lane failed: its error is the run's.
                     _ => Ok(()),
                 }
             })
         });
-        let browser = browser(root, stages, options);
         // The send fails only when the Python lane has already ended in an
         // error: then nothing waits for it.
-        let _ = dist_written.send(browser.is_ok());
+        let browser = browser(root, stages, options, |written| {
+            let _ = dist_written.send(written);
+        });
         vec![
             browser,
             native.join().expect("the native lane does not panic"),
@@ -153,6 +162,9 @@ fn full(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
     Ok(())
 }
 
+/// The step that writes the bunny and its glTF files, running.
+type TestData<'scope> = std::thread::ScopedJoinHandle<'scope, Result<(), String>>;
+
 /// Clippy natively on the Rust test build, the Python lane's wheel and
 /// command line (sent on `built`), the Rust tests (unit,
 /// integration, CLI, benchmarks once, the bunny and the tools' glTF files,
@@ -161,19 +173,19 @@ fn full(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
 /// the build scripts and macros).
 fn native(
     root: &Path,
-    bunny: &Path,
-    gltf: &Path,
+    test_data: TestData<'_>,
     stages: &Stages,
     built: std::sync::mpsc::Sender<ForPython>,
 ) -> Result<(), String> {
+    // The paths the step will write, known before it has: the test build
+    // and the tests get the same environment (a changed one would rebuild).
+    let (bunny, gltf) = (tools::bunny_path(root), tools::gltf_fixtures_path(root));
     let cargo = |args: &[&str]| -> Result<Command, String> {
-        let mut command = tools::cargo();
+        let mut command = workspace_cargo(root)?;
         command
             .args(args)
-            .env("PLATE_SCULPT_BUNNY", bunny)
-            .env("PLATE_SCULPT_GLTF", gltf)
-            .current_dir(root);
-        lint::with_clippy(&mut command)?;
+            .env("PLATE_SCULPT_BUNNY", &bunny)
+            .env("PLATE_SCULPT_GLTF", &gltf);
         Ok(command)
     };
     stages.logged(
@@ -193,6 +205,9 @@ fn native(
     // The Python lane waits for these; a send fails only when that lane has
     // already ended in an error.
     let _ = built.send(built_for_python(root, stages)?);
+    test_data
+        .join()
+        .expect("the npm packages' step does not panic")?;
     stages.logged(
         "Rust tests (unit, integration, CLI, benchmarks once)",
         || {
@@ -249,44 +264,63 @@ fn built_for_python(root: &Path, stages: &Stages) -> Result<ForPython, String> {
         )
     })?;
     let cli = stages.logged("python: the command line to compare with", || {
-        let mut command = tools::cargo();
-        command
-            .args(["test", "--workspace", "--all-targets", "--no-run"])
-            .current_dir(root);
-        tools::run(lint::with_clippy(&mut command)?)?;
+        tools::run(workspace_cargo(root)?.args([
+            "test",
+            "--workspace",
+            "--all-targets",
+            "--no-run",
+        ]))?;
         Ok(root.join("target/debug/plate-sculpt"))
     })?;
     Ok(ForPython { wheel, cli })
 }
 
-/// The Python package: its two environments (pip, while the other lanes
-/// compile), what `built` gives (the wheel and the command line; in a full
-/// run the native lane builds them), then pytest on tests/python.
+/// cargo in `root` for the workspace's test build: linted as it compiles
+/// (clippy's driver around rustc for the workspace's crates), with the
+/// PyO3 settings maturin builds the wheel with, so that the two share
+/// their compiled PyO3.
+fn workspace_cargo(root: &Path) -> Result<Command, String> {
+    let mut command = tools::cargo();
+    command.current_dir(root).envs(python::pyo3_env(root)?);
+    lint::with_clippy(&mut command)?;
+    Ok(command)
+}
+
+/// The Python package: its environments (pip, while the other lanes
+/// compile: the package's two and the widget's), what `built` gives (the
+/// wheel and the command line; in a full run the native lane builds them),
+/// then pytest on tests/python; returns the widget's environment.
 fn python_lane(
     root: &Path,
     stages: &Stages,
     built: impl FnOnce() -> Result<ForPython, String>,
-) -> Result<(), String> {
+) -> Result<PathBuf, String> {
     let environment = stages.logged("python: environments (maturin; numpy, pytest)", || {
         python::build_environment(root)?;
         python::test_environment(root)
     })?;
+    let widget = stages.logged(
+        "widget: environment (jupyterlab, marimo, anywidget)",
+        || python::widget_environment(root),
+    )?;
     let ForPython { wheel, cli } = built()?;
     stages.logged("python: pytest tests/python", || {
         python::test(root, &environment, &wheel, &cli)
-    })
+    })?;
+    Ok(widget)
 }
 
-/// The notebook widget: its environment (JupyterLab, anywidget), the
+/// The notebook widget in `environment` (JupyterLab, anywidget): the
 /// test build's wheel again with `dist`'s modules and scripts inside (the
 /// compile is the Python lane's, so only the packing is new), pytest on
 /// tests/widget, then the widget in JupyterLab and in marimo in Chromium
 /// (tests/browser/jupyter.mjs, marimo.mjs).
-fn widget_lane(root: &Path, stages: &Stages, dist: &Path) -> Result<(), String> {
-    let environment = stages.logged(
-        "widget: environment (jupyterlab, marimo, anywidget)",
-        || python::widget_environment(root),
-    )?;
+fn widget_lane(
+    root: &Path,
+    stages: &Stages,
+    environment: &Path,
+    dist: &Path,
+) -> Result<(), String> {
     let wheel = stages.logged("widget: the wheel with dist/'s modules", || {
         python::wheel(
             root,
@@ -296,12 +330,9 @@ fn widget_lane(root: &Path, stages: &Stages, dist: &Path) -> Result<(), String> 
         )
     })?;
     stages.logged("widget: pytest tests/widget", || {
-        python::install(&environment, &wheel)?;
+        python::install(environment, &wheel)?;
         tools::step("Widget: pytest tests/widget");
-        tools::run(&mut python::pytest(
-            &environment,
-            &root.join("tests/widget"),
-        ))
+        tools::run(&mut python::pytest(environment, &root.join("tests/widget")))
     })?;
     stages.run("npm packages (browser tests)", || {
         tools::ensure_npm_packages(&root.join("tests/browser"))
@@ -362,8 +393,37 @@ fn fuzz_smoke(root: &Path, stages: &Stages) -> Result<(), String> {
 }
 
 /// The wasm modules, www/pkg and the TypeScript check, dist/ and its sizes,
-/// then every browser suite on both backends from dist/.
-fn browser(root: &Path, stages: &Stages, options: &Options) -> Result<(), String> {
+/// then every browser suite on both backends from dist/ and the budgets;
+/// `dist_written` hears whether dist/ was written as soon as it is known
+/// (the widget's tests wait for it).
+fn browser(
+    root: &Path,
+    stages: &Stages,
+    options: &Options,
+    dist_written: impl FnOnce(bool),
+) -> Result<(), String> {
+    let dist = compiled_into_dist(root, stages);
+    dist_written(dist.is_ok());
+    let (dist, chromium) = dist?;
+    suites(
+        root,
+        stages,
+        &chromium,
+        Some(&dist),
+        None,
+        &[all_suites(root)?, ENGINES.map(String::from).into()].concat(),
+        options.at_once,
+    )?;
+    // Bytes, not times: the other lanes may still run.
+    stages.run("budgets (dist/, gzipped)", || {
+        tools::step("Budgets: what the browser fetched per page load, gzipped (dist/)");
+        tools::run(node(root, &chromium, Some(&dist), None).arg("budget.mjs"))
+    })
+}
+
+/// The wasm modules, www/pkg and the TypeScript check, dist/ and its
+/// sizes; dist/'s path and Chromium's.
+fn compiled_into_dist(root: &Path, stages: &Stages) -> Result<(PathBuf, PathBuf), String> {
     let (modules, chromium) = std::thread::scope(|scope| {
         // One thread for both: two apt-gets at once would collide.
         let chromium = scope.spawn(|| {
@@ -400,20 +460,7 @@ fn browser(root: &Path, stages: &Stages, options: &Options) -> Result<(), String
         tools::step("Sizes of dist/'s files");
         crate::size::report(&dist)
     })?;
-    suites(
-        root,
-        stages,
-        &chromium,
-        Some(&dist),
-        None,
-        &[all_suites(root)?, ENGINES.map(String::from).into()].concat(),
-        options.at_once,
-    )?;
-    // Bytes, not times: the other lanes may still run.
-    stages.run("budgets (dist/, gzipped)", || {
-        tools::step("Budgets: what the browser fetched per page load, gzipped (dist/)");
-        tools::run(node(root, &chromium, Some(&dist), None).arg("budget.mjs"))
-    })
+    Ok((dist, chromium))
 }
 
 /// The quick loop: the modules into www/pkg (dist/ too for the package

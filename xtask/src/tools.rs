@@ -388,9 +388,7 @@ pub fn ensure_npm_packages(dir: &Path) -> Result<(), String> {
     let lock = std::fs::read(dir.join("package-lock.json"))
         .map_err(|e| format!("cannot read package-lock.json: {e}"))?;
     let installed = std::fs::read(dir.join("node_modules/.package-lock.json")).unwrap_or_default();
-    // npm writes node_modules/.package-lock.json with the packages part of the lock.
-    let same = !installed.is_empty() && packages_section(&lock) == packages_section(&installed);
-    if same {
+    if npm_installed(&lock, &installed) {
         return Ok(());
     }
     step("Installing npm packages for the browser tests (npm ci)");
@@ -399,16 +397,39 @@ pub fn ensure_npm_packages(dir: &Path) -> Result<(), String> {
         .current_dir(dir))
 }
 
-fn packages_section(lock: &[u8]) -> Vec<u8> {
-    let text = String::from_utf8_lossy(lock);
-    // Everything after the root entry: the installed packages and their hashes.
-    match text.find("\"node_modules/") {
-        Some(start) => text[start..]
-            .bytes()
-            .filter(|b| !b.is_ascii_whitespace())
-            .collect(),
-        None => Vec::new(),
-    }
+/// Whether `installed` (npm's node_modules/.package-lock.json) holds every
+/// package of `lock` as locked. npm leaves out the optional packages of
+/// other platforms (sharp's builds for macOS, musl, ARM), so a package
+/// missing there is installed as far as npm ci is concerned when the lock
+/// marks it optional; comparing the two files whole ran npm ci on every
+/// call (three times a run, 20 s each).
+fn npm_installed(lock: &[u8], installed: &[u8]) -> bool {
+    let packages = |bytes: &[u8]| {
+        serde_json::from_slice::<serde_json::Value>(bytes)
+            .ok()
+            .and_then(|v| v.get("packages")?.as_object().cloned())
+    };
+    let (Some(locked), Some(installed)) = (packages(lock), packages(installed)) else {
+        return false;
+    };
+    locked
+        .iter()
+        // The root entry (the project itself) is not in node_modules.
+        .filter(|(path, _)| !path.is_empty())
+        .all(|(path, entry)| match installed.get(path) {
+            Some(there) => there == entry,
+            None => entry.get("optional").and_then(|o| o.as_bool()) == Some(true),
+        })
+}
+
+/// Where [`bunny_obj`] writes the bunny.
+pub fn bunny_path(root: &Path) -> PathBuf {
+    root.join("target/test-data/bunny.obj")
+}
+
+/// Where [`gltf_fixtures`] writes the glTF files.
+pub fn gltf_fixtures_path(root: &Path) -> PathBuf {
+    root.join("target/test-data/gltf")
 }
 
 /// Installs the browser tests' npm packages and converts the Stanford bunny
@@ -417,7 +438,7 @@ fn packages_section(lock: &[u8]) -> Vec<u8> {
 pub fn bunny_obj(root: &Path) -> Result<PathBuf, String> {
     let browser_tests = root.join("tests/browser");
     ensure_npm_packages(&browser_tests)?;
-    let bunny = root.join("target/test-data/bunny.obj");
+    let bunny = bunny_path(root);
     run(Command::new("node")
         .arg("bunny-obj.mjs")
         .arg(&bunny)
@@ -431,10 +452,40 @@ pub fn bunny_obj(root: &Path) -> Result<PathBuf, String> {
 pub fn gltf_fixtures(root: &Path) -> Result<PathBuf, String> {
     let browser_tests = root.join("tests/browser");
     ensure_npm_packages(&browser_tests)?;
-    let dir = root.join("target/test-data/gltf");
+    let dir = gltf_fixtures_path(root);
     run(Command::new("node")
         .arg("gltf-fixtures.mjs")
         .arg(&dir)
         .current_dir(&browser_tests))?;
     Ok(dir)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::npm_installed;
+
+    const LOCK: &str = r#"{"packages": {
+        "": {"name": "browser-tests"},
+        "node_modules/sharp": {"version": "0.34.1", "integrity": "sha512-a"},
+        "node_modules/@img/sharp-darwin-arm64": {"version": "0.34.1", "optional": true}
+    }}"#;
+
+    #[test]
+    fn the_other_platforms_optional_packages_need_not_be_there() {
+        let installed = r#"{"packages": {
+            "node_modules/sharp": {"version": "0.34.1", "integrity": "sha512-a"}
+        }}"#;
+        assert!(npm_installed(LOCK.as_bytes(), installed.as_bytes()));
+    }
+
+    #[test]
+    fn a_missing_or_other_package_needs_npm_ci() {
+        let missing = r#"{"packages": {}}"#;
+        let other = r#"{"packages": {
+            "node_modules/sharp": {"version": "0.33.0", "integrity": "sha512-b"}
+        }}"#;
+        assert!(!npm_installed(LOCK.as_bytes(), missing.as_bytes()));
+        assert!(!npm_installed(LOCK.as_bytes(), other.as_bytes()));
+        assert!(!npm_installed(LOCK.as_bytes(), b""));
+    }
 }

@@ -83,10 +83,10 @@ pub fn build(stages: &Stages) -> Result<(), String> {
 /// own profile folders, so they do not wait on each other's lock. Returns
 /// each build with its module's path.
 ///
-/// The library is built as a cdylib alone (`cargo rustc --crate-type
-/// cdylib`): with both crate types, as Cargo.toml lists them for the tests,
-/// link-time optimisation does not apply, and it is worth a fifth of the
-/// module's size.
+/// The library is built as a cdylib (`cargo rustc --crate-type cdylib`;
+/// Cargo.toml lists only the rlib the native builds use): alone, as with
+/// both crate types link-time optimisation does not apply, and it is worth
+/// a fifth of the module's size.
 ///
 /// rustc alone compiles them, never clippy's driver: the driver turns MIR
 /// optimisations off (`-Zmir-opt-level=0`, for its lints), which made each
