@@ -668,7 +668,7 @@ fn suites(
 /// with the harness's settings and a timeout per test.
 fn engine(root: &Path, chromium: &Path, dist: Option<&Path>, engine: &str) -> Command {
     let node = node(root, chromium, dist, Some(Backend::Webgl2));
-    let mut command = Command::new("xvfb-run");
+    let mut command = tools::at_most_normal_priority("xvfb-run");
     command
         .args(["-a", "-s", "-screen 0 1280x1024x24", "node"])
         // A test's try gets 60 s and one more try after a hang
@@ -690,7 +690,7 @@ fn engine(root: &Path, chromium: &Path, dist: Option<&Path>, engine: &str) -> Co
 /// `node` in tests/browser with the harness's settings: Chromium, www/,
 /// dist/ if given, the one backend if given.
 fn node(root: &Path, chromium: &Path, dist: Option<&Path>, backend: Option<Backend>) -> Command {
-    let mut command = Command::new("node");
+    let mut command = tools::at_most_normal_priority("node");
     command
         .env("CHROMIUM", chromium)
         .env("PLATE_SCULPT_WWW", root.join("www"))

@@ -383,6 +383,36 @@ pub fn ensure_python() -> Result<PathBuf, String> {
     }
 }
 
+/// `program`, unable to raise its own priority (or its children's) above
+/// the others'. Chromium raises its GPU process to nice -8 where it may (as
+/// root, here and in CI), and under SwiftShader that process does the
+/// rendering: beside two browser suites the native lane's test build got a
+/// seventh of a core, and a fresh clone's run ended with the native lane
+/// alone (its test build took 23:51 of a 28:42 run, against 4:27 alone).
+/// Where the process may change priorities (CAP_SYS_NICE) and util-linux's
+/// `setpriv` is there, `program` runs under it without that capability;
+/// elsewhere nothing can raise a priority, and `program` runs as it is.
+pub fn at_most_normal_priority(program: &str) -> Command {
+    // CAP_SYS_NICE is capability 23 (linux/capability.h).
+    let may_renice = std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|status| {
+            let hex = status.lines().find_map(|l| l.strip_prefix("CapEff:"))?;
+            u64::from_str_radix(hex.trim(), 16).ok()
+        })
+        .is_some_and(|effective| effective & (1 << 23) != 0);
+    let setpriv = Path::new("/usr/bin/setpriv");
+    if may_renice && setpriv.exists() {
+        let mut command = Command::new(setpriv);
+        command
+            .args(["--bounding-set", "-sys_nice", "--inh-caps", "-sys_nice"])
+            .arg(program);
+        command
+    } else {
+        Command::new(program)
+    }
+}
+
 /// `npm ci` in `dir` unless node_modules already matches package-lock.json.
 pub fn ensure_npm_packages(dir: &Path) -> Result<(), String> {
     let lock = std::fs::read(dir.join("package-lock.json"))
