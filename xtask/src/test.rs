@@ -5,7 +5,8 @@
 //! test build, the Python package's wheel, the Rust tests, clippy for
 //! wasm32), the fuzz smoke and the Python package's (its environments,
 //! pytest once the native lane has built the wheel, then the notebook
-//! widget's once the browser lane has written dist/); then the
+//! widget's once the browser lane has written dist/); the browsers run
+//! unable to raise their priority above the other lanes'; then the
 //! first frame alone; a table of every stage's time at the end.
 //!
 //! `cargo xtask test --suite NAME --backend webgpu|webgl2` is the quick
