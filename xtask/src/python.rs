@@ -49,17 +49,7 @@ static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
 pub fn environment(root: &Path, name: &str, packages: &[&str]) -> Result<PathBuf, String> {
     let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let dir = venv(root, name)?;
-    tools::run(
-        Command::new(python(&dir))
-            .args([
-                "-m",
-                "pip",
-                "install",
-                "--quiet",
-                "--disable-pip-version-check",
-            ])
-            .args(packages),
-    )?;
+    tools::run(pip_install(&dir).args(packages))?;
     Ok(dir)
 }
 
@@ -222,18 +212,23 @@ pub fn widget_environment(root: &Path) -> Result<PathBuf, String> {
 /// Installs `wheel` (its dependencies are in the environment already).
 pub fn install(environment: &Path, wheel: &Path) -> Result<(), String> {
     tools::run(
-        Command::new(python(environment))
-            .args([
-                "-m",
-                "pip",
-                "install",
-                "--quiet",
-                "--disable-pip-version-check",
-                "--force-reinstall",
-                "--no-deps",
-            ])
+        pip_install(environment)
+            .args(["--force-reinstall", "--no-deps"])
             .arg(wheel),
     )
+}
+
+/// `pip install`, quietly, with `environment`'s interpreter.
+fn pip_install(environment: &Path) -> Command {
+    let mut command = Command::new(python(environment));
+    command.args([
+        "-m",
+        "pip",
+        "install",
+        "--quiet",
+        "--disable-pip-version-check",
+    ]);
+    command
 }
 
 /// pytest on `tests` with `environment`'s interpreter, from that folder

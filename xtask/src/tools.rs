@@ -386,9 +386,9 @@ pub fn ensure_python() -> Result<PathBuf, String> {
 /// `program`, unable to raise its own priority (or its children's) above
 /// the others'. Chromium raises its GPU process to nice -8 where it may (as
 /// root, here and in CI), and under SwiftShader that process does the
-/// rendering: beside two browser suites the native lane's test build got a
-/// seventh of a core, and a fresh clone's run ended with the native lane
-/// alone (its test build took 23:51 of a 28:42 run, against 4:27 alone).
+/// rendering: beside two browser suites the native lane's test build took
+/// 23:51 of a fresh clone's 28:42 run (4:27 alone), and the run ended with
+/// that lane alone.
 /// Where the process may change priorities (CAP_SYS_NICE) and util-linux's
 /// `setpriv` is there, `program` runs under it without that capability;
 /// elsewhere nothing can raise a priority, and `program` runs as it is.
