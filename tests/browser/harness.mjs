@@ -99,14 +99,53 @@ function chosenBackends(name) {
 export function trackModules(page) {
   const modules = [];
   page.on('request', (request) => {
-    const match = new URL(request.url()).pathname.match(/pkg\/[^/]+\.wasm$/);
-    if (match) modules.push(match[0]);
+    const module = wasmModule(request);
+    if (module) modules.push(module);
   });
   return modules;
 }
 
+/** The wasm module a request fetches ('pkg/NAME.wasm'), or null. */
+function wasmModule(request) {
+  return new URL(request.url()).pathname.match(/pkg\/[^/]+\.wasm$/)?.[0] ?? null;
+}
+
 export async function launch(backend) {
   return chromium.launch({ executablePath: CHROMIUM, args: backend.args });
+}
+
+/**
+ * What a page reports while a test uses it: console errors and uncaught
+ * exceptions in `problems` (tests assert it stays empty), the wasm modules
+ * it fetched in `modules`. `reset()` starts both again, for a page that
+ * serves the next test.
+ */
+function watch(page) {
+  const record = {
+    problems: [],
+    modules: [],
+    reset() {
+      record.problems = [];
+      record.modules = [];
+    },
+  };
+  page.on('console', (message) => {
+    if (message.type() === 'error') record.problems.push(`console: ${message.text()}`);
+    if (process.env.PLATE_SCULPT_CONSOLE) console.log(`[page ${message.type()}] ${message.text()}`);
+  });
+  page.on('pageerror', (error) => record.problems.push(`page error: ${error.message}`));
+  page.on('request', (request) => {
+    const module = wasmModule(request);
+    if (module) record.modules.push(module);
+  });
+  return record;
+}
+
+/** Navigates `page` to `url` and waits until it is `ready` (a selector or a function). */
+async function load(page, url, ready) {
+  await page.goto(url);
+  if (typeof ready === 'function') await page.waitForFunction(ready, null, { timeout: 30_000 });
+  else await page.waitForSelector(ready, { timeout: 30_000 });
 }
 
 /**
@@ -119,18 +158,10 @@ export async function openPage(browser, url, { width = 1000, height = 720, ready
   const page = await browser.newPage({ viewport: { width, height } });
   // No action waits for ever.
   page.setDefaultTimeout(30_000);
-  const modules = trackModules(page);
-  const problems = [];
-  page.on('console', (message) => {
-    if (message.type() === 'error') problems.push(`console: ${message.text()}`);
-    if (process.env.PLATE_SCULPT_CONSOLE) console.log(`[page ${message.type()}] ${message.text()}`);
-  });
-  page.on('pageerror', (error) => problems.push(`page error: ${error.message}`));
+  const record = watch(page);
   await setup?.(page);
-  await page.goto(url);
-  if (typeof ready === 'function') await page.waitForFunction(ready, null, { timeout: 30_000 });
-  else await page.waitForSelector(ready, { timeout: 30_000 });
-  return { page, problems, modules, url };
+  await load(page, url, ready);
+  return { page, problems: record.problems, modules: record.modules, url };
 }
 
 /**
@@ -139,25 +170,57 @@ export async function openPage(browser, url, { width = 1000, height = 720, ready
  * after every test that the pages it opened logged no errors. Returns
  * `{ browser, server, open(file, options) }`; `browser` and `server` are set
  * once the block has started, and `open` is `openPage` on
- * `server.url + file`, closed and checked after the test: no console errors,
- * and the one wasm module it loaded is the backend's (WebGL2's where the
- * page's address asks for it with `?webgl2`), or the ones `options.modules`
+ * `server.url + file`, checked after the test: no console errors, and the
+ * one wasm module it loaded is the backend's (WebGL2's where the page's
+ * address asks for it with `?webgl2`), or the ones `options.modules`
  * lists. `pages` are extra pages to serve (see `serve`).
+ *
+ * The block keeps one tab for its tests, in a browser context of its own:
+ * after a test the tab goes to about:blank, and the next test's first
+ * `open` loads its page there. A tab of its own costs the machine about two
+ * seconds of CPU more than a navigation (measured on the demo page, 3.1 s
+ * against 1.3 s under SwiftShader: the renderer process and the tab), and
+ * the suites open some five hundred. Every test still loads a new document;
+ * the page stores nothing (no storage, no service worker) that a next
+ * document could see. A page opened with `options.setup` (init scripts and
+ * routes stay with a tab) and a test's second and later pages get a tab
+ * and a context of their own, closed after the test, as every page did
+ * before. (Keeping every tab a test opened, for the next tests, made two
+ * WebGPU tests of the page suite time out waiting for their canvas to
+ * settle in a screenshot; why was not found. One kept tab gets most of the
+ * saving: the page suite went from 211 to 168 s of CPU on both backends.)
  */
 export function pageSuite(backend, root = WWW, pages = {}) {
   let opened = [];
+  let context = null;
+  let kept = null;
   const suite = {
     browser: null,
     server: null,
     async open(file, options = {}) {
-      const handle = await openPage(suite.browser, `${suite.server.url}${file}`, options);
-      opened.push({ ...handle, expected: options.modules });
-      return handle.page;
+      const url = `${suite.server.url}${file}`;
+      if (options.setup || opened.length > 0) {
+        const handle = await openPage(suite.browser, url, options);
+        opened.push({ ...handle, record: null, expected: options.modules });
+        return handle.page;
+      }
+      const { width = 1000, height = 720, ready = '#canvas[data-frames]' } = options;
+      if (!kept) {
+        const page = await context.newPage();
+        page.setDefaultTimeout(30_000);
+        kept = { page, record: watch(page) };
+      }
+      kept.record.reset();
+      opened.push({ page: kept.page, record: kept.record, url, expected: options.modules });
+      await kept.page.setViewportSize({ width, height });
+      await load(kept.page, url, ready);
+      return kept.page;
     },
   };
   before(async () => {
     suite.server = await serve(root, {}, '/', pages);
     suite.browser = await launch(backend);
+    context = await suite.browser.newContext();
   });
   after(async () => {
     await suite.browser?.close();
@@ -166,9 +229,26 @@ export function pageSuite(backend, root = WWW, pages = {}) {
   afterEach(async () => {
     const pages = opened;
     opened = [];
-    for (const { page } of pages) await page.close();
-    for (const { problems } of pages) assert.deepEqual(problems, [], 'no console errors or page errors');
-    for (const { modules, url, expected } of pages) {
+    for (const entry of pages) {
+      if (entry.page === kept?.page) {
+        // Leaving the page unloads it, as closing the tab did: what it
+        // logs on the way out is still this test's.
+        const left = !kept.page.isClosed() && (await kept.page.goto('about:blank').then(() => true, () => false));
+        if (!left) {
+          if (!kept.page.isClosed()) await kept.page.close();
+          kept = null;
+        }
+      } else if (!entry.page.isClosed()) {
+        await entry.page.close();
+      }
+    }
+    for (const entry of pages) {
+      const problems = entry.record?.problems ?? entry.problems;
+      assert.deepEqual(problems, [], 'no console errors or page errors');
+    }
+    for (const entry of pages) {
+      const modules = entry.record?.modules ?? entry.modules;
+      const { url, expected } = entry;
       const wanted = expected ?? [/[?&]webgl2\b/.test(new URL(url).search) ? WEBGL2.wasm : backend.wasm];
       assert.deepEqual([...new Set(modules)].sort(), modules.length ? [...wanted].sort() : [], `${url} loaded ${wanted.join(' and ')} only`);
     }

@@ -218,7 +218,10 @@ pub fn install(environment: &Path, wheel: &Path) -> Result<(), String> {
     )
 }
 
-/// `pip install`, quietly, with `environment`'s interpreter.
+/// `pip install`, quietly, with `environment`'s interpreter, writing no
+/// bytecode: Python compiles a module when it is first imported, so only
+/// what the tests import is compiled, not all of JupyterLab's and marimo's
+/// sources at install time.
 fn pip_install(environment: &Path) -> Command {
     let mut command = Command::new(python(environment));
     command.args([
@@ -227,6 +230,7 @@ fn pip_install(environment: &Path) -> Command {
         "install",
         "--quiet",
         "--disable-pip-version-check",
+        "--no-compile",
     ]);
     command
 }
