@@ -540,24 +540,23 @@ fn times_file(root: &Path) -> PathBuf {
 }
 
 /// Each suite's seconds (both backends) as measured on the 2-core machine
-/// in a fresh clone's full run (23cbdd5; WebKit's from its runs with one
-/// MiniBrowser a suite, beside two busy cores), for a clone that has no run
-/// of its own on record: there the longrun suite, started last by name, ran
-/// alone for minutes at the end.
+/// in a fresh clone's full run (3484129, two suites at a time), for a clone
+/// that has no run of its own on record: there the longrun suite, started
+/// last by name, ran alone for minutes at the end.
 const MEASURED_SECONDS: [(&str, f64); 13] = [
-    ("longrun", 260.0),
-    ("page", 205.0),
-    ("embed", 120.0),
-    ("exact", 120.0),
-    ("mesh", 116.0),
-    ("figures", 84.0),
-    ("element", 79.0),
-    ("webkit", 50.0),
-    ("regions", 34.0),
-    ("firefox", 26.0),
-    ("lazy", 24.0),
-    ("package", 19.0),
-    ("a11y", 12.0),
+    ("longrun", 256.0),
+    ("page", 196.0),
+    ("mesh", 111.0),
+    ("embed", 111.0),
+    ("exact", 100.0),
+    ("webkit", 87.0),
+    ("figures", 74.0),
+    ("element", 69.0),
+    ("firefox", 45.0),
+    ("lazy", 43.0),
+    ("regions", 32.0),
+    ("package", 20.0),
+    ("a11y", 10.0),
 ];
 
 /// The suites in the order to start them: longest first by the last run's
