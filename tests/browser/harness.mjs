@@ -177,18 +177,15 @@ export async function openPage(browser, url, { width = 1000, height = 720, ready
  *
  * The block keeps one tab for its tests, in a browser context of its own:
  * after a test the tab goes to about:blank, and the next test's first
- * `open` loads its page there. A tab of its own costs the machine about two
- * seconds of CPU more than a navigation (measured on the demo page, 3.1 s
- * against 1.3 s under SwiftShader: the renderer process and the tab), and
- * the suites open some five hundred. Every test still loads a new document;
- * the page stores nothing (no storage, no service worker) that a next
- * document could see. A page opened with `options.setup` (init scripts and
- * routes stay with a tab) and a test's second and later pages get a tab
- * and a context of their own, closed after the test, as every page did
- * before. (Keeping every tab a test opened, for the next tests, made two
- * WebGPU tests of the page suite time out waiting for their canvas to
- * settle in a screenshot; why was not found. One kept tab gets most of the
- * saving: the page suite went from 211 to 168 s of CPU on both backends.)
+ * `open` loads its page there, as a navigation costs the machine about 2 s
+ * of CPU less than a new tab (docs/testing.md has the figures). Every test
+ * still loads a new document, and the page stores nothing (no storage, no
+ * service worker) that the next one could see. A page opened with
+ * `options.setup` (init scripts and routes stay with a tab) and a test's
+ * second and later pages get a tab and a context of their own, closed
+ * after the test. (Keeping every tab a test opened made two WebGPU tests
+ * of the page suite time out waiting for their canvas to settle in a
+ * screenshot; why was not found.)
  */
 export function pageSuite(backend, root = WWW, pages = {}) {
   let opened = [];
@@ -200,9 +197,9 @@ export function pageSuite(backend, root = WWW, pages = {}) {
     async open(file, options = {}) {
       const url = `${suite.server.url}${file}`;
       if (options.setup || opened.length > 0) {
-        const handle = await openPage(suite.browser, url, options);
-        opened.push({ ...handle, record: null, expected: options.modules });
-        return handle.page;
+        const { page, problems, modules } = await openPage(suite.browser, url, options);
+        opened.push({ page, record: { problems, modules }, url, expected: options.modules });
+        return page;
       }
       const { width = 1000, height = 720, ready = '#canvas[data-frames]' } = options;
       if (!kept) {
@@ -242,13 +239,8 @@ export function pageSuite(backend, root = WWW, pages = {}) {
         await entry.page.close();
       }
     }
-    for (const entry of pages) {
-      const problems = entry.record?.problems ?? entry.problems;
-      assert.deepEqual(problems, [], 'no console errors or page errors');
-    }
-    for (const entry of pages) {
-      const modules = entry.record?.modules ?? entry.modules;
-      const { url, expected } = entry;
+    for (const { record } of pages) assert.deepEqual(record.problems, [], 'no console errors or page errors');
+    for (const { record: { modules }, url, expected } of pages) {
       const wanted = expected ?? [/[?&]webgl2\b/.test(new URL(url).search) ? WEBGL2.wasm : backend.wasm];
       assert.deepEqual([...new Set(modules)].sort(), modules.length ? [...wanted].sort() : [], `${url} loaded ${wanted.join(' and ')} only`);
     }
